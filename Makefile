@@ -28,6 +28,8 @@ LECTURES    := lectures
 BOOK        := book
 BUILD       := $(BOOK)/_build
 EXTRAS      ?= dev
+# What nbval printed in the checked cells (tests/nbval_record.py), read by test-determinism.
+NBVAL_RECORD := $(CURDIR)/.nbval-record
 LAB_PORT    ?= 8888
 # Strict book build: any Sphinx warning (failed notebook cell, autodoc import error, broken
 # cross-reference) fails `make book`, after reporting all of them. `make book BOOK_STRICT=`
@@ -94,18 +96,22 @@ test-unit: $(STAMPS)/test
 # Every notebook under lectures/ through nbval --nbval-lax: each must run top to bottom without
 # an error (its asserts are the checks; notebooks are stored without outputs, so nbval has no
 # stored output to compare; tests/test_determinism.py compares runs instead).
-# --dist loadfile keeps each notebook on one worker (one kernel).
+# --dist loadfile keeps each notebook on one worker (one kernel). The text of the checked cells
+# is kept in $(NBVAL_RECORD), so that test-determinism needs one more run per notebook, not two.
 test-notebooks: $(STAMPS)/test
 	@if [ -z "$$(find $(LECTURES) -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' 2>/dev/null)" ]; then \
 	    echo "test-notebooks: no notebooks under $(LECTURES)/, nothing for nbval to run" \
 	         "(tests/test_notebook_structure.py reports this as a failure)"; exit 0; fi
+	rm -rf $(NBVAL_RECORD)
 	ipy=$$(mktemp -d); trap 'rm -rf "$$ipy"' EXIT; \
-	env -u MPLBACKEND IPYTHONDIR="$$ipy" $(PYTEST) -p no:cacheprovider \
+	env -u MPLBACKEND IPYTHONDIR="$$ipy" NVLIB_NBVAL_RECORD=$(NBVAL_RECORD) PYTHONPATH=tests \
+	    $(PYTEST) -p no:cacheprovider -p nbval_record \
 	    --nbval-lax --nbval-cell-timeout=600 -n 2 --dist loadfile $(LECTURES)
 
-# Each lecture notebook executed twice (two kernels at a time); checked outputs must agree.
+# Checked outputs of each lecture notebook agree between nbval's run and one more (two runs of
+# its own where nbval left no record for the notebook as it is now); two notebooks at a time.
 test-determinism: $(STAMPS)/test
-	env -u MPLBACKEND $(PYTEST) tests/test_determinism.py
+	env -u MPLBACKEND NVLIB_NBVAL_RECORD=$(NBVAL_RECORD) $(PYTEST) -n 2 tests/test_determinism.py
 
 # JupyterLab + headless Chromium: a slider of lecture 02 changes its figure; auth is on.
 test-browser: $(STAMPS)/test
@@ -167,7 +173,7 @@ constraints: | $(PY)
 # ---------------------------------------------------------------------------------------------
 
 clean:
-	rm -rf $(BUILD) build dist .pytest_cache tests/benchmarks/results
+	rm -rf $(BUILD) build dist .pytest_cache tests/benchmarks/results $(NBVAL_RECORD)
 	find . -path ./$(VENV) -prune -o \( -name __pycache__ -o -name '*.egg-info' \) \
 	    -prune -exec rm -rf {} +
 

@@ -1,22 +1,28 @@
 """Each lecture notebook gives the same checked numbers when it is run twice.
 
-Every ``lectures/**/l[0-9][0-9]-*.ipynb`` is executed twice with nbclient, the two runs side by
-side in two kernels (the machine has two cores), each kernel in the notebook's own folder
-with a fresh IPython profile and matplotlib's default backend (``MPLBACKEND`` is removed
+Every ``lectures/**/l[0-9][0-9]-*.ipynb`` is executed with nbclient in the notebook's own
+folder, with a fresh IPython profile and matplotlib's default backend (``MPLBACKEND`` is removed
 from the kernel's environment, so figures use the inline backend as in JupyterLab). The text
 outputs (streams, ``text/plain`` results, errors) of the cells whose source contains
-``# NBVAL_CHECK_OUTPUT`` must be identical between the two runs; every notebook needs at
-least one such cell. Python's hash seed differs between the two kernels, so results that
-depend on set or dict ordering show up here.
+``# NBVAL_CHECK_OUTPUT`` must be identical between two runs; every notebook needs at least one
+such cell. Python's hash seed differs between the two kernels, so results that depend on set or
+dict ordering show up here.
 
-Marked ``slow``; ``make test`` runs it as its own step. Set ``NVLIB_LECTURES_DIR`` to run
-another folder laid out like ``lectures/``.
+The two runs: when ``NVLIB_NBVAL_RECORD`` names the folder where ``make test-notebooks`` kept
+nbval's outputs (``tests/nbval_record.py``) and the notebook has not changed since, nbval's run
+is the first one and this test executes the notebook once more; otherwise it executes it twice,
+side by side in two kernels. Streams are compared per stream name after joining their chunks
+(the kernel splits one print's text into messages differently from run to run).
+
+Marked ``slow``; ``make test`` runs it as its own step (``-n 2``: two notebooks at a time).
+Set ``NVLIB_LECTURES_DIR`` to run another folder laid out like ``lectures/``.
 """
 
 from __future__ import annotations
 
 import asyncio
 import difflib
+import json
 import os
 import tempfile
 from pathlib import Path
@@ -24,6 +30,8 @@ from pathlib import Path
 import nbformat
 import pytest
 from nbclient import NotebookClient
+
+from nbval_record import notebook_sha256, record_file
 
 REPO = Path(__file__).resolve().parents[1]
 LECTURES = Path(os.environ.get("NVLIB_LECTURES_DIR", REPO / "lectures")).resolve()
@@ -33,6 +41,7 @@ NOTEBOOKS = sorted(
 CHECK_MARK = "# NBVAL_CHECK_OUTPUT"
 CELL_TIMEOUT = 300  # seconds per cell
 RUNS = 2
+RECORD = os.environ.get("NVLIB_NBVAL_RECORD")
 
 pytestmark = pytest.mark.slow
 
@@ -42,28 +51,26 @@ def _source(cell) -> str:
     return "".join(src) if isinstance(src, list) else src
 
 
-def _checked_cells(nb) -> list[int]:
-    return [
-        i for i, c in enumerate(nb.cells)
-        if c.cell_type == "code" and CHECK_MARK in _source(c)
-    ]
+def _checked_cells(nb) -> list[tuple[int, int]]:
+    """(index among all cells, index among code cells, as nbval counts) of the checked cells."""
+    code = [i for i, c in enumerate(nb.cells) if c.cell_type == "code"]
+    return [(i, k) for k, i in enumerate(code) if CHECK_MARK in _source(nb.cells[i])]
 
 
-def _text_outputs(cell) -> list[str]:
-    """The text a cell produced, one string per output, in order."""
-    texts = []
-    for out in cell.get("outputs", []):
+def _text_outputs(outputs) -> list[str]:
+    """The text of a cell's outputs: each stream joined into one entry (at the place it first
+    appears), then results and errors in order."""
+    texts, streams = [], {}
+    for out in outputs:
         kind = out.get("output_type")
         if kind == "stream":
-            # the kernel may split one print's text over several stream messages, differently
-            # from run to run: merge consecutive chunks of the same stream before comparing
             text = out.get("text", "")
             text = text if isinstance(text, str) else "".join(text)
-            prefix = f"[{out.get('name')}] "
-            if texts and texts[-1].startswith(prefix):
-                texts[-1] += text
-            else:
-                texts.append(prefix + text)
+            name = out.get("name")
+            if name not in streams:
+                streams[name] = len(texts)
+                texts.append(f"[{name}] ")
+            texts[streams[name]] += text
         elif kind in ("execute_result", "display_data"):
             text = out.get("data", {}).get("text/plain")
             if text is not None:
@@ -71,6 +78,23 @@ def _text_outputs(cell) -> list[str]:
         elif kind == "error":
             texts.append(f"[error] {out.get('ename')}: {out.get('evalue')}")
     return texts
+
+
+def _nbval_record(path: Path, checked) -> dict | None:
+    """nbval's outputs of the checked cells {code index: outputs}, if recorded for this file."""
+    if not RECORD:
+        return None
+    try:
+        target = record_file(RECORD, path, REPO)
+    except ValueError:  # a lectures folder outside the repository
+        return None
+    if not target.exists():
+        return None
+    record = json.loads(target.read_text())
+    cells = record.get("cells", {})
+    if record.get("sha256") != notebook_sha256(path) or any(str(k) not in cells for _, k in checked):
+        return None
+    return {int(k): v for k, v in cells.items()}
 
 
 def _kernel_env(ipython_dir: str) -> dict[str, str]:
@@ -87,15 +111,16 @@ async def _execute(path: Path, ipython_dir: str):
         timeout=CELL_TIMEOUT,
         kernel_name="python3",
         allow_errors=False,
+        shutdown_kernel="immediate",  # a graceful shutdown sometimes waits 3-5 s for nothing
         resources={"metadata": {"path": str(path.parent)}},
     )
     await client.async_execute(env=_kernel_env(ipython_dir))
     return nb
 
 
-async def _execute_concurrently(path: Path, tmp: Path):
+async def _execute_concurrently(path: Path, tmp: Path, runs: int):
     return await asyncio.gather(
-        *(_execute(path, str(tmp / f"ipython-{i}")) for i in range(RUNS))
+        *(_execute(path, str(tmp / f"ipython-{i}")) for i in range(runs))
     )
 
 
@@ -112,18 +137,25 @@ def test_checked_outputs_are_reproducible(path: Path):
     name = path.relative_to(LECTURES.parent).as_posix()
     checked = _checked_cells(nbformat.read(path, as_version=4))
     assert checked, f"{name}: no code cell is marked '{CHECK_MARK}'"
+    recorded = _nbval_record(path, checked)
 
     with tempfile.TemporaryDirectory(prefix="nvlib-determinism-") as tmp:
-        runs = asyncio.run(_execute_concurrently(path, Path(tmp)))
+        runs = asyncio.run(_execute_concurrently(path, Path(tmp), 1 if recorded else RUNS))
 
+    if recorded:
+        pairs = [(i, recorded[k], runs[0].cells[i].get("outputs", [])) for i, k in checked]
+        labels = ("nbval run", "this run")
+    else:
+        pairs = [(i, *(run.cells[i].get("outputs", []) for run in runs)) for i, _ in checked]
+        labels = ("run 1", "run 2")
     problems = []
-    for i in checked:
-        a, b = (_text_outputs(run.cells[i]) for run in runs)
-        if not a:
+    for i, first, second in pairs:
+        a, b = _text_outputs(first), _text_outputs(second)
+        if not a or not b:
             problems.append(f"cell {i} is marked '{CHECK_MARK}' but printed nothing")
         elif a != b:
             diff = "\n".join(difflib.unified_diff(
                 "".join(a).splitlines(), "".join(b).splitlines(),
-                "run 1", "run 2", lineterm="", n=1))
+                *labels, lineterm="", n=1))
             problems.append(f"cell {i} differs between runs:\n{diff}")
     assert not problems, f"{name}:\n" + "\n".join(problems)
