@@ -108,6 +108,21 @@ def _compile(source, name, namespace):
     return numba.njit(cache=False, error_model="numpy")(namespace[name])
 
 
+def _cached_kernel(key, rule, build):
+    """The kernel cached under ``key``, built (and compiled) once by ``build(jitted rule)``;
+    None, remembered for ``rule``, when numba cannot compile it."""
+    with _LOCK:
+        if rule in _UNSUPPORTED:
+            return None
+        if key not in _CACHE:
+            try:
+                _CACHE[key] = build(_jit_inline(rule))
+            except Exception:
+                _UNSUPPORTED.add(rule)
+                return None
+        return _CACHE[key]
+
+
 def ensemble_kernel(system, swept=()):
     """Compiled RK4 ensemble kernel for ``system`` (or None when it cannot be compiled).
 
@@ -121,30 +136,21 @@ def ensemble_kernel(system, swept=()):
     """
     if not numba_available():
         return None
-    rule = system.rule
     fields = tuple(system.p._fields)
-    key = ("ensemble", rule, system.n_states, fields, tuple(swept))
-    with _LOCK:
-        if rule in _UNSUPPORTED:
-            return None
-        if key in _CACHE:
-            return _CACHE[key]
-        try:
-            ns = {"np": np, "rule": _jit_inline(rule), "Params": type(system.p)}
-            kern = _compile(_ensemble_source(system.n_states, fields, tuple(swept)), "kernel", ns)
-            # compile now, so that typing errors surface here; zero steps: the rule is not
-            # evaluated, so a rule singular at x = 0 (e.g. 1/r of a spring pendulum, which
-            # numba would raise ZeroDivisionError for) is not mistaken for an uncompilable one
-            n = system.n_states
-            X = np.zeros((n, 1))
-            PV = np.zeros((max(len(swept), 1), 1))
-            kern(X, system.p, PV, 0.0, 1e-3, 0, 1, np.zeros((2, n, 1)), 1e300,
-                 np.zeros(1, dtype=np.bool_))
-        except Exception:
-            _UNSUPPORTED.add(rule)
-            return None
-        _CACHE[key] = kern
+
+    def build(rule):
+        ns = {"np": np, "rule": rule, "Params": type(system.p)}
+        kern = _compile(_ensemble_source(system.n_states, fields, tuple(swept)), "kernel", ns)
+        # compile now, so that typing errors surface here; zero steps: the rule is not
+        # evaluated, so a rule singular at x = 0 (e.g. 1/r of a spring pendulum, which
+        # numba would raise ZeroDivisionError for) is not mistaken for an uncompilable one
+        n = system.n_states
+        kern(np.zeros((n, 1)), system.p, np.zeros((max(len(swept), 1), 1)), 0.0, 1e-3, 0, 1,
+             np.zeros((2, n, 1)), 1e300, np.zeros(1, dtype=np.bool_))
         return kern
+
+    return _cached_kernel(("ensemble", system.rule, system.n_states, fields, tuple(swept)),
+                          system.rule, build)
 
 
 #: Modified Gram-Schmidt on the columns of Q, adding the log-norms to ``logs`` (source lines,
@@ -300,27 +306,19 @@ def map_kernel(mapping, swept=()):
     """Compiled iteration kernel for a discrete map (or None), like :func:`ensemble_kernel`."""
     if not numba_available():
         return None
-    rule = mapping.rule
     fields = tuple(mapping.p._fields)
-    key = ("map", rule, mapping.n_states, fields, tuple(swept))
-    with _LOCK:
-        if rule in _UNSUPPORTED:
-            return None
-        if key in _CACHE:
-            return _CACHE[key]
-        try:
-            src = _map_source(mapping.n_states).replace(
-                "PARAMS", _params_expr(fields, tuple(swept)) if swept else "p")
-            ns = {"np": np, "rule": _jit_inline(rule), "Params": type(mapping.p)}
-            kern = _compile(src, "kernel", ns)
-            n = mapping.n_states
-            kern(np.zeros((n, 1)) + 0.1, mapping.p, np.zeros((max(len(swept), 1), 1)) + 0.5, 1, 1,
-                 np.zeros((2, n, 1)), 1e300, np.zeros(1, dtype=np.bool_), 0)
-        except Exception:
-            _UNSUPPORTED.add(rule)
-            return None
-        _CACHE[key] = kern
+
+    def build(rule):
+        src = _map_source(mapping.n_states).replace(
+            "PARAMS", _params_expr(fields, tuple(swept)) if swept else "p")
+        kern = _compile(src, "kernel", {"np": np, "rule": rule, "Params": type(mapping.p)})
+        n = mapping.n_states
+        kern(np.zeros((n, 1)) + 0.1, mapping.p, np.zeros((max(len(swept), 1), 1)) + 0.5, 1, 1,
+             np.zeros((2, n, 1)), 1e300, np.zeros(1, dtype=np.bool_), 0)
         return kern
+
+    return _cached_kernel(("map", mapping.rule, mapping.n_states, fields, tuple(swept)),
+                          mapping.rule, build)
 
 
 def _map_tangent_source(n, has_jac):
