@@ -19,6 +19,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import check_array, check_real
+from .plotting import ATTRACTOR_COLORS as _EDGE
+from .plotting import BASIN_COLORS as _COLORS
+from .plotting import PERIOD_MARKERS as _MARKERS
 from .basins import Basin
 from .ensemble import integrate_ensemble
 
@@ -30,11 +33,6 @@ APERIODIC = -1
 #: Label of members that escaped (non-finite state, or left the integrator's box).
 ESCAPED = -2
 
-_MARKERS = ("o", "s", "^", "D", "v", "p", "h", "*")
-_COLORS = ("#9ecae1", "#fdae6b", "#a1d99b", "#bcbddc", "#fc9272", "#c7e9c0", "#fdd0a2",
-           "#d9d9d9", "#9e9ac8", "#fb6a4a")
-_EDGE = ("#08519c", "#a63603", "#006d2c", "#54278f", "#a50f15", "#238b45", "#d94801",
-         "#525252", "#3f007d", "#67000d")
 
 
 # ---------------------------------------------------------------------------------------

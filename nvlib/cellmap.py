@@ -25,6 +25,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import check_array, check_real
+from .plotting import ATTRACTOR_COLORS as _EDGE
+from .plotting import BASIN_COLORS as _COLORS
+from .plotting import PERIOD_MARKERS as _MARKERS
 
 __all__ = ["simple_cell_mapping", "CellMapping", "PeriodicGroup", "CellBasinComparison",
            "SINK"]
@@ -32,11 +35,6 @@ __all__ = ["simple_cell_mapping", "CellMapping", "PeriodicGroup", "CellBasinComp
 #: Image index and domain label of the sink cell (everything outside the region).
 SINK = -1
 
-_MARKERS = ("o", "s", "^", "D", "v", "p", "h", "*")
-_COLORS = ("#9ecae1", "#fdae6b", "#a1d99b", "#bcbddc", "#fc9272", "#c7e9c0", "#fdd0a2",
-           "#d9d9d9", "#9e9ac8", "#fb6a4a")
-_EDGE = ("#08519c", "#a63603", "#006d2c", "#54278f", "#a50f15", "#238b45", "#d94801",
-         "#525252", "#3f007d", "#67000d")
 
 
 @dataclass(frozen=True, repr=False)

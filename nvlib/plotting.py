@@ -11,7 +11,8 @@ import numpy as np
 
 from ._validation import check_array
 
-__all__ = ["get_ax", "STABLE", "UNSTABLE", "plot_branch", "plot_fixed_point",
+__all__ = ["get_ax", "STABLE", "UNSTABLE", "BASIN_COLORS", "ATTRACTOR_COLORS", "PERIOD_MARKERS",
+           "plot_branch", "plot_fixed_point",
            "plot_vector_field", "plot_energy_contours", "plot_time_series",
            "draw_spring", "draw_damper", "draw_mass", "draw_ground"]
 
@@ -19,6 +20,14 @@ __all__ = ["get_ax", "STABLE", "UNSTABLE", "plot_branch", "plot_fixed_point",
 STABLE = {"linestyle": "-"}
 #: Line style of unstable branches.
 UNSTABLE = {"linestyle": "--"}
+#: Light fill colours of basins (domain k gets colour k, cycling).
+BASIN_COLORS = ("#9ecae1", "#fdae6b", "#a1d99b", "#bcbddc", "#fc9272", "#c7e9c0", "#fdd0a2",
+                "#d9d9d9", "#9e9ac8", "#fb6a4a")
+#: Dark colours of the attractors drawn on those basins (same order as BASIN_COLORS).
+ATTRACTOR_COLORS = ("#08519c", "#a63603", "#006d2c", "#54278f", "#a50f15", "#238b45",
+                    "#d94801", "#525252", "#3f007d", "#67000d")
+#: Marker of a periodic attractor by its period (1: circle, 2: square, ...; cycling).
+PERIOD_MARKERS = ("o", "s", "^", "D", "v", "p", "h", "*")
 
 
 def get_ax(ax=None):
