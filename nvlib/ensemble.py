@@ -25,8 +25,22 @@ from ._validation import check_array, check_real
 __all__ = ["integrate_ensemble", "EnsembleResult"]
 
 
+class MemberStatus:
+    """``success``/``message`` of a result whose ``escaped`` (N,) flags the members that left
+    the integrator's box or became non-finite (shared by ensembles and map orbits)."""
+
+    @property
+    def success(self):
+        return not bool(self.escaped.any())
+
+    @property
+    def message(self):
+        n = int(self.escaped.sum())
+        return "all members stayed bounded" if n == 0 else f"{n} of {self.escaped.size} members escaped"
+
+
 @dataclass(frozen=True, repr=False)
-class EnsembleResult:
+class EnsembleResult(MemberStatus):
     """Result of :func:`integrate_ensemble`.
 
     Attributes
@@ -44,15 +58,6 @@ class EnsembleResult:
     x: np.ndarray
     escaped: np.ndarray
     final_state: np.ndarray
-
-    @property
-    def success(self):
-        return not bool(self.escaped.any())
-
-    @property
-    def message(self):
-        n = int(self.escaped.sum())
-        return "all members stayed bounded" if n == 0 else f"{n} of {self.escaped.size} members escaped"
 
     def __repr__(self):
         return (f"EnsembleResult({self.final_state.shape[1]} members, {self.t.size} samples, "

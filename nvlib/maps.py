@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import check_array, check_real
+from .ensemble import MemberStatus
 from .systems import Model, Param, System
 
 __all__ = ["DiscreteMap", "MapModel", "HenonMap", "LogisticMap", "StroboscopicMap",
@@ -21,7 +22,7 @@ __all__ = ["DiscreteMap", "MapModel", "HenonMap", "LogisticMap", "StroboscopicMa
 
 
 @dataclass(frozen=True, repr=False)
-class MapOrbit:
+class MapOrbit(MemberStatus):
     """Iterates of a map (or a Poincare section of a flow).
 
     Attributes
@@ -37,15 +38,6 @@ class MapOrbit:
     x: np.ndarray
     escaped: np.ndarray
     states: tuple
-
-    @property
-    def success(self):
-        return not bool(self.escaped.any())
-
-    @property
-    def message(self):
-        n = int(self.escaped.sum())
-        return "all members stayed bounded" if n == 0 else f"{n} of {self.escaped.size} members escaped"
 
     def __getitem__(self, name):
         i = self.states.index(name) if isinstance(name, str) else int(name)
