@@ -490,8 +490,9 @@ class EquationsOfMotion:
         name : str, optional
             Name of the system (default: :attr:`name` or "EquationsOfMotion").
         period : float or sympy expression, optional
-            Forcing period in s for a periodically forced system, e.g. ``2*pi/omega``
-            (evaluated with ``params``).
+            Forcing period in s for a periodically forced system, e.g. ``2*pi/omega``;
+            an expression in the parameters is re-evaluated whenever they change
+            (``with_params``), so frequency sweeps get the right period.
         jacobian : bool
             Generate the analytic Jacobian (default).  ``False`` skips it -- for 3 coupled
             DOF its differentiation and lambdification take most of the build time (about
@@ -519,7 +520,11 @@ class EquationsOfMotion:
         if len(set(pnames)) != len(pnames):
             raise ValueError(f"Parameter names {[s.name for s in symbols]} collide after "
                              f"making them identifiers: {pnames}.")
-        if period is not None:
+        if isinstance(period, sp.Basic) and period.free_symbols & set(symbols):
+            # the period follows the parameters (a frequency sweep via with_params)
+            period_fn = sp.lambdify(list(symbols), period, modules="numpy")
+            period = _PeriodOf(period_fn)
+        elif period is not None:
             if isinstance(period, sp.Basic):
                 period = float(sp.sympify(period).subs(values).evalf())
             period = check_real("period", period, 0, low_open=True)
@@ -1362,3 +1367,13 @@ def compare_models(exact_system, truncated_system, x0, t_end, **simulate_kwargs)
     msg = "both integrations completed" if ok else f"exact: {a.message}; approximate: {b.message}"
     return ModelComparison(t=a.t[:n], exact=a, approximate=b, error=err,
                            max_error=np.max(np.abs(err), axis=1), success=ok, message=msg)
+
+
+class _PeriodOf:
+    """``period(p)`` of a generated system: a lambdified expression of the parameters."""
+
+    def __init__(self, fn):
+        self.fn = fn
+
+    def __call__(self, p):
+        return float(self.fn(*p))

@@ -103,8 +103,11 @@ class System:
         :meth:`jacobian` uses central differences.
     name : str, optional
         Label used in ``repr`` and plot titles.
-    period : float, optional
-        Period of the explicit time dependence (forcing), or ``None`` if autonomous.
+    period : float or callable, optional
+        Period in s of the explicit time dependence (forcing), or ``None`` if autonomous.
+        A callable ``period(p)`` of the parameter tuple makes the period follow the
+        parameters, e.g. ``lambda p: 2 * np.pi / p.omega``, so that ``with_params(omega=...)``
+        (a frequency sweep) gets the right period.
 
     Examples
     --------
@@ -133,7 +136,10 @@ class System:
             raise ValueError("`jacobian` must be callable as jacobian(t, x, p) or None.")
         params = dict(params or {})
         values = {key: self._validate_param(key, val) for key, val in params.items()}
-        fixed_period = None if period is None else check_real("period", period, 0, low_open=True)
+        if period is None or callable(period):
+            fixed_period = period
+        else:
+            fixed_period = check_real("period", period, 0, low_open=True)
         set_ = object.__setattr__
         set_(self, "rule", rule)
         set_(self, "states", states)
@@ -142,6 +148,8 @@ class System:
         set_(self, "_fixed_period", fixed_period)
         set_(self, "_values", values)
         set_(self, "p", _params_type(tuple(values))(**values))
+        if callable(fixed_period):
+            self.period  # noqa: B018 - validates the period at these parameters
 
     # -- pickling (process pools, cluster clients) ------------------------------------------
     def __getstate__(self):
@@ -181,6 +189,16 @@ class System:
     @property
     def period(self):
         """Forcing period in s, or ``None`` for an autonomous system."""
+        if callable(self._fixed_period):
+            try:
+                value = self._fixed_period(self.p)
+            except (ValueError, ZeroDivisionError, FloatingPointError, TypeError) as err:
+                value = f"undefined ({err})"
+            try:
+                return check_real("period", value, 0, low_open=True)
+            except ValueError:
+                raise ValueError(f"The forcing period of {self.name} at {self.params} is "
+                                 f"{value!r}; it must be a finite number > 0.") from None
         return self._fixed_period
 
     @property
@@ -236,6 +254,8 @@ class System:
         new = copy.copy(self)
         object.__setattr__(new, "_values", values)
         object.__setattr__(new, "p", _params_type(tuple(values))(**values))
+        if callable(self.__dict__.get("_fixed_period")):
+            new.period  # noqa: B018 - validates the period at the new parameters
         return new
 
     def _check_consistency(self, values):

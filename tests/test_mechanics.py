@@ -108,6 +108,8 @@ def test_spring_mass_damper_with_dissipation_and_force():
     sys = eom.to_system(dict(m=1, c=0.2, k=4, F=1, omega=3), period=2 * sp.pi / w)
     ref = nv.LinearSDOF(m=1, c=0.2, k=4, F=1, omega=3)
     assert sys.period == pytest.approx(2 * math.pi / 3)
+    # the period follows the forcing frequency (frequency sweeps change it via with_params)
+    assert sys.with_params(omega=1.5).period == pytest.approx(2 * math.pi / 1.5)
     for tt, xx in [(0.3, [0.1, -0.2]), (1.7, [1.0, 2.0])]:
         np.testing.assert_allclose(sys.rhs(tt, xx), ref.rhs(tt, xx), atol=1e-12)
 

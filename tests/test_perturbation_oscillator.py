@@ -91,6 +91,19 @@ def test_to_system_is_the_same_equation_as_the_nvlib_model():
         Oscillator.van_der_pol(omega0=1).to_system()
     forced = Oscillator.duffing(omega0=1, alpha=1, f=1).to_system(eps=0.1, Omega=2.0)
     assert forced.period == pytest.approx(np.pi)
+    # the period follows the forcing frequency, so a frequency sweep integrates whole periods
+    assert forced.with_params(Omega=0.5).period == pytest.approx(4 * np.pi)
+
+
+def test_frequency_sweep_of_the_twin_gives_the_linear_closed_form():
+    """alpha = 0: u'' + 2 eps mu u' + u = eps f cos(Omega t), amplitude
+    eps f / sqrt((1 - Omega^2)^2 + (2 eps mu Omega)^2) at every swept frequency."""
+    twin = Oscillator.duffing(omega0=1, alpha=0, mu=1, f=1).to_system(eps=0.1, Omega=0.8)
+    W = np.linspace(0.8, 1.2, 5)
+    sweep = nv.frequency_sweep(twin, W, param="Omega", n_transient=120, n_record=4,
+                               method="rk4", points_per_period=200)
+    exact = 0.1 / np.sqrt((1 - W**2) ** 2 + (0.2 * W) ** 2)
+    np.testing.assert_allclose(sweep.amplitude, exact, rtol=2e-3)
 
 
 # -- bad input to the methods ------------------------------------------------------------

@@ -119,3 +119,18 @@ def test_basin_on_a_process_pool():
         basin = nv.basin_of_attraction(duff, (-2, 2), (-2, 2), [[-1, 0], [1, 0]], n=10,
                                        t_final=30.0, executor=pool, n_chunks=2)
     assert basin.unresolved_fraction == 0.0
+
+
+def test_period_may_follow_the_parameters():
+    def rule(t, x, p):
+        q, v = x
+        return (v, -p.k * q + np.cos(p.omega * t))
+
+    sys = nv.System(rule, ("q", "v"), {"k": 4.0, "omega": 2.0},
+                    period=lambda p: 2 * np.pi / p.omega)
+    assert sys.period == pytest.approx(np.pi)
+    assert sys.with_params(omega=0.5).period == pytest.approx(4 * np.pi)
+    with pytest.raises(ValueError, match="forcing period"):
+        sys.with_params(omega=0.0)
+    with pytest.raises(ValueError, match="forcing period"):
+        nv.System(rule, ("q", "v"), {"k": 4.0, "omega": -1.0}, period=lambda p: 2 * np.pi / p.omega)

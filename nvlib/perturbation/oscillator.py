@@ -451,7 +451,12 @@ class Oscillator:
         period = None
         if W is not None:
             Wn = float(W.subs({s: values[keyword_of(s)] for s in W.free_symbols}))
-            period = 2 * np.pi / Wn if Wn > 0 else None
+            if Wn > 0:
+                # the period follows the parameters (frequency sweeps through with_params)
+                W_fn = sp.lambdify(self.parameters, W, modules="numpy")
+
+                def period(p):
+                    return 2 * np.pi / float(W_fn(*p))
         return System(rule, states=("u", "v"), params={n: values[n] for n in names},
                       name=self.name, period=period)
 
