@@ -279,12 +279,17 @@ class HopfNormalForm:
                              "parameter=...)).")
         ax = get_ax(ax)
         m = np.linspace(*mu_range, 400) if np.size(mu_range) == 2 else np.asarray(mu_range)
-        d = float(NumericFunction(self.d, (), "d")(**params))
-        a = float(NumericFunction(self.a, (), "a")(**params))
+        # a and d may depend on different parameters: accept the union of both
+        known = sp.sympify(self.d).free_symbols | sp.sympify(self.a).free_symbols
+        d = float(NumericFunction(self.d, (), "d", known=known)(**params))
+        a = float(NumericFunction(self.a, (), "a", known=known)(**params))
         lines = plot_branch(m, np.zeros_like(m), d * m < 0, ax=ax, color="k",
                             label="equilibrium")
-        with np.errstate(invalid="ignore"):
-            rc = np.sqrt(-d * m / a)
+        if a == 0:                       # degenerate: no cubic limit-cycle branch
+            rc = np.full(m.shape, np.nan)
+        else:
+            with np.errstate(invalid="ignore"):
+                rc = np.sqrt(-d * m / a)
         ok = np.isfinite(rc)
         if ok.any():
             lines += plot_branch(m[ok], rc[ok], np.full(ok.sum(), a < 0), ax=ax,
