@@ -8,6 +8,7 @@ v = +/- sqrt(2 (h - F(x))) -- Eq. (1.3.6) of the seed carries a spurious factor 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from scipy.integrate import quad
@@ -17,6 +18,16 @@ from ._validation import check_array, check_real
 from .systems import System
 
 __all__ = ["ConservativeSDOF", "Equilibrium"]
+
+
+@lru_cache(maxsize=8)
+def _gauss_legendre_half_pi(n):
+    """Gauss--Legendre nodes and weights on (-pi/2, pi/2) (cached: eigvalsh is slow)."""
+    x, w = np.polynomial.legendre.leggauss(n)
+    x, w = 0.5 * np.pi * x, 0.5 * np.pi * w
+    x.flags.writeable = False
+    w.flags.writeable = False
+    return x, w
 
 
 @dataclass(frozen=True)
@@ -144,6 +155,90 @@ class ConservativeSDOF(System):
                 kind = "centre" if fl < 0 < fr else "saddle" if fl > 0 > fr else "cusp"
             out.append(Equilibrium(x=float(r), potential=float(self.potential(r)), kind=kind))
         return out
+
+    def period(self, x0, x_range=(-10.0, 10.0), n_nodes=128, n_grid=4001):
+        r"""Period of the oscillation released from rest at ``x0`` (energy quadrature).
+
+        The orbit through (x0, 0) has energy h = F(x0).  The force pushes it towards the
+        centre; it turns again at the first point x1 beyond where F(x1) = h, and
+
+        .. math:: T = 2\int_{x_1}^{x_0}\frac{\mathrm dx}{\sqrt{2\,(h - F(x))}} .
+
+        With x = c + d sin(theta), c = (x0 + x1)/2, d = (x0 - x1)/2 the inverse-square-root
+        end singularities disappear and Gauss--Legendre quadrature converges exponentially
+        for a smooth potential.  An asymmetric potential (a quadratic term) is handled:
+        the period then depends on the side of the centre x0 lies on.
+
+        Parameters
+        ----------
+        x0 : float or array_like
+            Release point(s), the turning point of the orbit (not an equilibrium).
+        x_range : (float, float)
+            Interval searched for the other turning point; must contain x0.
+        n_nodes : int
+            Gauss--Legendre nodes in theta.
+        n_grid : int
+            Points of the (geometrically spaced) search for x1.
+
+        Returns
+        -------
+        float or ndarray
+            Period(s) in s, shaped like ``x0``.
+
+        Raises
+        ------
+        ValueError
+            If x0 lies outside ``x_range`` or at an equilibrium, or if the orbit does not
+            turn inside ``x_range`` (it escapes over a saddle) or reaches a saddle
+            (separatrix: infinite period).
+
+        Examples
+        --------
+        >>> osc = ConservativeSDOF.polynomial([0.0, 1.0])          # x'' + x = 0
+        >>> bool(abs(osc.period(0.5) - 2 * np.pi) < 1e-9)
+        True
+        >>> duffing = ConservativeSDOF.polynomial([0.0, 1.0, 0.0, 1.0])   # x'' + x + x^3 = 0
+        >>> round(duffing.period(1.0), 6)                         # 4 K(1/4) / sqrt(2)
+        4.768022
+        """
+        lo, hi = check_array("x_range", x_range, shape=(2,))
+        if not hi > lo:
+            raise ValueError("`x_range` must be increasing (a, b) with b > a.")
+        n_nodes = int(check_real("n_nodes", n_nodes, 2))
+        n_grid = int(check_real("n_grid", n_grid, 10))
+        xs0 = check_array("x0", np.atleast_1d(np.asarray(x0, dtype=float)))
+        theta, weights = _gauss_legendre_half_pi(n_nodes)
+        steps = np.concatenate(([0.0], np.geomspace(1e-9, 1.0, n_grid)))
+        out = np.empty(xs0.size)
+        for i, xa in enumerate(xs0.ravel()):
+            if not lo <= xa <= hi:
+                raise ValueError(f"`x0` = {xa:g} lies outside `x_range` = ({lo:g}, {hi:g}).")
+            f0 = float(self.restoring(xa))
+            if f0 == 0.0:
+                raise ValueError(f"`x0` = {xa:g} is an equilibrium (f(x0) = 0): no oscillation.")
+            h = float(self.potential(xa))
+            end = hi if f0 < 0 else lo                 # the force -f(x0) points this way
+            xs = xa + (end - xa) * steps
+            gap = self.potential(xs) - h
+            up = np.flatnonzero(gap[2:] >= 0.0)
+            if up.size == 0:
+                raise ValueError(f"the orbit released at `x0` = {xa:g} does not turn inside "
+                                 f"`x_range` = ({lo:g}, {hi:g}): it escapes over a saddle.")
+            k = up[0] + 2
+            x1 = brentq(lambda x: float(self.potential(x)) - h, xs[k - 1], xs[k], xtol=1e-15,
+                        rtol=4 * np.finfo(float).eps)
+            along = np.asarray(self.restoring(xs[:k + 1]), dtype=float)
+            scale = max(float(np.max(np.abs(along))), 1e-300)
+            if abs(float(self.restoring(x1))) < 1e-7 * scale:
+                raise ValueError(f"the orbit released at `x0` = {xa:g} reaches a saddle at "
+                                 f"{x1:g} (separatrix): its period is infinite.")
+            c, d = 0.5 * (xa + x1), 0.5 * abs(xa - x1)
+            depth = h - self.potential(c + d * np.sin(theta))
+            if not np.all(depth > 0.0):
+                raise ValueError(f"the orbit released at `x0` = {xa:g} is too close to a "
+                                 "separatrix for the quadrature (h - F(x) rounds to 0).")
+            out[i] = 2.0 * np.sum(weights * d * np.cos(theta) / np.sqrt(2.0 * depth))
+        return float(out[0]) if np.ndim(x0) == 0 else out.reshape(np.shape(x0))
 
     def separatrix_levels(self, x_range=(-10.0, 10.0)):
         """Energy levels through the saddles and cusps (the separatrices)."""

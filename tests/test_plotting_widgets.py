@@ -67,6 +67,16 @@ EXPLORERS = {
     "cantilever_galerkin": lambda w: w.cantilever_galerkin_explorer(),
     "ordering": lambda w: w.ordering_explorer(),
     "response_curve": lambda w: w.response_curve_explorer(),
+    "averaging": lambda w: w.averaging_explorer(),
+    "generalized_averaging": lambda w: w.generalized_averaging_explorer(n_table=8),
+    "straightforward_expansion": lambda w: w.straightforward_expansion_explorer(),
+    "lindstedt_poincare": lambda w: w.lindstedt_poincare_explorer(),
+    "hopf_normal_form": lambda w: w.hopf_normal_form_explorer(),
+    "higher_order_mms": lambda w: w.higher_order_mms_explorer(),
+    "harmonic_balance": lambda w: w.harmonic_balance_explorer(),
+    "forced_mms": lambda w: w.forced_mms_explorer(),
+    "modified_lp": lambda w: w.modified_lp_explorer(),
+    "multiple_scales_free": lambda w: w.multiple_scales_free_explorer(),
 }
 
 

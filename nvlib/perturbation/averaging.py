@@ -160,6 +160,38 @@ class Averaging:
             out.append((sp.simplify(amp), sp.expand(w)))
         return out
 
+    def frequency_initial_amplitude(self):
+        r"""Free frequency as a function of the initial displacement u(0) = a, u'(0) = 0.
+
+        ``frequency`` uses the KBM amplitude a, the amplitude of the first harmonic
+        (the corrections :math:`u_k` hold no first harmonic).  Lindstedt--Poincaré uses
+        the peak displacement.  For a conservative (reversible) oscillator
+        :math:`\psi = 0` is a turning point and
+        :math:`u(0) = a + \varepsilon u_1(a, 0)`; inverting this and expanding to
+        :math:`O(\varepsilon^{\text{order}})` turns the KBM frequency
+        :math:`\omega_0 + \tfrac38\varepsilon a^2 - \tfrac{15}{256}\varepsilon^2a^4` of the
+        unit Duffing oscillator into the LP result
+        :math:`\ldots - \tfrac{21}{256}\varepsilon^2a^4`.  At order 1 the two amplitudes
+        coincide and ``frequency`` is returned unchanged.
+
+        Raises
+        ------
+        ValueError
+            For a forced oscillator, or one that is not conservative (damped or
+            self-excited: its turning point is not at psi = 0 and a changes in time).
+        """
+        if self.frequency is None:
+            raise ValueError("frequency_initial_amplitude applies to free (unforced) "
+                             "oscillators.")
+        if not self.oscillator.is_conservative:
+            raise ValueError("frequency_initial_amplitude needs a conservative oscillator "
+                             f"(F(u, -v) = F(u, v)); {self.oscillator.name} is not, so "
+                             "u'(0) = 0 is not at psi = 0.")
+        from .multiple_scales import _reexpand
+        theta0 = {S.t: 0, S.beta: 0}
+        peak = sp.expand(sum(S.eps**k * c.subs(theta0) for k, c in enumerate(self.corrections)))
+        return _reexpand(self.frequency, peak, self.order)
+
     def plot(self, ax=None, **kwargs):
         """Response curve (forced) or backbone (free); see :meth:`SlowFlow.plot`."""
         return self.slow_flow.plot(ax=ax, **kwargs)

@@ -328,7 +328,10 @@ def modified_lindstedt_poincare(oscillator, order=1):
     Cheung, Chen & Lau (1991), Int. J. Non-Linear Mech. 26, 367-378; lecture 13.  For
     :math:`\ddot u + u + \varepsilon u^3 = 0` order 2 gives
     :math:`\omega^2 = (1 + \tfrac34\varepsilon a^2)(1 - \alpha_m^2/24)` whose small-epsilon
-    expansion reproduces the LP result to :math:`O(\varepsilon^2)`.
+    expansion reproduces the LP result to :math:`O(\varepsilon^2)`.  A softening g
+    (:math:`\omega_1 < 0`, e.g. the truncated pendulum :math:`\varepsilon u^3/6`) is
+    accepted, but then :math:`\alpha_m < 0` and the expansion holds only while
+    :math:`\omega_0^2 + \varepsilon\omega_1 > 0`: the uniform validity needs a hardening g.
 
     Examples
     --------
@@ -351,9 +354,14 @@ def modified_lindstedt_poincare(oscillator, order=1):
 def _mlp(osc, order):
     g = osc.order_terms()[1]
     gterms = polynomial_terms(g, S.u, S.v)
-    W1 = sp.Symbol("_omega1", positive=True)
+    # omega1 stays a symbol until the end: it only ever divides (a monomial 1/_omega1), so
+    # every expression remains a Laurent polynomial in E.  Substituting a non-monomial
+    # omega1(a) early lets sympy.expand merge E**-n into a sum in the denominator (wrong
+    # secular terms for g = u^3 + u^5); and a negative omega1 (softening g) is allowed.
+    W1 = sp.Symbol("_omega1", real=True, nonzero=True)
     deltas = [None, None] + [sp.Symbol(f"_delta{k}") for k in range(2, order + 1)]
     solved = {}
+    omega1 = None
     us = [S.a * (E + 1 / E) / 2]
     for k in range(1, order + 1):
         U = [x.subs(solved) for x in us] + [sp.S.Zero] * (order + 1 - len(us))
@@ -368,18 +376,20 @@ def _mlp(osc, order):
         if len(sol) != 1:
             raise ValueError("`oscillator`: the modified LP secular condition has no unique "
                              f"solution at order {k} ({sec} = 0); is g(u) odd and nonlinear?")
-        solved[unknown] = sp.simplify(sol[0][unknown])
         if k == 1:
-            solved = {W1: solved[W1]}
-        R = sp.expand(R.subs(solved))
+            omega1 = sp.simplify(sol[0][W1])
+        else:
+            solved[unknown] = sp.expand(sol[0][unknown])     # a polynomial in 1/_omega1
+            R = sp.expand(R.subs(solved))
         us.append(_zero_at_start(_particular_tau(R, 1)))
-    omega1 = tidy(solved[W1])
+    omega1 = tidy(omega1)
     dvals = tuple(sp.simplify(solved[deltas[k]].subs(W1, omega1)) for k in range(2, order + 1))
     w0sq = osc.omega0**2
     alpha = S.eps * omega1 / (w0sq + S.eps * omega1)
     factor = sp.S.One + sum(d * alpha_m**k for k, d in enumerate(dvals, start=2))
     freq2 = (w0sq + S.eps * omega1) * factor.subs(alpha_m, alpha)
-    terms = tuple(to_real(sp.expand(x.subs(W1, omega1)), (E,), (S.tau,), tidy=tidy) for x in us)
+    terms = tuple(to_real(x, (E,), (S.tau,), tidy=lambda c: tidy(c.subs(W1, omega1)))
+                  for x in us)
     return ModifiedLindstedtPoincare(oscillator=osc, order=order, omega1=omega1, deltas=dvals,
                                      alpha=alpha, factor=factor, frequency_squared=freq2,
                                      frequency=sp.sqrt(freq2), terms=terms)

@@ -35,7 +35,7 @@ from scipy.optimize import brentq
 from . import _symbols as S
 from ._algebra import NumericFunction, keyword_of, latex_rows, short, tidy
 
-__all__ = ["SlowFlow", "ResponseCurve", "SteadyState"]
+__all__ = ["SlowFlow", "ResponseCurve", "SteadyState", "FrequencySweep"]
 
 
 def _is_stable(eig, tol=1e-9):
@@ -131,6 +131,83 @@ class ResponseCurve:
         # linear map Omega = c0 + c1 sigma, recovered from the curve itself
         c1 = np.polyfit(self.sigma, self.Omega, 1)
         return (np.asarray(W) - c1[1]) / c1[0]
+
+
+@dataclass(frozen=True, repr=False)
+class FrequencySweep:
+    r"""Steady states at a grid of forcing frequencies (:meth:`SlowFlow.frequency_sweep`).
+
+    Attributes
+    ----------
+    Omega, sigma : ndarray, shape (n,)
+        Forcing frequencies (ascending) and detunings.
+    states : tuple of tuple of SteadyState
+        Every steady state (positive real root a of the frequency-response relation) at
+        each frequency, ascending in amplitude.  Roots of the relation that are not
+        solutions of the equation of motion (spurious branches of a reconstituted
+        second-order relation) are included: the sweep hides nothing.
+    """
+
+    Omega: np.ndarray
+    sigma: np.ndarray
+    states: tuple
+    label: str = "multiple scales"
+
+    def __repr__(self):
+        n = [len(s) for s in self.states]
+        return (f"FrequencySweep({self.label}, {self.Omega.size} frequencies, "
+                f"{min(n) if n else 0}-{max(n) if n else 0} states each)")
+
+    @property
+    def n_states(self):
+        """Number of steady states at each frequency, ndarray of int."""
+        return np.array([len(s) for s in self.states], dtype=int)
+
+    def amplitudes_at(self, Omega):
+        """Amplitudes at the grid frequency nearest to ``Omega`` (ascending)."""
+        i = int(np.argmin(np.abs(self.Omega - float(Omega))))
+        return np.array([s.amplitude for s in self.states[i]])
+
+    def points(self):
+        """(Omega, amplitude, stable) of every steady state, flat arrays."""
+        W = [w for w, st in zip(self.Omega, self.states) for _ in st]
+        A = [s.amplitude for st in self.states for s in st]
+        S_ = [s.stable for st in self.states for s in st]
+        return np.array(W, dtype=float), np.array(A, dtype=float), np.array(S_, dtype=bool)
+
+    def plot(self, ax=None, color=None, label=None, max_amplitude=None, **kwargs):
+        """Draw the steady states: stable solid, unstable dashed.
+
+        The k-th smallest amplitude is joined across neighbouring frequencies that have
+        the same number of states, so each branch is a line and a fold is where the
+        number of states changes (the line ends there).  States above ``max_amplitude``
+        are left out.  Returns the list of lines.
+        """
+        from ..plotting import get_ax, plot_branch
+        ax = get_ax(ax)
+        if color is None:
+            color = ax._get_lines.get_next_color()
+        cap = np.inf if max_amplitude is None else float(max_amplitude)
+        amps = [[s.amplitude for s in st if s.amplitude <= cap] for st in self.states]
+        stab = [[s.stable for s in st if s.amplitude <= cap] for st in self.states]
+        counts = np.array([len(x) for x in amps])
+        lines, labelled = [], False
+        i = 0
+        while i < counts.size:
+            j = i
+            while j + 1 < counts.size and counts[j + 1] == counts[i]:
+                j += 1
+            for k in range(counts[i]):
+                x = self.Omega[i:j + 1]
+                y = np.array([amps[m][k] for m in range(i, j + 1)])
+                st = np.array([stab[m][k] for m in range(i, j + 1)], dtype=bool)
+                lab = None if labelled else (label or self.label)
+                labelled = True
+                lines += plot_branch(x, y, st, ax=ax, color=color, label=lab, **kwargs)
+            i = j + 1
+        ax.set_xlabel("forcing frequency Ω")
+        ax.set_ylabel("amplitude a")
+        return lines
 
 
 @dataclass(frozen=True, repr=False)
@@ -680,6 +757,107 @@ class SlowFlow:
             out.append(SteadyState(0.0, 0.0, eig, _is_stable(eig)))
         out.sort(key=lambda s: s.amplitude)
         return tuple(out)
+
+    @cached_property
+    def _amplitude_coefficients(self):
+        """Numeric coefficients (in sigma) of the relation as a polynomial in a, or None."""
+        rel = self.frequency_response
+        if rel is None or self.sigma is None:
+            return None
+        try:
+            poly = sp.Poly(rel, S.a)
+        except sp.PolynomialError:
+            return None
+        coeffs = poly.all_coeffs()
+        if any(c.has(self.phase) for c in coeffs):
+            return None
+        return [self._numeric(c, (self.sigma,), f"r{k}") for k, c in enumerate(coeffs)]
+
+    def frequency_sweep(self, Omega, **params):
+        r"""Every steady state at each of the forcing frequencies ``Omega`` (numeric).
+
+        At a fixed frequency, hence a fixed detuning
+        :math:`\sigma = (p_\Omega\Omega - p_\omega\omega_0)/\varepsilon^d`, the
+        frequency-response relation :math:`R(a, \sigma) = 0` is a polynomial in a; all
+        its positive real roots are returned, each with the phase and the slow-flow
+        eigenvalues.  Unlike :meth:`response_curve` (traced by amplitude, which must sort
+        the roots in sigma into two branches and keeps only those near resonance), a
+        sweep in frequency needs no window and no branch assignment, so it also works far
+        from resonance and shows spurious roots of a reconstituted second-order relation.
+        The trivial state a = 0 is not included.
+
+        Parameters
+        ----------
+        Omega : float or array_like
+            Forcing frequency or frequencies (rad/s).
+        **params
+            Values of every parameter (``eps`` included; not sigma).
+
+        Returns
+        -------
+        FrequencySweep
+            Frequencies sorted ascending.
+
+        Raises
+        ------
+        ValueError
+            For a free flow, a relation that is not polynomial in a, missing parameters or
+            non-finite frequencies.
+        """
+        if self.sigma is None:
+            raise ValueError("frequency_sweep needs a resonant (forced) slow flow.")
+        coeffs = self._amplitude_coefficients
+        if coeffs is None or "cos" not in self._num:
+            raise ValueError("frequency_sweep needs a frequency-response relation that is "
+                             "polynomial in a (the phase entering through cos and sin only).")
+        params = self._check_params(params)
+        W = np.sort(np.atleast_1d(np.asarray(Omega, dtype=float)).ravel())
+        if W.size == 0 or not np.all(np.isfinite(W)):
+            raise ValueError("`Omega` must be a non-empty array of finite frequencies.")
+        pO, pw = self.ratio
+        w0 = float(self._call(self._numeric(self.omega0, (), "omega0"), **params))
+        sig = (pO * W - pw * w0) / float(params["eps"]) ** self.detuning_order
+        C = np.array([np.broadcast_to(np.asarray(self._call(c, sig, **params), dtype=complex),
+                                      W.shape) for c in coeffs])
+        # roots as eigenvalues of the companion matrices, all frequencies in one call
+        deg = C.shape[0] - 1
+        lead = C[0]
+        full = np.isfinite(C).all(axis=0) & (lead != 0)
+        allr = [None] * W.size
+        if deg >= 1 and full.any():
+            comp = np.zeros((int(full.sum()), deg, deg), dtype=complex)
+            comp[:, 0, :] = -(C[1:, full] / lead[full]).T
+            if deg > 1:
+                comp[:, np.arange(1, deg), np.arange(deg - 1)] = 1.0
+            for j, r in zip(np.flatnonzero(full), np.linalg.eigvals(comp)):
+                allr[j] = r
+        roots = []
+        for j in range(W.size):
+            r = allr[j]
+            if r is None:
+                cs = C[:, j]
+                nz = np.flatnonzero(cs != 0)
+                if nz.size == 0 or nz[0] >= cs.size - 1 or not np.all(np.isfinite(cs)):
+                    roots.append(np.array([]))
+                    continue
+                r = np.roots(cs[nz[0]:])
+            ok = (np.abs(r.imag) <= 1e-7 * (1 + np.abs(r.real))) & (r.real > 0)
+            roots.append(np.sort(r.real[ok]))
+        n = [r.size for r in roots]
+        A_ = np.concatenate(roots) if roots else np.array([])
+        S_ = np.repeat(sig, n)
+        states = []
+        if A_.size:
+            ph, eig = self._points(A_, S_, params)
+            flat = [SteadyState(float(x), float(p), e, _is_stable(e))
+                    for x, p, e in zip(A_, ph, eig)]
+        else:
+            flat = []
+        k = 0
+        for m in n:
+            states.append(tuple(flat[k:k + m]))
+            k += m
+        return FrequencySweep(Omega=W, sigma=sig, states=tuple(states), label=self.label)
 
     def to_system(self, **params):
         """The slow flow as a runnable nvlib System with states ``(a, phase)``."""

@@ -35,6 +35,16 @@ EXPLORERS = {
     "l29 response_curve_explorer": widgets.response_curve_explorer,
     "l30 basin_explorer": widgets.basin_explorer,
     "l30 poincare_explorer": widgets.poincare_explorer,
+    "l17 averaging_explorer": widgets.averaging_explorer,
+    "l18 generalized_averaging_explorer": widgets.generalized_averaging_explorer,
+    "l11 straightforward_expansion_explorer": widgets.straightforward_expansion_explorer,
+    "l12 lindstedt_poincare_explorer": widgets.lindstedt_poincare_explorer,
+    "l19 hopf_normal_form_explorer": widgets.hopf_normal_form_explorer,
+    "l22 higher_order_mms_explorer": widgets.higher_order_mms_explorer,
+    "l16 harmonic_balance_explorer": widgets.harmonic_balance_explorer,
+    "l15 forced_mms_explorer": widgets.forced_mms_explorer,
+    "l13 modified_lp_explorer": widgets.modified_lp_explorer,
+    "l14 multiple_scales_free_explorer": widgets.multiple_scales_free_explorer,
 }
 
 
