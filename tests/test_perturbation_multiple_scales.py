@@ -226,6 +226,13 @@ def test_subharmonic_resonance_and_its_existence_condition():
     assert [s.amplitude for s in below] == [0.0]
     assert len(above) == 3 and above[0].amplitude == 0.0 and above[0].stable
     assert sorted(s.stable for s in above[1:]) == [False, True]
+    # the default response curve starts at the threshold amplitude where the branches meet
+    # (not a peak) and reaches the fold: its leftmost point is the existence threshold
+    curve = ms.slow_flow.response_curve(**vals)
+    a_meet = ms.slow_flow._peak(vals)
+    assert curve.amplitude.size > 0 and curve.amplitude.min() >= a_meet
+    assert curve.sigma.min() == pytest.approx(s_min, rel=1e-4)
+    assert curve.stable.any() and not curve.stable.all()
 
 
 def test_nonresonant_hard_forcing_shifts_the_frequency():

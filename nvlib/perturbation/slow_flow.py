@@ -615,6 +615,16 @@ class SlowFlow:
         if a_pk is None:
             raise ValueError("`amplitudes` must be given: no finite peak amplitude.")
         s = np.linspace(0.0, 1.0, int(n_points))
+        below = np.isfinite(self._sigma_all(0, np.array([a_pk * (1 - 1e-3)]), params))[0]
+        above = np.isfinite(self._sigma_all(0, np.array([a_pk * (1 + 1e-3)]), params))[0]
+        if above and not below:
+            # the branches meet at a threshold, not a peak (sub-harmonic resonance): the
+            # curve opens upwards. Take it to twice the amplitude of its fold (the leftmost
+            # point, where the stable branch begins), at least to three times the threshold
+            probe = a_pk * np.geomspace(1 + 1e-6, 100.0, 400)
+            lower = self._sigma_all(0, probe, params)
+            a_fold = probe[np.nanargmin(lower)] if np.isfinite(lower).any() else a_pk
+            return a_pk * (1 + 1e-9) + (max(3 * a_pk, 2 * a_fold) - a_pk) * s**2
         amps = a_pk * (1e-3 + (1 - 1e-3) * (1 - (1 - s) ** 2))
         amps[-1] = a_pk * (1 - 1e-9)
         return amps
@@ -633,7 +643,9 @@ class SlowFlow:
         ----------
         amplitudes : array_like, optional
             Amplitudes at which the branches are evaluated.  Default: up to the peak
-            amplitude (dense near it), which must then exist.
+            amplitude (dense near it), which must then exist; when the two branches meet
+            at a threshold amplitude instead (sub-harmonic resonance), from it to twice
+            the amplitude of the fold (at least three times the threshold).
         n_points : int
             Points per branch for the default amplitudes.
         **params
