@@ -25,6 +25,8 @@ import difflib
 import json
 import os
 import tempfile
+import time
+from queue import Empty
 from pathlib import Path
 
 import nbformat
@@ -39,7 +41,7 @@ NOTEBOOKS = sorted(
     p for p in LECTURES.glob("**/l[0-9][0-9]-*.ipynb") if ".ipynb_checkpoints" not in p.parts
 )
 CHECK_MARK = "# NBVAL_CHECK_OUTPUT"
-CELL_TIMEOUT = 300  # seconds per cell
+CELL_TIMEOUT = 120  # seconds per cell (the slowest cell of any lecture takes a few seconds)
 RUNS = 2
 RECORD = os.environ.get("NVLIB_NBVAL_RECORD")
 
@@ -104,6 +106,33 @@ def _kernel_env(ipython_dir: str) -> dict[str, str]:
     return env
 
 
+POLL_SLICE = 0.5  # seconds: longest single wait on a kernel socket
+
+
+def _poll_in_slices(channel):
+    """Make ``channel.get_msg(timeout)`` wait in slices of POLL_SLICE seconds.
+
+    With several kernels on one asyncio loop, zmq's asyncio poll now and then misses the
+    wake-up of a message that has arrived and returns it only when its timeout expires
+    (pyzmq issue 1558): a cell then sat idle for the whole cell timeout (300 s) before
+    finishing normally. A fresh poll sees a waiting message at once, so slicing the wait
+    bounds that stall to POLL_SLICE.
+    """
+    get_msg = channel.get_msg
+
+    async def sliced(timeout=None):
+        deadline = None if timeout is None else time.monotonic() + timeout
+        while True:
+            left = POLL_SLICE if deadline is None else max(0.0, deadline - time.monotonic())
+            try:
+                return await get_msg(timeout=min(POLL_SLICE, left))
+            except Empty:
+                if deadline is not None and time.monotonic() >= deadline:
+                    raise
+
+    channel.get_msg = sliced
+
+
 async def _execute(path: Path, ipython_dir: str):
     nb = nbformat.read(path, as_version=4)
     client = NotebookClient(
@@ -114,6 +143,12 @@ async def _execute(path: Path, ipython_dir: str):
         shutdown_kernel="immediate",  # a graceful shutdown sometimes waits 3-5 s for nothing
         resources={"metadata": {"path": str(path.parent)}},
     )
+
+    def patch_channels(**_):
+        _poll_in_slices(client.kc.shell_channel)
+        _poll_in_slices(client.kc.iopub_channel)
+
+    client.on_notebook_start = patch_channels  # runs once the kernel client exists
     await client.async_execute(env=_kernel_env(ipython_dir))
     return nb
 
