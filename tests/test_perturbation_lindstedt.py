@@ -142,3 +142,15 @@ def test_results_plot_and_print():
     m = modified_lindstedt_poincare(Oscillator.from_expression(-u - eps * u**3), 2)
     assert len(m.plot(amplitude=(0, 2), eps=1.0)) >= 1
     assert "alpha_{m}" in m._repr_latex_()
+
+
+def test_numeric_functions_broadcast_array_parameters():
+    """Arguments and array-valued parameters broadcast together (Duffing backbone,
+    omega = 1 + 3 eps a^2/8 - 21 eps^2 a^4/256 at a = 1 for several eps)."""
+    from nvlib.perturbation import Oscillator, lindstedt_poincare
+    lp = lindstedt_poincare(Oscillator.duffing(omega0=1, alpha=1), 2)
+    e = np.array([0.1, 0.2, 0.4])
+    np.testing.assert_allclose(lp.frequency_numeric(1.0, eps=e), 1 + 3 * e / 8 - 21 * e**2 / 256)
+    grid = lp.frequency_numeric(np.array([[0.5], [1.0]]), eps=e)
+    assert grid.shape == (2, 3)
+    assert lp.frequency_numeric(1.0, eps=0.1) == pytest.approx(1 + 0.3 / 8 - 0.21 / 256)

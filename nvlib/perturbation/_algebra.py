@@ -308,13 +308,15 @@ class NumericFunction:
         if missing:
             raise ValueError(f"{self.name} needs values for the parameter(s) {missing}.")
         values = [np.asarray(x, dtype=float) for x in args]
-        pvals = [params[p] for p in self.params]
+        pvals = [params[p] if np.isscalar(params[p]) else np.asarray(params[p], dtype=float)
+                 for p in self.params]
         with np.errstate(all="ignore"):
             out = self._f(*values, *pvals)
         out = np.asarray(out)
         if out.dtype.kind == "c" and np.allclose(out.imag, 0):
             out = out.real
-        shape = np.broadcast_shapes(*(np.shape(x) for x in values)) if values else ()
+        # arguments and array-valued parameters broadcast together
+        shape = np.broadcast_shapes(*(np.shape(x) for x in (*values, *pvals)))
         out = np.broadcast_to(out, shape) if out.shape != shape else out
         return out.item() if out.ndim == 0 else np.array(out)
 
