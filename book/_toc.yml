@@ -24,6 +24,17 @@ parts:
   - caption: "Module 3 — Approximate (perturbation) methods"
     chapters:
       - file: modules/m3-perturbation-methods
+      - file: lectures/m3-perturbation-methods/l11-straightforward-expansions
+      - file: lectures/m3-perturbation-methods/l12-lindstedt-poincare
+      - file: lectures/m3-perturbation-methods/l13-modified-lindstedt-poincare
+      - file: lectures/m3-perturbation-methods/l14-multiple-scales-free
+      - file: lectures/m3-perturbation-methods/l15-multiple-scales-forced
+      - file: lectures/m3-perturbation-methods/l16-harmonic-balance
+      - file: lectures/m3-perturbation-methods/l17-averaging
+      - file: lectures/m3-perturbation-methods/l18-generalized-averaging
+      - file: lectures/m3-perturbation-methods/l19-normal-forms
+      - file: lectures/m3-perturbation-methods/l21-intrinsic-multiple-scale-harmonic-balance
+      - file: lectures/m3-perturbation-methods/l22-higher-order-multiple-scales
   - caption: "Module 4 — Stability and bifurcation"
     chapters:
       - file: modules/m4-stability-bifurcation

@@ -37,8 +37,10 @@ from .lindstedt import (LindstedtPoincare, ModifiedLindstedtPoincare, alpha_m,
 from .multiple_scales import RESONANCES, MultipleScales, multiple_scales
 from .averaging import Averaging, averaging
 from .normal_forms import HopfNormalForm, NormalForm, mu, normal_form, normal_form_hopf
+from .intrinsic_hb import IntrinsicHarmonicBalance, intrinsic_harmonic_balance, theta
 
 __all__ = [
+    "intrinsic_harmonic_balance", "IntrinsicHarmonicBalance", "theta",
     "Oscillator", "Forcing", "SlowFlow", "ResponseCurve", "SteadyState", "NumericFunction",
     "straightforward_expansion", "StraightforwardExpansion",
     "lindstedt_poincare", "LindstedtPoincare",
