@@ -20,6 +20,8 @@ function                               result
                                        quadratic damping) and KBM (order 2)
 :func:`normal_form`                    near-identity transformation, omega(a)
 :func:`normal_form_hopf`               Hopf normal form, first Lyapunov coefficient
+:func:`intrinsic_harmonic_balance`     intrinsic multiple-scale harmonic balance
+                                       (Huseyin & Lin): limit cycles near a Hopf point
 =====================================  ===============================================
 
 Canonical symbols: ``u, v`` (velocity), ``t``, ``eps``, amplitude ``a``, phases ``beta``

@@ -833,11 +833,13 @@ class SlowFlow:
                                       W.shape) for c in coeffs])
         # roots as eigenvalues of the companion matrices, all frequencies in one call
         deg = C.shape[0] - 1
+        if not np.any(np.nan_to_num(C.imag)):
+            C = C.real                                   # real coefficients: faster eigvals
         lead = C[0]
         full = np.isfinite(C).all(axis=0) & (lead != 0)
         allr = [None] * W.size
         if deg >= 1 and full.any():
-            comp = np.zeros((int(full.sum()), deg, deg), dtype=complex)
+            comp = np.zeros((int(full.sum()), deg, deg), dtype=C.dtype)
             comp[:, 0, :] = -(C[1:, full] / lead[full]).T
             if deg > 1:
                 comp[:, np.arange(1, deg), np.arange(deg - 1)] = 1.0
@@ -861,8 +863,10 @@ class SlowFlow:
         states = []
         if A_.size:
             ph, eig = self._points(A_, S_, params)
-            flat = [SteadyState(float(x), float(p), e, _is_stable(e))
-                    for x, p, e in zip(A_, ph, eig)]
+            scale = 1.0 + np.max(np.abs(eig), axis=-1)
+            stab = np.all(eig.real <= 1e-9 * scale[:, None], axis=-1)     # as _is_stable
+            flat = [SteadyState(float(x), float(p), e, bool(st))
+                    for x, p, e, st in zip(A_, ph, eig, stab)]
         else:
             flat = []
         k = 0
