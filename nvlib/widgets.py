@@ -27,7 +27,8 @@ __all__ = ["slider", "damping_slider", "frequency_ratio_slider", "forcing_slider
            "straightforward_expansion_explorer", "lindstedt_poincare_explorer",
            "modified_lp_explorer", "multiple_scales_free_explorer", "forced_mms_explorer",
            "higher_order_mms_explorer", "harmonic_balance_explorer",
-           "averaging_explorer", "generalized_averaging_explorer"]
+           "averaging_explorer", "generalized_averaging_explorer",
+           "intrinsic_hb_explorer"]
 
 
 def slider(description, value, min, max, step=None, *, continuous_update=False,
@@ -1452,7 +1453,7 @@ def straightforward_expansion_explorer(eps=0.1, a=1.0, order=1, t_end=80.0, dt=0
     def draw(axes, eps, a, order, t_end):
         ax1, ax2 = axes
         n_steps = int(round(t_end / dt))
-        every = max(1, n_steps // 1500)
+        every = max(1, n_steps // 1200)
         run = integrate_ensemble(model.with_params(beta=eps), np.array([a, 0.0]),
                                  (0.0, t_end), dt, sample_every=every)
         t, ref = run.t, run.x[:, 0, 0]
@@ -1498,7 +1499,7 @@ def straightforward_expansion_explorer(eps=0.1, a=1.0, order=1, t_end=80.0, dt=0
                 "order": w.ToggleButtons(options=[("O(ε)", 1), ("O(ε²)", 2)], value=order,
                                          description="order"),
                 "t_end": slider("time span", t_end, 10.0, 300.0, 10.0)}
-    return Explorer(draw, controls, nrows=2, figsize=(8.5, 5.4))
+    return Explorer(draw, controls, nrows=2, figsize=(8.0, 4.8))
 
 
 _ORDER_LABELS = {1: "O(ε)", 2: "O(ε²)", 3: "O(ε³)"}
@@ -1529,9 +1530,9 @@ def lindstedt_poincare_explorer(eps=0.5, a=1.0, order=2, system="Duffing, harden
     system.  Left: backbone omega(a) at the current eps, exact (elliptic integrals, black)
     and LP of orders 1-3 (the chosen one thick), the current amplitude marked.  Middle:
     u(t) over ``periods`` exact periods, numerical (:func:`nvlib.integrate_ensemble`,
-    compiled RK4 at step ``dt``) and LP.  Right: their difference on a log scale, with the
-    relative frequency error in the title.  The first draw of each model compiles its
-    RK4 kernel (about 1 s).
+    compiled RK4 at step ``dt``; black) and LP (dashed, the colour of its order).  Right:
+    their difference on a log scale, with the relative frequency error in the title.  The
+    first draw of each model compiles its RK4 kernel (about 1 s).
     """
     import ipywidgets as w
     import sympy as sp
@@ -1550,20 +1551,27 @@ def lindstedt_poincare_explorer(eps=0.5, a=1.0, order=2, system="Duffing, harden
         raise ValueError(f"`periods` = {periods!r} is outside the allowed range [1, 40].")
     if not 0.001 <= dt <= 0.05:
         raise ValueError(f"`dt` = {dt!r} is outside the allowed range [0.001, 0.05].")
-    oscillators = {
-        "Duffing, hardening": Oscillator.from_expression(-u - eps_sym * u**3, name="Duffing"),
-        "Duffing, softening": Oscillator.from_expression(-u + eps_sym * u**3,
-                                                         name="softening Duffing"),
-        "pendulum": Oscillator.pendulum(order=3)}
-    lp_fns = {}
-    for name, osc in oscillators.items():
-        lp = lindstedt_poincare(osc, 3)
-        for k in (1, 2, 3):
-            freq = osc.omega0 + sum(eps_sym**j * c for j, c in enumerate(lp.corrections[:k], 1))
+    # the softening oscillator is the hardening one with eps -> -eps: one derivation for both
+    results = {"Duffing": lindstedt_poincare(
+                   Oscillator.from_expression(-u - eps_sym * u**3, name="Duffing"), 3),
+               "pendulum": lindstedt_poincare(Oscillator.pendulum(order=3), 3)}
+    sources = {"Duffing, hardening": ("Duffing", eps_sym),
+               "Duffing, softening": ("Duffing", -eps_sym), "pendulum": ("pendulum", eps_sym)}
+    lambdified = {}
+
+    def lp_fns(name, k):
+        """(omega(a, eps), u(t, a, eps)) of LP order k, lambdified on first use."""
+        if (name, k) not in lambdified:
+            key, e_sub = sources[name]
+            lp = results[key]
+            freq = 1 + sum(eps_sym**j * c for j, c in enumerate(lp.corrections[:k], 1))
             sol = sum(eps_sym**j * term for j, term in enumerate(lp.terms[:k + 1]))
+            freq, sol = freq.subs(eps_sym, e_sub), sol.subs(eps_sym, e_sub)
             sol = sol.subs(tau_sym, freq * t_sym)
-            lp_fns[name, k] = (sp.lambdify((a_sym, eps_sym), freq, "numpy"),
-                               sp.lambdify((t_sym, a_sym, eps_sym), sol, "numpy"))
+            lambdified[name, k] = (sp.lambdify((a_sym, eps_sym), freq, "numpy"),
+                                   sp.lambdify((t_sym, a_sym, eps_sym), sol, "numpy"))
+        return lambdified[name, k]
+
     models = {"Duffing, hardening": Duffing(delta=0.0, alpha=1.0, beta=1.0),
               "Duffing, softening": Duffing(delta=0.0, alpha=1.0, beta=-1.0),
               "pendulum": Pendulum(g=1.0, l=1.0, c=0.0)}
@@ -1589,13 +1597,14 @@ def lindstedt_poincare_explorer(eps=0.5, a=1.0, order=2, system="Duffing, harden
             a_sep = 1.0 / math.sqrt(eps)            # the separatrix: omega -> 0 logarithmically
             near = a_sep * (1.0 - np.geomspace(1e-2, 1e-12, 40))
             amps_ex = np.concatenate((amps[amps < near[0]], near))
-        ax1.plot(exact_frequency(system, eps, amps_ex), amps_ex, color="k", lw=1.6, label="exact")
+        ax1.plot(exact_frequency(system, eps, amps_ex), amps_ex, color="k", lw=1.6,
+                 label="exact / numerical")
         for k in (1, 2, 3):
-            w_k = lp_fns[system, k][0](amps, eps) * np.ones_like(amps)
+            w_k = lp_fns(system, k)[0](amps, eps) * np.ones_like(amps)
             ax1.plot(w_k, amps, color=colours[k], lw=2.2 if k == order else 0.9,
                      ls="-" if k == order else "--", label="LP " + _ORDER_LABELS[k])
         w_now = float(exact_frequency(system, eps, np.array([a]))[0])
-        w_lp = float(lp_fns[system, order][0](a, eps))
+        w_lp = float(lp_fns(system, order)[0](a, eps))
         ax1.plot([w_lp], [a], "o", color=colours[order])
         ax1.set_xlim(0.0, 2.2)
         ax1.set_ylim(0.0, 2.0)
@@ -1623,15 +1632,14 @@ def lindstedt_poincare_explorer(eps=0.5, a=1.0, order=2, system="Duffing, harden
             run = integrate_ensemble(model, np.array([scale * a, 0.0]), (0.0, t_end), dt,
                                      sample_every=every)
             t, ref = run.t, run.x[:, 0, 0] / scale
-            approx = lp_fns[system, order][1](t, a, eps)
+            approx = lp_fns(system, order)[1](t, a, eps)
             ax2.plot(t, ref, color="k", lw=1.0, label="numerical")
             ax2.plot(t, approx, "--", color=colours[order], lw=1.0,
                      label="LP " + _ORDER_LABELS[order])
             ax2.set_xlim(0.0, t_end)
             ax2.set_ylim(-1.7 * a, 1.7 * a)
             ax2.set_xlabel("t")
-            ax2.set_ylabel("u")
-            ax2.legend(loc="lower left", fontsize="x-small", ncol=2)
+            ax2.set_ylabel("u (LP dashed)")
             ax2.set_title(f"{system}, {label}", fontsize="medium")
             ax3.semilogy(t, np.maximum(np.abs(approx - ref), 1e-12), color=colours[order],
                          lw=0.8)
@@ -1643,10 +1651,10 @@ def lindstedt_poincare_explorer(eps=0.5, a=1.0, order=2, system="Duffing, harden
             ax3.yaxis.set_major_locator(LogLocator(numticks=5))
             ax3.yaxis.set_major_formatter(_plain_log_formatter())
             ax3.yaxis.set_minor_locator(NullLocator())
-        for ax in (ax1, ax2):
-            ax.xaxis.set_major_locator(MaxNLocator(5))
-            ax.yaxis.set_major_locator(MaxNLocator(5))
-        ax3.xaxis.set_major_locator(MaxNLocator(5))
+        for ax in (ax1, ax2):                 # few ticks: tick labels dominate a redraw
+            ax.xaxis.set_major_locator(MaxNLocator(4))
+            ax.yaxis.set_major_locator(MaxNLocator(4))
+        ax3.xaxis.set_major_locator(MaxNLocator(4))
 
     controls = {"eps": slider("ε", eps, 0.02, 2.0, 0.02),
                 "a": slider("amplitude a = u(0)", a, 0.05, 2.0, 0.05),
@@ -1654,7 +1662,7 @@ def lindstedt_poincare_explorer(eps=0.5, a=1.0, order=2, system="Duffing, harden
                                          value=order, description="order"),
                 "system": w.Dropdown(options=list(systems), value=system,
                                      description="system")}
-    return Explorer(draw, controls, ncols=3, figsize=(12.0, 3.6))
+    return Explorer(draw, controls, ncols=3, figsize=(11.0, 3.4))
 
 
 def forced_mms_explorer(f=1.25, mu=0.25, alpha=1.0):
@@ -1729,7 +1737,7 @@ def forced_mms_explorer(f=1.25, mu=0.25, alpha=1.0):
     return Explorer(draw, controls, figsize=(6.4, 4.0))
 
 
-def higher_order_mms_explorer(mu=0.25, Omega_range=(0.6, 1.8), n_omega=160):
+def higher_order_mms_explorer(mu=0.25, Omega_range=(0.6, 1.8), n_omega=120):
     """Lecture 22 (3.12): first- against second-order multiple scales, with an HB reference.
 
     u'' + 2 eps mu u' + u + eps alpha u^3 = eps f cos(Omega t) (omega0 = 1).  Controls:
@@ -1803,24 +1811,23 @@ def higher_order_mms_explorer(mu=0.25, Omega_range=(0.6, 1.8), n_omega=160):
             keep = Sp & (Ap <= top)
             near = np.nanmin(np.abs(roots[idx] - Ap[:, None]), axis=1)
             rel = near[keep] / Ap[keep]
-            ax2.semilogy(Wp[keep], np.maximum(rel, 1e-6), ".", ms=3, color=col, label=name)
+            ax2.semilogy(Wp[keep], np.maximum(rel, 1e-6), ".", ms=3, color=col)
             a_ms = float(Ap[Ap <= top].max()) if np.any(Ap <= top) else np.nan
             text.append(f"{a_ms:.3f}")
             if sf is sf2:
                 spur = Wp[Ap > top]
         ax1.set_xlim(lo, hi)
         ax1.set_ylim(0.0, top)
-        ax1.legend(loc="upper left", fontsize="x-small")
+        ax2.legend(*ax1.get_legend_handles_labels(), loc="lower right", fontsize="x-small")
         ax1.set_title(f"largest a: HB {a_pk:.3f}, MMS1 {text[0]}, MMS2 {text[1]}",
                       fontsize="medium")
         ax2.set_xlim(lo, hi)
         ax2.set_ylim(1e-6, 1.0)
         ax2.set_xlabel("forcing frequency Ω")
-        ax2.set_ylabel("relative error vs HB (stable states)")
-        ax2.legend(loc="lower right", fontsize="x-small")
+        ax2.set_ylabel("relative error (stable states)")
         ax2.set_title(f"ε = {eps:.3g}; " + (
-            f"MMS2 has states above the axes at Ω {spur.min():.3g}–{spur.max():.3g}"
-            if spur.size else "no MMS2 states above the axes"), fontsize="medium")
+            f"MMS2 roots above: Ω {spur.min():.3g}–{spur.max():.3g}"
+            if spur.size else "no MMS2 roots above"), fontsize="medium")
         for ax in axes:                    # few ticks: tick labels dominate a redraw
             ax.xaxis.set_major_locator(MaxNLocator(5))
         ax1.yaxis.set_major_locator(MaxNLocator(5))
@@ -2165,6 +2172,136 @@ def harmonic_balance_explorer(delta=0.2, alpha=1.0, beta=1.0, H_ref=21):
                 "gamma": slider("forcing γ", 2.0, 0.1, 3.0, 0.05),
                 "Omega": slider("frequency Ω", 1.6, 0.3, 3.5, 0.01)}
     return Explorer(draw, controls, ncols=2, figsize=(9.0, 3.4))
+
+
+def intrinsic_hb_explorer(q=0.5, mu_max=0.3, n_table=10):
+    """Lecture 3.11: the Hopf limit cycle by intrinsic multiple-scale harmonic balance.
+
+    x'' - (mu - x^2) x' + x + q x^2 = 0 (a van der Pol type Hopf bifurcation at mu = 0 with
+    a quadratic stiffness).  :func:`nvlib.perturbation.intrinsic_harmonic_balance` gives the
+    amplitude equation, the cycle amplitude a(mu), its frequency and the orbit
+    x(theta), x'(theta) at orders 2, 3 and 4 (precomputed when the explorer is built, with
+    :func:`nvlib.shoot` at ``n_table`` values of mu in (0, ``mu_max``], each from the
+    previous one; periods and sampled orbits are interpolated in mu by cubic splines).
+    Controls: mu and the order.  Left: the cycle in the phase plane (one period of each
+    shooting solution sampled by :func:`nvlib.simulate`, interpolated in mu point by point)
+    against the IMSHB orbit.
+    Right: bifurcation diagram (first-harmonic amplitude against mu; stable solid,
+    unstable dashed) with the shooting amplitudes and the current mu marked.
+
+    Parameters
+    ----------
+    q : float
+        Quadratic stiffness coefficient, in [0, 1].
+    mu_max : float
+        Largest mu of the slider, in [0.1, 0.5].
+    n_table : int
+        Number of shooting solutions, in [5, 40].
+    """
+    import ipywidgets as w
+    import sympy as sp
+    from matplotlib.ticker import MaxNLocator
+    from scipy.interpolate import CubicSpline
+    from .perturbation import Oscillator, eps, intrinsic_harmonic_balance, u, v
+    from .plotting import plot_branch
+    from .shooting import shoot
+    from .simulate import simulate
+    if not 0.0 <= q <= 1.0:
+        raise ValueError(f"`q` = {q!r} is outside the allowed range [0, 1].")
+    if not 0.1 <= mu_max <= 0.5:
+        raise ValueError(f"`mu_max` = {mu_max!r} is outside the allowed range [0.1, 0.5].")
+    if not (isinstance(n_table, (int, np.integer)) and 5 <= n_table <= 40):
+        raise ValueError(f"`n_table` = {n_table!r} must be an integer in [5, 40].")
+    x, y, m = sp.symbols("x y mu", real=True)
+    qq = sp.nsimplify(q, rational=True)
+    rhs = (y, -x - qq * x**2 + (m - x**2) * y)
+    orders = (2, 3, 4)
+    res = {N: intrinsic_harmonic_balance(rhs, N, states=(x, y), parameter=m) for N in orders}
+    system = Oscillator.from_expression(-u + eps * ((m - u**2) * v - qq * u**2)).to_system
+    mu_tab = np.linspace(mu_max / n_table, mu_max, int(n_table))
+    periods, amps, xs, ys = [], [], [], []
+    guess, T = None, 2 * math.pi
+    for mv in mu_tab:
+        s = system(eps=1.0, mu=float(mv))
+        if guess is None:
+            guess = [float(res[4].waveform([0.0], float(res[4].amplitude_numeric(mu=mv)),
+                                           mu=float(mv))[0, 0]), 0.0]
+        orbit = shoot(s, guess, period_guess=T, phase_index=1, rtol=1e-10, atol=1e-12)
+        if not orbit.success:
+            raise RuntimeError(f"shooting failed at mu = {mv:.3g}: {orbit.message}")
+        guess, T = orbit.x0, orbit.period
+        tr = simulate(s, T, orbit.x0, t_eval=np.linspace(0, T, 241), rtol=1e-10, atol=1e-12)
+        amps.append(abs(np.fft.rfft(tr.x[0][:-1])[1]) * 2 / 240)
+        periods.append(T)
+        xs.append(tr.x[0])
+        ys.append(tr.x[1])
+    period_of = CubicSpline(mu_tab, periods)
+    orbit_of = CubicSpline(mu_tab, np.array([xs, ys]), axis=1)
+    mu_fine = np.concatenate([np.linspace(-0.3 * mu_max, 0.0, 30, endpoint=False),
+                              np.linspace(0.0, mu_max, 91)])
+    curves = {}
+    for N in orders:
+        with np.errstate(invalid="ignore"):
+            curves[N] = np.array([res[N].amplitude_numeric(mu=float(mv)) if mv >= 0
+                                  else np.nan for mv in mu_fine])
+    same_as = {N: [M for M in orders if sp.simplify(res[M].amplitude[0]
+                                                    - res[N].amplitude[0]) == 0]
+               for N in orders}
+    th = np.linspace(0.0, 2 * math.pi, 241)
+    colors = {2: "tab:blue", 3: "tab:green", 4: "tab:red"}
+
+    def draw(axes, mu, order):
+        ax1, ax2 = axes
+        mv = float(np.clip(mu, mu_tab[0], mu_tab[-1]))
+        r = res[order]
+        amp = float(r.amplitude_numeric(mu=mv))
+        Tn = float(period_of(mv))
+        xn, yn = orbit_of(mv)
+        xa, ya = r.waveform(th, amp, mu=mv)
+        ax1.plot(xn, yn, color="k", lw=2.2, label="shooting + nv.simulate")
+        ax1.plot(xa, ya, color=colors[order], lw=1.3, label=f"IMSHB, order {order}")
+        ax1.plot([0.0], [0.0], "o", color="k", mfc="white", ms=5, label="equilibrium")
+        lim = 1.25 * math.sqrt(mu_max) * 2
+        ax1.set_xlim(-lim, lim)
+        ax1.set_ylim(-lim, lim)
+        ax1.set_aspect("equal", adjustable="box")
+        ax1.set_xlabel("x")
+        ax1.set_ylabel("x′")
+        ax1.legend(loc="upper right", fontsize="x-small")
+        w_a = float(r.limit_cycle_frequency_numeric(mu=mv))
+        ax1.set_title(f"μ = {mv:.3f}: ω = {w_a:.5f} (IMSHB), {2 * math.pi / Tn:.5f} (num.)",
+                      fontsize="medium")
+        pos = mu_fine > 0
+        plot_branch(mu_fine, np.zeros_like(mu_fine), ~pos, ax=ax2, color="k")
+        drawn = set()
+        for N in sorted(orders, key=lambda k: k == order):      # current order on top
+            if N in drawn:
+                continue
+            group = same_as[N]               # orders with the same amplitude: one curve
+            drawn.update(group)
+            ok = np.isfinite(curves[N])
+            names = ", ".join(str(M) for M in group)
+            col = colors[order] if order in group else colors[N]
+            plot_branch(mu_fine[ok], curves[N][ok], np.ones(ok.sum(), bool), ax=ax2,
+                        color=col, label=f"IMSHB order {names}",
+                        lw=2.0 if order in group else 0.9)
+        ax2.plot(mu_tab, amps, "o", color="k", ms=3, mfc="white", label="shooting")
+        ax2.plot([mv], [amp], "o", color=colors[order], ms=7)
+        ax2.axvline(mv, color="0.7", lw=0.8)
+        ax2.set_xlabel("μ")
+        ax2.set_ylabel("first-harmonic amplitude a")
+        ax2.legend(loc="upper left", fontsize="x-small")
+        ax2.set_title("bifurcation diagram (stable solid, unstable dashed)", fontsize="medium")
+        for ax in axes:
+            ax.xaxis.set_major_locator(MaxNLocator(5))
+            ax.yaxis.set_major_locator(MaxNLocator(5))
+
+    controls = {"mu": slider("μ", round(0.5 * mu_max, 3), float(mu_tab[0]), mu_max,
+                             mu_max / 200),
+                "order": w.ToggleButtons(options=[("order 2", 2), ("order 3", 3),
+                                                  ("order 4", 4)], value=2,
+                                         description="IMSHB")}
+    return Explorer(draw, controls, ncols=2, figsize=(10.0, 4.2))
 
 
 # ---- new explorers go above this line (anchor for concurrent appends; keep it last) ----

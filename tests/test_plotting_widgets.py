@@ -67,6 +67,7 @@ EXPLORERS = {
     "cantilever_galerkin": lambda w: w.cantilever_galerkin_explorer(),
     "ordering": lambda w: w.ordering_explorer(),
     "response_curve": lambda w: w.response_curve_explorer(),
+    "intrinsic_hb": lambda w: w.intrinsic_hb_explorer(n_table=8),
     "averaging": lambda w: w.averaging_explorer(),
     "generalized_averaging": lambda w: w.generalized_averaging_explorer(n_table=8),
     "straightforward_expansion": lambda w: w.straightforward_expansion_explorer(),

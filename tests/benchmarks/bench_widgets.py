@@ -35,6 +35,7 @@ EXPLORERS = {
     "l29 response_curve_explorer": widgets.response_curve_explorer,
     "l30 basin_explorer": widgets.basin_explorer,
     "l30 poincare_explorer": widgets.poincare_explorer,
+    "l21 intrinsic_hb_explorer": widgets.intrinsic_hb_explorer,
     "l17 averaging_explorer": widgets.averaging_explorer,
     "l18 generalized_averaging_explorer": widgets.generalized_averaging_explorer,
     "l11 straightforward_expansion_explorer": widgets.straightforward_expansion_explorer,
