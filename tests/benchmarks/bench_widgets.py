@@ -67,7 +67,7 @@ def time_redraws(explorer, n=15):
 def main():
     worst = 0.0
     print(f"{'explorer':36s} {'median ms':>10s} {'max ms':>8s}")
-    for name, make in EXPLORERS.items():
+    for name, make in sorted(EXPLORERS.items()):  # keys start with the lecture number
         med, mx = time_redraws(make())
         worst = max(worst, med)
         print(f"{name:36s} {med:10.1f} {mx:8.1f}")
