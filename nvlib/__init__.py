@@ -10,7 +10,7 @@ from .models import (COMMON_EQUATIONS, DoublePendulum, Duffing, DuffingMathieu, 
                      LinearSDOF, Mathieu, MultiFrequencyDuffing, Pendulum,
                      QuadraticCubicOscillator, Rayleigh, StronglyForcedDuffing, TunedAbsorber,
                      VanDerPol, WeaklyForcedDuffing, Lorenz, SpringPendulum)
-from .simulate import Trajectory, simulate
+from .simulate import Oscillation, Trajectory, measure_oscillation, simulate
 from .ensemble import EnsembleResult, integrate_ensemble
 from .linear import (ModalAnalysis, ModalResponse, damping_ratio, damping_regime,
                      forced_response, free_response, harmonic_response,
@@ -18,7 +18,8 @@ from .linear import (ModalAnalysis, ModalResponse, damping_ratio, damping_regime
                      natural_frequency, peak_magnification, phase_angle, rayleigh_coefficients,
                      rayleigh_damping, resonance_frequency, steady_state, transmissibility)
 from .beams import END_CONDITIONS, BeamModes, beam_modes, beam_roots, characteristic_equation
-from .conservative import ConservativeSDOF, Equilibrium
+from .conservative import (ConservativeSDOF, Equilibrium, duffing_free_frequency,
+                           duffing_free_period, pendulum_period)
 from .equilibria import (FIXED_POINT_GALLERY, FixedPoint, classify_eigenvalues,
                          find_fixed_point, find_fixed_points, linear_flow)
 from .linearity import SuperpositionTest, check_superposition

@@ -17,7 +17,8 @@ from scipy.optimize import brentq
 from ._validation import check_array, check_real
 from .systems import System
 
-__all__ = ["ConservativeSDOF", "Equilibrium"]
+__all__ = ["ConservativeSDOF", "Equilibrium", "duffing_free_frequency", "duffing_free_period",
+           "pendulum_period"]
 
 
 @lru_cache(maxsize=8)
@@ -257,3 +258,157 @@ class ConservativeSDOF(System):
             ax.annotate(e.kind[0].upper(), (e.x, 0.0), textcoords="offset points",
                         xytext=(4, 6))
         return ax
+
+
+def _duffing_parameter(amplitude, alpha, omega0):
+    """Checked, broadcast (a, alpha, omega0) and w2 = omega0^2 + alpha a^2, m = alpha a^2 / (2 w2)."""
+    omega0 = check_real("omega0", omega0, 0.0, low_open=True)
+    a = check_array("amplitude", amplitude)
+    al = check_array("alpha", alpha)
+    a, al = np.broadcast_arrays(a, al)
+    x = al * a**2
+    bad = x <= -omega0**2
+    if np.any(bad):
+        i = np.flatnonzero(bad.ravel())[0]
+        ai, ali = a.ravel()[i], al.ravel()[i]
+        limit = omega0 / np.sqrt(-ali)
+        raise ValueError(
+            f"`amplitude` = {ai:g} is outside the allowed range abs(amplitude) < "
+            f"omega0/sqrt(-alpha) = {limit:g} for the softening oscillator (alpha = {ali:g}): "
+            "the orbit released from rest there lies on or outside the separatrix.")
+    w2 = omega0**2 + x
+    return w2, x / (2.0 * w2)
+
+
+def _scalar_or_array(value, *inputs):
+    return float(value) if all(np.ndim(v) == 0 for v in inputs) else value
+
+
+def duffing_free_frequency(amplitude, alpha, omega0=1.0):
+    r"""Exact frequency of the free, undamped Duffing oscillator released from rest.
+
+    For u'' + omega0^2 u + alpha u^3 = 0 with u(0) = a, u'(0) = 0 the energy integral
+    gives, with K the complete elliptic integral of the first kind (parameter m),
+
+    .. math:: \omega = \frac{\pi\sqrt{\omega_0^2 + \alpha a^2}}{2K(m)},\qquad
+              m = \frac{\alpha a^2}{2(\omega_0^2 + \alpha a^2)} .
+
+    Hardening (alpha > 0, 0 < m < 1/2) and softening (alpha < 0, m < 0) springs are both
+    covered; a softening orbit must stay inside the separatrix, abs(a) < omega0/sqrt(-alpha).
+    For small x = alpha a^2/omega0^2, omega/omega0 = 1 + 3x/8 - 21x^2/256 + ...
+
+    Parameters
+    ----------
+    amplitude : float or array_like
+        Release displacement a (the amplitude of the oscillation), in the unit of u.
+    alpha : float or array_like
+        Cubic stiffness per unit mass, in rad^2/s^2 per unit of u squared; broadcast
+        against ``amplitude``.
+    omega0 : float
+        Linear natural frequency in rad/s, > 0.
+
+    Returns
+    -------
+    float or ndarray
+        Frequency in rad/s (a float when both ``amplitude`` and ``alpha`` are scalars).
+
+    Raises
+    ------
+    ValueError
+        If ``omega0`` <= 0, an input is not finite, or (softening) ``amplitude`` is not
+        inside the separatrix.
+
+    Examples
+    --------
+    >>> round(duffing_free_frequency(1.0, 1.0), 6)      # u'' + u + u^3 = 0, a = 1
+    1.317776
+    >>> round(duffing_free_frequency(0.5, -1.0), 6)     # softening, inside abs(a) < 1
+    0.900386
+    """
+    from scipy.special import ellipk
+    w2, m = _duffing_parameter(amplitude, alpha, omega0)
+    return _scalar_or_array(np.pi * np.sqrt(w2) / (2.0 * ellipk(m)), amplitude, alpha)
+
+
+def duffing_free_period(amplitude, alpha, omega0=1.0):
+    r"""Exact period of the free, undamped Duffing oscillator released from rest.
+
+    The period of u'' + omega0^2 u + alpha u^3 = 0, u(0) = a, u'(0) = 0 is
+
+    .. math:: T = \frac{4K(m)}{\sqrt{\omega_0^2 + \alpha a^2}},\qquad
+              m = \frac{\alpha a^2}{2(\omega_0^2 + \alpha a^2)},
+
+    that is 2 pi / :func:`duffing_free_frequency`.
+
+    Parameters
+    ----------
+    amplitude : float or array_like
+        Release displacement a, in the unit of u.
+    alpha : float or array_like
+        Cubic stiffness per unit mass (broadcast against ``amplitude``); negative values
+        (softening) need abs(amplitude) < omega0/sqrt(-alpha).
+    omega0 : float
+        Linear natural frequency in rad/s, > 0.
+
+    Returns
+    -------
+    float or ndarray
+        Period in s.
+
+    Raises
+    ------
+    ValueError
+        As :func:`duffing_free_frequency`.
+
+    Examples
+    --------
+    >>> round(duffing_free_period(1.0, 1.0), 6)         # 4 K(1/4) / sqrt(2)
+    4.768022
+    """
+    from scipy.special import ellipk
+    w2, m = _duffing_parameter(amplitude, alpha, omega0)
+    return _scalar_or_array(4.0 * ellipk(m) / np.sqrt(w2), amplitude, alpha)
+
+
+def pendulum_period(theta0, omega0=1.0):
+    r"""Exact period of the free, undamped pendulum released from rest at angle theta0.
+
+    For theta'' + omega0^2 sin(theta) = 0, theta(0) = theta0, theta'(0) = 0,
+
+    .. math:: T = \frac{4}{\omega_0}K\!\left(\sin^2\frac{\theta_0}{2}\right),
+
+    with K the complete elliptic integral of the first kind of parameter m = k^2
+    (``scipy.special.ellipk``).  For small theta0, T omega0/(2 pi) =
+    1 + theta0^2/16 + 11 theta0^4/3072 + ...
+
+    Parameters
+    ----------
+    theta0 : float or array_like
+        Release angle in rad, 0 <= abs(theta0) < pi (at pi the pendulum sits on the
+        inverted equilibrium, on the separatrix).
+    omega0 : float
+        Small-amplitude frequency sqrt(g/l) in rad/s, > 0.
+
+    Returns
+    -------
+    float or ndarray
+        Period in s, shaped like ``theta0``.
+
+    Raises
+    ------
+    ValueError
+        If ``omega0`` <= 0 or some abs(theta0) >= pi.
+
+    Examples
+    --------
+    >>> round(pendulum_period(np.pi / 2) / (2 * np.pi), 6)    # 90 degrees, omega0 = 1
+    1.180341
+    """
+    from scipy.special import ellipk
+    omega0 = check_real("omega0", omega0, 0.0, low_open=True)
+    th = check_array("theta0", theta0)
+    if np.any(np.abs(th) >= np.pi):
+        bad = th.ravel()[np.flatnonzero(np.abs(th.ravel()) >= np.pi)[0]]
+        raise ValueError(f"`theta0` = {bad:g} is outside the allowed range "
+                         "0 <= abs(theta0) < pi (rad): the orbit would reach the separatrix.")
+    return _scalar_or_array(4.0 * ellipk(np.sin(th / 2.0) ** 2) / omega0, theta0)

@@ -12,7 +12,7 @@ from scipy.integrate import solve_ivp
 
 from ._validation import check_array, check_real
 
-__all__ = ["simulate", "Trajectory"]
+__all__ = ["simulate", "Trajectory", "measure_oscillation", "Oscillation"]
 
 
 @dataclass(frozen=True, repr=False)
@@ -214,3 +214,190 @@ def simulate(system, t_span, x0, *, t_eval=None, n_points=2001, method="DOP853",
     return Trajectory(t=t, x=x, states=system.states, system=system, success=success,
                       status=status, message=message, t_events=t_events, nfev=sol.nfev,
                       extras=extras)
+
+
+@dataclass(frozen=True, repr=False)
+class Oscillation:
+    """Result of :func:`measure_oscillation`: the extrema of one state of one simulation.
+
+    Attributes
+    ----------
+    t_max : ndarray
+        Times of the maxima of the observed state in s, in time order.
+    x_max : ndarray
+        Values of the observed state at those maxima.
+    t_min : ndarray
+        Times of its minima in s.
+    x_min : ndarray
+        Values at the minima.
+    period : float
+        Mean spacing of the maxima, (t_max[-1] - t_max[0]) / (len(t_max) - 1), in s;
+        NaN unless ``success``.
+    frequency : float
+        2 pi / period in rad/s (NaN unless ``success``).
+    amplitude : float
+        Half the peak-to-peak excursion, (mean(x_max) - mean(x_min)) / 2, in the unit of
+        the observed state (NaN without a maximum and a minimum).
+    observe : str
+        Name of the observed state.
+    trajectory : Trajectory
+        The simulation the extrema were located on.
+    success : bool
+        True when at least two maxima were found on a successful simulation.
+    status : str
+        ``"measured"``, ``"too_few_maxima"`` or the status of a failed simulation
+        (``"escaped"``, ``"failed"``).
+    message : str
+        Human-readable reason.
+    """
+
+    t_max: np.ndarray
+    x_max: np.ndarray
+    t_min: np.ndarray
+    x_min: np.ndarray
+    period: float
+    frequency: float
+    amplitude: float
+    observe: str
+    trajectory: Trajectory
+    success: bool
+    status: str
+    message: str
+
+    def __repr__(self):
+        return (f"Oscillation({self.observe!r}: {self.t_max.size} maxima, "
+                f"frequency={self.frequency:.8g}, amplitude={self.amplitude:.6g}, "
+                f"status={self.status!r})")
+
+    def plot(self, ax=None, **kwargs):
+        """Plot the observed state against time with its maxima and minima marked.
+
+        Returns the list of artists (the line, then the two marker sets).
+        """
+        from .plotting import get_ax
+        ax = get_ax(ax)
+        traj = self.trajectory
+        artists = ax.plot(traj.t, traj[self.observe], **kwargs)
+        artists += ax.plot(self.t_max, self.x_max, "v", color="tab:red", ms=4, label="maxima")
+        artists += ax.plot(self.t_min, self.x_min, "^", color="tab:green", ms=4, label="minima")
+        ax.set_xlabel("t")
+        ax.set_ylabel(self.observe)
+        return artists
+
+
+def measure_oscillation(system, x0, t_end, *, observe=0, rtol=1e-11, atol=1e-12, skip=0.0,
+                        n_points=2001, method="DOP853"):
+    r"""Maxima, minima, period and frequency of one state of a simulated oscillation.
+
+    The system is integrated once with :func:`simulate` from ``x0`` over (0, t_end).  An
+    extremum of the observed state x_i is a zero of its rate of change, the i-th component
+    of the rule,
+
+    .. math:: \frac{\mathrm d x_i}{\mathrm d t} = f_i(t, \mathbf x) = 0 ,
+
+    located by the event finder of solve_ivp (a maximum where f_i crosses zero downwards,
+    a minimum where it crosses upwards).  This works for any system, not only for the
+    states (u, v) of a second-order oscillator.  The period is the mean spacing of the
+    maxima, the frequency 2 pi / period.
+
+    Parameters
+    ----------
+    system : System
+        Any nvlib system.
+    x0 : array_like, shape (n_states,)
+        Initial state at t = 0.
+    t_end : float
+        Duration of the simulation in s, > 0; it must hold at least two maxima after
+        ``skip``.
+    observe : int or str
+        The observed state (index or name).
+    rtol, atol : float
+        Solver tolerances (tight by default: the event times inherit the accuracy of the
+        solution).
+    skip : float
+        Transient in s: extrema at t <= skip are ignored, 0 <= skip < t_end.  An extremum
+        at the start itself (a release from rest) is never counted.
+    n_points : int
+        Samples of the stored trajectory (used by ``.plot()`` only; 2 is fastest).
+    method : str
+        A solve_ivp method (see :func:`simulate`).
+
+    Returns
+    -------
+    Oscillation
+        With ``success=False`` and status ``"too_few_maxima"`` when fewer than two maxima
+        are found (``t_end`` too short, or no oscillation), or with the status of the
+        simulation when it escaped or failed.
+
+    Raises
+    ------
+    ValueError
+        For a bad ``t_end``, ``skip``, ``observe``, tolerance or ``x0``.
+
+    Examples
+    --------
+    >>> import nvlib as nv
+    >>> osc = nv.measure_oscillation(nv.LinearSDOF(m=1, c=0, k=4), [1.0, 0.0], 10.0)
+    >>> osc.success, round(osc.period, 9), round(osc.amplitude, 9)
+    (True, 3.141592654, 1.0)
+    """
+    t_end = check_real("t_end", t_end, 0.0, low_open=True)
+    skip = check_real("skip", skip, 0.0, t_end, high_open=True)
+    if isinstance(observe, (bool, np.bool_)):
+        raise ValueError(f"`observe` must be a state index or name, got {observe!r}.")
+    if isinstance(observe, (int, np.integer)):
+        if not 0 <= int(observe) < system.n_states:
+            raise ValueError(f"`observe` = {observe} is outside the allowed range "
+                             f"0 .. {system.n_states - 1} (states {', '.join(system.states)}).")
+        i = int(observe)
+    elif isinstance(observe, str) and observe in system.states:
+        i = system.states.index(observe)
+    else:
+        raise ValueError(f"`observe` must be a state index 0 .. {system.n_states - 1} or one "
+                         f"of the names {', '.join(system.states)}, got {observe!r}.")
+    rule, p = system.rule, system.p
+
+    def rate(t, x):
+        return float(rule(t, x, p)[i])
+
+    def maximum(t, x):
+        return rate(t, x)
+    maximum.direction = -1.0
+
+    def minimum(t, x):
+        return rate(t, x)
+    minimum.direction = 1.0
+
+    traj = simulate(system, t_end, x0, n_points=n_points, method=method, rtol=rtol, atol=atol,
+                    events=[maximum, minimum])
+    t_start = skip if skip > 0 else 1e-12 * t_end
+
+    def picked(k):
+        t = np.asarray(traj.t_events[k], dtype=float)
+        if t.size == 0:
+            return np.empty(0), np.empty(0)
+        y = np.asarray(traj.extras["y_events"][k], dtype=float).reshape(t.size, -1)
+        keep = t > t_start
+        return t[keep], y[keep, i]
+
+    t_max, x_max = picked(0)
+    t_min, x_min = picked(1)
+    amplitude = (0.5 * (x_max.mean() - x_min.mean()) if t_max.size and t_min.size
+                 else float("nan"))
+    period = frequency = float("nan")
+    if not traj.success:
+        success, status = False, traj.status
+        message = f"The simulation did not complete: {traj.message}"
+    elif t_max.size < 2:
+        success, status = False, "too_few_maxima"
+        message = (f"Only {t_max.size} maximum/maxima of {system.states[i]!r} found in "
+                   f"({skip:g}, {t_end:g}] s: at least two are needed (increase `t_end`).")
+    else:
+        period = float((t_max[-1] - t_max[0]) / (t_max.size - 1))
+        frequency = 2.0 * np.pi / period
+        success, status = True, "measured"
+        message = f"Period from the mean spacing of {t_max.size} maxima."
+    return Oscillation(t_max=t_max, x_max=x_max, t_min=t_min, x_min=x_min, period=period,
+                       frequency=frequency, amplitude=float(amplitude),
+                       observe=system.states[i], trajectory=traj, success=success,
+                       status=status, message=message)

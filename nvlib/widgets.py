@@ -529,7 +529,7 @@ def pendulum_truncation_explorer(theta0=60.0, periods=3.0, g=9.81, l=1.0):
     state leaves ``4 + 3 sqrt(g/l)``: above every exact angle and rate).
     """
     from matplotlib.ticker import MaxNLocator
-    from scipy.special import ellipk
+    from .conservative import duffing_free_frequency, pendulum_period
     from .models import Duffing, Pendulum
     from .simulate import simulate
     if not 1.0 <= theta0 <= 179.0:
@@ -547,10 +547,10 @@ def pendulum_truncation_explorer(theta0=60.0, periods=3.0, g=9.81, l=1.0):
     t = np.linspace(0.0, periods * T0, 500)
     a_deg = np.linspace(0.5, 179.5, 400)
     a_rad = np.radians(a_deg)
-    exact_ratio = 2 * ellipk(np.sin(a_rad / 2) ** 2) / math.pi
+    exact_ratio = pendulum_period(a_rad) / (2 * math.pi)
     ok = a_rad < math.sqrt(6.0) - 1e-3
     ac = a_rad[ok]
-    cubic_ratio = 2 * ellipk(-ac**2 / (12 - 2 * ac**2)) / (math.pi * np.sqrt(1 - ac**2 / 6))
+    cubic_ratio = 1.0 / duffing_free_frequency(ac, -1.0 / 6.0)        # T/T0 = omega0/omega
 
     def draw(axes, theta0):
         ax1, ax2 = axes
@@ -566,7 +566,7 @@ def pendulum_truncation_explorer(theta0=60.0, periods=3.0, g=9.81, l=1.0):
         ax1.set_xlabel("t / T0")
         ax1.set_ylabel("θ [deg]")
         ax1.legend(loc="lower left", fontsize="small")
-        r_ex = 2 * ellipk(math.sin(a / 2) ** 2) / math.pi
+        r_ex = pendulum_period(a) / (2 * math.pi)
         ax1.set_title(f"θ0 = {theta0:.0f}°: exact T/T0 = {r_ex:.4f}", fontsize="medium")
         ax2.plot(a_deg, exact_ratio, color="k")
         ax2.plot(a_deg[ok], cubic_ratio, "--", color="tab:orange")
@@ -574,7 +574,7 @@ def pendulum_truncation_explorer(theta0=60.0, periods=3.0, g=9.81, l=1.0):
         ax2.axvline(math.degrees(math.sqrt(6.0)), color="tab:orange", ls=":", lw=0.8)
         ax2.plot([theta0], [r_ex], "o", color="k")
         if a < math.sqrt(6.0) - 1e-3:
-            rc = 2 * ellipk(-a**2 / (12 - 2 * a**2)) / (math.pi * math.sqrt(1 - a**2 / 6))
+            rc = 1.0 / duffing_free_frequency(a, -1.0 / 6.0)
             ax2.plot([theta0], [rc], "o", color="tab:orange")
         ax2.set_xlim(0, 180)
         ax2.set_ylim(0.9, 3.0)
@@ -666,7 +666,8 @@ def stretched_beam_explorer(bc="simply-supported", amplitude=1.5, axial_load=0.0
     """
     import ipywidgets as w
     from matplotlib.ticker import MaxNLocator
-    from scipy.special import ellipj, ellipk
+    from scipy.special import ellipj
+    from .conservative import duffing_free_frequency
     from .galerkin import reduce_stretched_beam
     choices = ("simply-supported", "clamped-clamped", "clamped-hinged")
     if bc not in choices:
@@ -687,8 +688,7 @@ def stretched_beam_explorer(bc="simply-supported", amplitude=1.5, axial_load=0.0
     s = np.linspace(0.0, float(periods), 600)          # time in linear periods
 
     def ratio(w2, G, Q):
-        W2 = w2 + G * Q**2
-        return math.pi * np.sqrt(W2) / (2 * ellipk(G * Q**2 / (2 * W2)) * math.sqrt(w2))
+        return duffing_free_frequency(Q, G, math.sqrt(w2)) / math.sqrt(w2)
 
     def draw(axes, bc, amplitude, P):
         ax1, ax2 = axes
@@ -986,7 +986,7 @@ def pendulum_absorber_explorer(mu=0.1, tuning=1.0, zeta_a=0.002, theta=0.3, zeta
         Damping ratio of the primary mass, fixed (default 0.05), in [0, 1).
     """
     from matplotlib.ticker import FixedLocator, FormatStrFormatter, NullLocator
-    from scipy.special import ellipk
+    from .conservative import pendulum_period
     from .linear import harmonic_response
     for name, val, lo, hi in (("mu", mu, 0.01, 0.5), ("tuning", tuning, 0.6, 1.4),
                               ("zeta_a", zeta_a, 0.0, 0.2), ("theta", theta, 0.0, 1.5)):
@@ -1003,7 +1003,7 @@ def pendulum_absorber_explorer(mu=0.1, tuning=1.0, zeta_a=0.002, theta=0.3, zeta
         C = np.diag([2 * zeta1, 2 * zeta_a * m * l**2 * tuning])
         K = np.diag([1.0, m * g * l])
         X = harmonic_response(M, C, K, [1.0, 0.0], r)
-        w_swing = tuning * math.pi / (2 * float(ellipk(math.sin(theta / 2) ** 2)))
+        w_swing = tuning * 2 * math.pi / pendulum_period(theta)
         ax1.plot(r, 1 / np.abs(1 - r**2 + 2j * zeta1 * r), color="0.6", lw=1,
                  label="without pendulum")
         ax1.plot(r, np.abs(X[0]), label="primary mass, with pendulum")
@@ -1195,7 +1195,7 @@ def modified_lp_explorer(n_periods=4.0, steps_per_period=200):
     import ipywidgets as w
     import sympy as sp
     from matplotlib.ticker import FixedFormatter, FixedLocator, MaxNLocator, NullLocator
-    from scipy.special import ellipk
+    from .conservative import duffing_free_frequency
     from .ensemble import integrate_ensemble
     from .models import Duffing
     from .perturbation import (Oscillator, a, eps, lindstedt_poincare,
@@ -1217,8 +1217,7 @@ def modified_lp_explorer(n_periods=4.0, steps_per_period=200):
         mlp_terms[k] = [sp.lambdify(tau, term.subs(a, 1), "numpy") for term in m.terms]
 
     def exact(x):
-        x = np.asarray(x, dtype=float)
-        return np.pi * np.sqrt(1 + x) / (2 * ellipk(x / (2 * (1 + x))))
+        return duffing_free_frequency(1.0, x)          # only x = eps a^2 matters
 
     X = np.logspace(-2, 4, 300)
     W_exact = exact(X)
@@ -1507,12 +1506,12 @@ _ORDER_LABELS = {1: "O(ε)", 2: "O(ε²)", 3: "O(ε³)"}
 
 def _duffing_frequency_exact(x):
     """pi sqrt(1 + x) / (2 K(m)), m = x / (2 (1 + x)): u'' + u + eps u^3 = 0, x = eps a^2 > -1."""
-    from scipy.special import ellipk
+    from .conservative import duffing_free_frequency
     x = np.asarray(x, dtype=float)
     out = np.full(x.shape, np.nan)
     ok = x > -1.0
-    m = x[ok] / (2.0 * (1.0 + x[ok]))
-    out[ok] = np.pi * np.sqrt(1.0 + x[ok]) / (2.0 * ellipk(m))
+    if np.any(ok):
+        out[ok] = duffing_free_frequency(1.0, x[ok])
     return out
 
 
@@ -1537,7 +1536,7 @@ def lindstedt_poincare_explorer(eps=0.5, a=1.0, order=2, system="Duffing, harden
     import ipywidgets as w
     import sympy as sp
     from matplotlib.ticker import LogLocator, MaxNLocator, NullLocator
-    from scipy.special import ellipk
+    from .conservative import pendulum_period
     from .ensemble import integrate_ensemble
     from .models import Duffing, Pendulum
     from .perturbation import Oscillator, lindstedt_poincare, u
@@ -1587,7 +1586,8 @@ def lindstedt_poincare_explorer(eps=0.5, a=1.0, order=2, system="Duffing, harden
         theta0 = np.sqrt(e) * amp
         out = np.full(theta0.shape, np.nan)
         ok = theta0 < np.pi
-        out[ok] = np.pi / (2.0 * ellipk(np.sin(theta0[ok] / 2.0) ** 2))
+        if np.any(ok):
+            out[ok] = 2.0 * np.pi / pendulum_period(theta0[ok])
         return out
 
     def draw(axes, eps, a, order, system):
