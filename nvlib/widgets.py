@@ -1932,7 +1932,7 @@ def averaging_explorer(t_max=300.0, dt=0.02):
             text += f", a(t_end) = {avg[-1]:.3g}"
         else:
             text += f", a halves at t = 3π/(4εa0) = {3 * math.pi / (4 * eps * a0):.3g}"
-        every = max(1, tt.size // 2000)                   # about 2000 points per curve
+        every = max(1, tt.size // 1200)                   # about 1200 points per curve
         ts = tt[::every]
         ax1.plot(ts, x[::every], color="0.5", lw=0.6, label="numerical u(t)")
         ax1.plot(ts, amp[::every], color="k", lw=0.8, label="exact a = √(u² + u′²)")
@@ -2033,7 +2033,7 @@ def generalized_averaging_explorer(eps_max=1.0, n_table=20):
     e_fine = np.linspace(0.0, eps_max, 200)
     w_fine = np.concatenate([[1.0], 2 * math.pi / period_of(e_fine[1:])])
     w_low = float(min(w_tab.min(), w2_f(eps_max))) - 0.004
-    ps = np.linspace(0.0, 2 * math.pi, 721)
+    ps = np.linspace(0.0, 2 * math.pi, 721)[:-1]           # closed curve: no repeated point
 
     def draw(axes, eps):
         ax1, ax2 = axes
@@ -2061,15 +2061,27 @@ def generalized_averaging_explorer(eps_max=1.0, n_table=20):
         u2, v2 = A * np.cos(ps) + e * u1_f(ps), -A * np.sin(ps) + e * du1_f(ps)
 
         def distance(xc, vc):
-            d2 = (xn[:, None] - xc[None, :]) ** 2 + (vn[:, None] - vc[None, :]) ** 2
-            return float(np.sqrt(np.max(np.min(d2, axis=1))))
+            # largest distance of the cycle from the closed polygon (xc, vc): nearest vertex,
+            # then the exact distance to its two segments (a vertex alone errs by half a
+            # segment, about 1e-2 here)
+            j = np.argmin((xn[:, None] - xc[None, :]) ** 2 + (vn[:, None] - vc[None, :]) ** 2,
+                          axis=1)
+            best = np.full(xn.size, np.inf)
+            for k0, k1 in ((j - 1, j), (j, j + 1)):
+                k0, k1 = k0 % xc.size, k1 % xc.size
+                ex, ey = xc[k1] - xc[k0], vc[k1] - vc[k0]
+                s = np.clip(((xn - xc[k0]) * ex + (vn - vc[k0]) * ey) / (ex**2 + ey**2), 0.0, 1.0)
+                best = np.minimum(best, np.hypot(xn - xc[k0] - s * ex, vn - vc[k0] - s * ey))
+            return float(best.max())
 
         d1 = abs(float(np.max(np.abs(np.hypot(xn, vn) - A))))
         d2 = distance(u2, v2)
         ax2.plot(xn, vn, color="k", lw=2.2, label="shooting (nv.simulate)")
-        ax2.plot(A * np.cos(ps), -A * np.sin(ps), color="0.6", ls="--", lw=1,
+        closed = np.append(ps, ps[0])
+        ax2.plot(A * np.cos(closed), -A * np.sin(closed), color="0.6", ls="--", lw=1,
                  label="1st order: circle a = 2")
-        ax2.plot(u2, v2, color="tab:blue", lw=1.2, label="2nd order: 2cosψ + εu₁")
+        ax2.plot(np.append(u2, u2[0]), np.append(v2, v2[0]), color="tab:blue", lw=1.2,
+                 label="2nd order: 2cosψ + εu₁")
         ax2.set_aspect("equal", adjustable="box")
         ax2.set_xlim(-3.3, 3.3)
         ax2.set_ylim(-2.8, 3.8)

@@ -130,16 +130,7 @@ class Averaging:
             raise ValueError("amplitude_history needs an amplitude equation independent of "
                              "the phase (free oscillation).")
         a0 = sp.Symbol("a_0", positive=True) if a0 is None else sp.sympify(a0)
-        x = sp.Symbol("x", positive=True)
-        g = self.a_dot.subs(S.a, x)
-        if sp.simplify(g) == 0:
-            return a0
-        integral = sp.integrate(1 / g, (x, a0, S.a))
-        sols = sp.solve(sp.Eq(integral, S.t), S.a)
-        good = [s for s in sols if sp.simplify(s.subs(S.t, 0) - a0) == 0]
-        if not good:
-            raise ValueError("amplitude_history: the amplitude equation could not be solved.")
-        return sp.simplify(good[0])
+        return _amplitude_history(self.a_dot, a0)
 
     def limit_cycle(self):
         r"""Free self-excited oscillator: ``(amplitude, frequency)`` of the limit cycle(s).
@@ -195,6 +186,21 @@ class Averaging:
     def plot(self, ax=None, **kwargs):
         """Response curve (forced) or backbone (free); see :meth:`SlowFlow.plot`."""
         return self.slow_flow.plot(ax=ax, **kwargs)
+
+
+@lru_cache(maxsize=64)
+def _amplitude_history(a_dot, a0):
+    """a(t) with a(0) = a0 for a' = a_dot(a) (cached: sympy's integrate/solve take ~1 s)."""
+    x = sp.Symbol("x", positive=True)
+    g = a_dot.subs(S.a, x)
+    if sp.simplify(g) == 0:
+        return a0
+    integral = sp.integrate(1 / g, (x, a0, S.a))
+    sols = sp.solve(sp.Eq(integral, S.t), S.a)
+    good = [s for s in sols if sp.simplify(s.subs(S.t, 0) - a0) == 0]
+    if not good:
+        raise ValueError("amplitude_history: the amplitude equation could not be solved.")
+    return sp.simplify(good[0])
 
 
 def averaging(oscillator, order=1, resonance=None, *, ratio=None, sigma=None,
