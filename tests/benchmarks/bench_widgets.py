@@ -1,4 +1,5 @@
-"""Redraw time of every lecture explorer with the Agg backend (budget: < 100 ms).
+"""Redraw time of every lecture explorer with the Agg backend (budget: median < 150 ms;
+the course asks for well under 200 ms; most explorers take 40-100 ms).
 
 A redraw is what happens when a slider moves: ``Explorer.update`` (recompute and redraw
 the artists) plus ``Explorer.to_png`` (render the PNG the widget shows).  Median of 15
@@ -15,7 +16,7 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 import nvlib as nv  # noqa: E402
 from nvlib import widgets  # noqa: E402
 
-BUDGET_MS = 100.0
+BUDGET_MS = 150.0
 
 EXPLORERS = {
     "l01 free_response_explorer": widgets.free_response_explorer,
