@@ -35,8 +35,8 @@ from .chaos import (LargestLyapunov, LyapunovSpectrum, OrbitDiagram, largest_lya
 from .spectra import HarmonicContent, Spectrum, amplitude_spectrum, steady_state_spectrum
 from .floquet import FloquetResult, classify_multipliers, monodromy
 from .shooting import PeriodicOrbit, shoot
-from .continuation import (Branch, SpecialPoint, continuation, continue_equilibria,
-                           continue_periodic_orbits)
+from .continuation import (Branch, SpecialPoint, branch_values_at, continuation,
+                           continue_equilibria, continue_periodic_orbits)
 from .attractors import (AttractorClassification, ForcedBasin, basin_of_forced,
                          classify_attractors, stroboscopic_map)
 from .cellmap import CellMapping, simple_cell_mapping

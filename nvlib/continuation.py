@@ -33,7 +33,7 @@ from ._validation import check_array, check_real
 from .floquet import _integrate
 from .systems import System
 
-__all__ = ["continuation", "continue_equilibria", "continue_periodic_orbits", "Branch",
+__all__ = ["continuation", "continue_equilibria", "continue_periodic_orbits", "branch_values_at", "Branch",
            "SpecialPoint"]
 
 _METHODS = ("arclength", "natural")
@@ -45,6 +45,39 @@ _EPS3 = np.finfo(float).eps ** (1 / 3)
 # ---------------------------------------------------------------------------------------
 # Results
 # ---------------------------------------------------------------------------------------
+def branch_values_at(x, y, x0):
+    """All values of ``y`` where the polyline ``(x, y)`` of a branch crosses ``x = x0``.
+
+    A branch traced round its folds takes several values at one abscissa (a response
+    curve has up to three amplitudes at one forcing frequency); each segment of the
+    polyline that spans ``x0`` contributes one linearly interpolated value.
+
+    Parameters
+    ----------
+    x, y : array_like, shape (n,)
+        The branch, in the order it was traced.
+    x0 : float
+        The abscissa.
+
+    Returns
+    -------
+    ndarray
+        The distinct values (rounded to 1e-10), ascending; empty when the branch does not
+        reach ``x0``.
+
+    Examples
+    --------
+    >>> branch_values_at([0.0, 2.0, 1.0, 3.0], [0.0, 2.0, 3.0, 5.0], 1.5)
+    array([1.5, 2.5, 3.5])
+    """
+    x = np.asarray(x, dtype=float)
+    y = np.asarray(y, dtype=float)
+    x_a, x_b, y_a, y_b = x[:-1], x[1:], y[:-1], y[1:]
+    spans = (np.minimum(x_a, x_b) <= x0) & (x0 <= np.maximum(x_a, x_b)) & (x_a != x_b)
+    s = (x0 - x_a[spans]) / (x_b[spans] - x_a[spans])
+    return np.unique(np.round(y_a[spans] + s * (y_b[spans] - y_a[spans]), 10))
+
+
 @dataclass(frozen=True, repr=False)
 class SpecialPoint:
     """A fold or bifurcation point detected along a :class:`Branch`.

@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ._validation import check_array, check_real
+from .continuation import branch_values_at
 from .models import Duffing
 
 __all__ = ["duffing_frequency_response", "FrequencyResponse", "duffing_slow_flow_jacobian",
@@ -84,13 +85,7 @@ class FrequencyResponse:
     def amplitudes_at(self, Omega):
         """All amplitudes (stable and unstable) at one forcing frequency, ascending."""
         W, a = self.Omega, self.amplitude
-        out = []
-        for i in range(W.size - 1):
-            lo, hi = sorted((W[i], W[i + 1]))
-            if lo <= Omega <= hi and hi > lo:
-                s = (Omega - W[i]) / (W[i + 1] - W[i])
-                out.append(a[i] + s * (a[i + 1] - a[i]))
-        return np.unique(np.round(out, 10))
+        return branch_values_at(W, a, Omega)
 
     def plot(self, ax=None, color="k", label="harmonic balance", **kwargs):
         """Draw the branch, stable solid and unstable dashed; jumps marked by arrows."""
@@ -778,13 +773,7 @@ class HarmonicBalanceResponse:
     def amplitudes_at(self, Omega, y="max"):
         """All values of ``y`` on the branch at one forcing frequency (interpolated)."""
         W, a = self.Omega, self._y(y)[0]
-        out = []
-        for i in range(W.size - 1):
-            lo, hi = sorted((W[i], W[i + 1]))
-            if lo <= Omega <= hi and hi > lo:
-                s = (Omega - W[i]) / (W[i + 1] - W[i])
-                out.append(a[i] + s * (a[i + 1] - a[i]))
-        return np.unique(np.round(out, 10))
+        return branch_values_at(W, a, Omega)
 
     def plot(self, ax=None, y="max", color=None, label=None, annotate=True, **kwargs):
         """Draw the response: stable solid, unstable dashed; folds marked.

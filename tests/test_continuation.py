@@ -307,3 +307,15 @@ def test_branch_repr_and_plot():
     assert br.plot(norm="l2") and br.plot(norm=np.abs(br.u[:, 0]))
     with pytest.raises(ValueError, match="component"):
         br.plot(component=3)
+
+
+def test_branch_values_at_finds_every_crossing():
+    """An S-shaped branch x = y^3 - 3y, traced in y, crosses x = 0 at y = 0, +-sqrt(3);
+    linear interpolation of a fine polyline gives them to O(h^2)."""
+    y = np.linspace(-2.5, 2.5, 5001)
+    x = y**3 - 3 * y
+    np.testing.assert_allclose(nv.branch_values_at(x, y, 0.0), [-np.sqrt(3), 0.0, np.sqrt(3)],
+                               atol=1e-5)
+    assert nv.branch_values_at(x, y, 5.0).size == 1              # beyond the folds
+    assert nv.branch_values_at(x, y, 100.0).size == 0            # the branch never gets there
+    assert nv.branch_values_at([1.0, 1.0], [0.0, 1.0], 1.0).size == 0  # vertical segment: skipped

@@ -34,6 +34,7 @@ from scipy.optimize import brentq
 
 from . import _symbols as S
 from ._algebra import NumericFunction, keyword_of, latex_rows, short, tidy
+from ..continuation import branch_values_at
 
 __all__ = ["SlowFlow", "ResponseCurve", "SteadyState", "FrequencySweep"]
 
@@ -100,13 +101,7 @@ class ResponseCurve:
     def amplitudes_at(self, Omega):
         """All amplitudes on the curve at one forcing frequency (interpolated), ascending."""
         W, a = self.Omega, self.amplitude
-        out = []
-        for i in range(W.size - 1):
-            lo, hi = sorted((W[i], W[i + 1]))
-            if lo <= Omega <= hi and hi > lo:
-                s = (Omega - W[i]) / (W[i + 1] - W[i])
-                out.append(a[i] + s * (a[i + 1] - a[i]))
-        return np.unique(np.round(out, 10))
+        return branch_values_at(W, a, Omega)
 
     def plot(self, ax=None, x="Omega", color=None, label=None, backbone=True, **kwargs):
         """Response curve: stable solid, unstable dashed; backbone dotted; returns lines."""
