@@ -47,7 +47,7 @@ import sympy as sp
 from . import _symbols as S
 from ._algebra import (NumericFunction, by_power, short, check_order, eps_coefficients, harmonics,
                        polynomial_terms, real_imag, substitute_series, tidy, to_real)
-from .multiple_scales import RESONANCES, _check_forcing, _resonance_ratio
+from .multiple_scales import RESONANCES, _check_forcing, _ModulationResult, _resonance_ratio
 from .oscillator import _structure, check_oscillator
 from .slow_flow import SlowFlow
 
@@ -58,7 +58,7 @@ _phi = sp.Symbol("varphi", real=True)
 
 
 @dataclass(frozen=True, repr=False)
-class Averaging:
+class Averaging(_ModulationResult):
     r"""Result of :func:`averaging`.
 
     Attributes
@@ -96,21 +96,6 @@ class Averaging:
     def __repr__(self):
         return (f"Averaging({self.oscillator.name}, order {self.order}: a' = {short(self.a_dot)}, "
                 f"{self.phase}' = {short(self.phase_dot)})")
-
-    @property
-    def modulation(self):
-        return self.slow_flow.modulation
-
-    def _repr_latex_(self):
-        return self.slow_flow._repr_latex_()
-
-    @cached_property
-    def frequency_numeric(self):
-        """``omega(a, **params)`` of the free oscillation (None if forced)."""
-        if self.frequency is None:
-            return None
-        return NumericFunction(self.frequency, (S.a,), name="omega",
-                               known=self.oscillator.parameters)
 
     @cached_property
     def a_dot_numeric(self):
@@ -178,14 +163,7 @@ class Averaging:
             raise ValueError("frequency_initial_amplitude needs a conservative oscillator "
                              f"(F(u, -v) = F(u, v)); {self.oscillator.name} is not, so "
                              "u'(0) = 0 is not at psi = 0.")
-        from .multiple_scales import _reexpand
-        theta0 = {S.t: 0, S.beta: 0}
-        peak = sp.expand(sum(S.eps**k * c.subs(theta0) for k, c in enumerate(self.corrections)))
-        return _reexpand(self.frequency, peak, self.order)
-
-    def plot(self, ax=None, **kwargs):
-        """Response curve (forced) or backbone (free); see :meth:`SlowFlow.plot`."""
-        return self.slow_flow.plot(ax=ax, **kwargs)
+        return self._frequency_at_turning_point()
 
 
 @lru_cache(maxsize=64)

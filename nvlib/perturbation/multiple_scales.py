@@ -84,8 +84,41 @@ def _resonance_ratio(resonance, ratio):
     return {None: (1, 1), "primary": (1, 1), "parametric": (1, 2)}[resonance]
 
 
+class _ModulationResult:
+    """What the multiple-scales and averaging results share: the slow flow's modulation
+    equations, display and plot, the numeric free frequency, and its conversion to the
+    initial displacement (fields ``slow_flow``, ``frequency``, ``oscillator``, ``order``,
+    ``corrections``)."""
+
+    @property
+    def modulation(self):
+        r"""The modulation equations ``(Eq(a', ...), Eq(a*phase', ...))``."""
+        return self.slow_flow.modulation
+
+    def _repr_latex_(self):
+        return self.slow_flow._repr_latex_()
+
+    @cached_property
+    def frequency_numeric(self):
+        """``omega(a, **params)`` of the free oscillation (None if forced)."""
+        if self.frequency is None:
+            return None
+        return NumericFunction(self.frequency, (S.a,), name="omega",
+                               known=self.oscillator.parameters)
+
+    def _frequency_at_turning_point(self):
+        """omega in terms of u(0) = a + eps u_1(a, 0) + ... (the phase-0 turning point)."""
+        theta0 = {S.t: 0, S.beta: 0}
+        peak = sp.expand(sum(S.eps**k * c.subs(theta0) for k, c in enumerate(self.corrections)))
+        return _reexpand(self.frequency, peak, self.order)
+
+    def plot(self, ax=None, **kwargs):
+        """Response curve (forced) or backbone (free); see :meth:`SlowFlow.plot`."""
+        return self.slow_flow.plot(ax=ax, **kwargs)
+
+
 @dataclass(frozen=True, repr=False)
-class MultipleScales:
+class MultipleScales(_ModulationResult):
     r"""Result of :func:`multiple_scales`.
 
     Attributes
@@ -143,22 +176,6 @@ class MultipleScales:
         return (f"MultipleScales({self.oscillator.name}, order {self.order}, {res}: "
                 f"a' = {short(self.a_dot)}, {self.phase}' = {short(self.phase_dot)})")
 
-    @property
-    def modulation(self):
-        r"""The modulation equations ``(Eq(a', ...), Eq(a*phase', ...))``."""
-        return self.slow_flow.modulation
-
-    def _repr_latex_(self):
-        return self.slow_flow._repr_latex_()
-
-    @cached_property
-    def frequency_numeric(self):
-        """``omega(a, **params)`` of the free oscillation (None if forced)."""
-        if self.frequency is None:
-            return None
-        return NumericFunction(self.frequency, (S.a,), name="omega",
-                               known=self.oscillator.parameters)
-
     def frequency_initial_amplitude(self):
         r"""Free frequency as a function of the *initial* displacement u(0) = a, u'(0) = 0.
 
@@ -172,13 +189,7 @@ class MultipleScales:
         if self.frequency is None:
             raise ValueError("frequency_initial_amplitude applies to free oscillations "
                              "(resonance=None, no forcing).")
-        theta0 = {S.t: 0, S.beta: 0}
-        peak = sp.expand(sum(S.eps**k * c.subs(theta0) for k, c in enumerate(self.corrections)))
-        return _reexpand(self.frequency, peak, self.order)
-
-    def plot(self, ax=None, **kwargs):
-        """Response curve (forced) or backbone (free); see :meth:`SlowFlow.plot`."""
-        return self.slow_flow.plot(ax=ax, **kwargs)
+        return self._frequency_at_turning_point()
 
 
 def _reexpand(freq, peak, order):
