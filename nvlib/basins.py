@@ -81,12 +81,12 @@ class Basin:
 
 
 def _final_states(args):
-    system, states, t_final, dt = args
-    res = integrate_ensemble(system, states, (0.0, t_final), dt)
+    system, states, t_span, dt = args
+    res = integrate_ensemble(system, states, (0.0, t_span), dt)
     return res.final_state, res.escaped
 
 
-def basin_of_attraction(system, xlim, ylim, attractors, *, n=(200, 200), t_final=100.0,
+def basin_of_attraction(system, xlim, ylim, attractors, *, n=(200, 200), t_span=100.0,
                         dt=0.05, tol=0.1, base_state=None, dims=(0, 1), executor=None,
                         n_chunks=8, progress=False):
     """Label a grid of initial conditions by the point attractor each one reaches.
@@ -101,7 +101,7 @@ def basin_of_attraction(system, xlim, ylim, attractors, *, n=(200, 200), t_final
         The attractors (e.g. stable fixed points from :func:`nvlib.find_fixed_points`).
     n : int or (int, int)
         Grid points along x and y (each >= 2).
-    t_final, dt : float
+    t_span, dt : float
         Integration time and RK4 step.
     tol : float
         A final state within this Euclidean distance of an attractor is labelled with it.
@@ -142,7 +142,7 @@ def basin_of_attraction(system, xlim, ylim, attractors, *, n=(200, 200), t_final
     states[dims[1]] = Y.ravel()
     from .sweeps import map_parameters
     chunks = np.array_split(np.arange(states.shape[1]), max(1, int(n_chunks)) if (executor or progress) else 1)
-    jobs = [(system, states[:, idx], t_final, dt) for idx in chunks]
+    jobs = [(system, states[:, idx], t_span, dt) for idx in chunks]
     parts = map_parameters(_final_states, jobs, executor=executor, progress=progress,
                            desc="basin")
     final = np.concatenate([p[0] for p in parts], axis=1)

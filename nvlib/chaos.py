@@ -81,7 +81,7 @@ class LyapunovSpectrum:
         return lines
 
 
-def lyapunov_spectrum(system, x0, t_final, *, dt=0.01, t_transient=0.0, n_exponents=None,
+def lyapunov_spectrum(system, x0, t_span, *, dt=0.01, t_transient=0.0, n_exponents=None,
                       renorm_every=1, n_history=200, progress=False, max_amplitude=1e6):
     """Lyapunov spectrum of a flow or a map by Benettin's QR (Gram-Schmidt) method.
 
@@ -92,7 +92,7 @@ def lyapunov_spectrum(system, x0, t_final, *, dt=0.01, t_transient=0.0, n_expone
         discrete map (``system.is_map``).
     x0 : array_like
         Initial state.
-    t_final : float
+    t_span : float
         Averaging time after the transient (flows), or number of iterations (maps).
     dt : float
         RK4 step (flows).
@@ -120,7 +120,7 @@ def lyapunov_spectrum(system, x0, t_final, *, dt=0.01, t_transient=0.0, n_expone
     x = system.check_state(x0).copy()
     n = system.n_states
     k = n if n_exponents is None else int(check_real("n_exponents", n_exponents, 1, n))
-    t_final = check_real("t_final", t_final, 0, low_open=True)
+    t_span = check_real("t_span", t_span, 0, low_open=True)
     t_transient = check_real("t_transient", t_transient, 0)
     n_history = int(check_real("n_history", n_history, 1))
     is_map = getattr(system, "is_map", False)
@@ -128,7 +128,7 @@ def lyapunov_spectrum(system, x0, t_final, *, dt=0.01, t_transient=0.0, n_expone
     logs = np.zeros(k)
     if is_map:
         kern = _fast.map_tangent_kernel(system, k)
-        n_trans, n_total = int(t_transient), int(t_final)
+        n_trans, n_total = int(t_transient), int(t_span)
         if n_trans:
             done = kern(x, Q, system.p, n_trans, np.zeros(k), 0, max_amplitude)
             if done < n_trans:
@@ -142,7 +142,7 @@ def lyapunov_spectrum(system, x0, t_final, *, dt=0.01, t_transient=0.0, n_expone
         every = int(check_real("renorm_every", renorm_every, 1))
         kern = _fast.tangent_kernel(system, k)
         n_trans = int(round(t_transient / dt))
-        n_total = max(1, int(round(t_final / dt)))
+        n_total = max(1, int(round(t_span / dt)))
         if n_trans:
             done = kern(x, Q, system.p, 0.0, dt, n_trans, every, np.zeros(k), max_amplitude)
             if done < n_trans:

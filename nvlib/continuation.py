@@ -537,7 +537,7 @@ def _check_range(lam_range, lam0):
     return float(rng[0]), float(rng[1])
 
 
-def continuation(F, u0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1e-6,
+def continuation(F, x0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1e-6,
                  ds_max=0.1, lam_range=(-np.inf, np.inf), max_steps=500, direction=+1,
                  tol=1e-10, max_newton=12, stability=None, kind="equilibrium",
                  exclude_trivial=False, refine=True, param_name="λ", state_names=None):
@@ -588,7 +588,7 @@ def continuation(F, u0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
     ----------
     F : callable
         ``F(u, lam) -> array of shape (n,)`` with ``u`` of shape ``(n,)``.
-    u0 : array_like, shape (n,)
+    x0 : array_like, shape (n,)
         Guess of a solution at ``lam0`` (corrected by Newton first).
     lam0 : float
         Starting parameter value.
@@ -639,7 +639,7 @@ def continuation(F, u0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
     Raises
     ------
     ValueError
-        For an empty or non-finite ``u0``, a non-finite ``lam0``, ``ds <= 0`` or
+        For an empty or non-finite ``x0``, a non-finite ``lam0``, ``ds <= 0`` or
         outside ``[ds_min, ds_max]``, an unknown ``method`` or ``kind``, a bad
         ``lam_range`` or ``direction``, or ``F`` returning the wrong shape.
 
@@ -670,7 +670,7 @@ def continuation(F, u0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
     """
     if not callable(F):
         raise ValueError(f"`F` must be callable as F(u, lam), got {F!r}.")
-    u0 = np.atleast_1d(check_array("u0", u0, ndim=(0, 1)))
+    x0 = np.atleast_1d(check_array("x0", x0, ndim=(0, 1)))
     lam0 = check_real("lam0", lam0)
     if method not in _METHODS:
         raise ValueError(f"`method` must be one of {_METHODS}, got {method!r}.")
@@ -691,9 +691,9 @@ def continuation(F, u0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
         raise ValueError("`jac` must be callable as jac(u, lam) or None.")
     if stability is not None and not callable(stability):
         raise ValueError("`stability` must be callable as stability(u, lam) or None.")
-    n = u0.size
+    n = x0.size
     tr = _Tracer(F, jac, n, kind, stability, bool(exclude_trivial), tol, max_newton)
-    tr.residual(u0, lam0)                       # shape check: raises for a wrong F
+    tr.residual(x0, lam0)                       # shape check: raises for a wrong F
     labels = dict(param_name=str(param_name),
                   state_names=None if state_names is None else tuple(state_names))
 
@@ -712,9 +712,9 @@ def continuation(F, u0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
 
     # starting point
     try:
-        y0, _, Fu, Fl = tr.correct(np.append(u0, lam0), lam_fixed=lam0)
+        y0, _, Fu, Fl = tr.correct(np.append(x0, lam0), lam_fixed=lam0)
     except _Failure as exc:
-        return finish([], [], "failed", f"no solution found at lam0 = {lam0:g} from u0: {exc}.")
+        return finish([], [], "failed", f"no solution found at lam0 = {lam0:g} from x0: {exc}.")
     points = [_make_point(tr, y0, Fu, Fl, None, direction)]
     specials = []
 

@@ -142,8 +142,8 @@ def _make_fixed_point(system, x, t, success, message):
                       message=message, system=system)
 
 
-def find_fixed_point(system, x_guess, t=0.0, tol=1e-12):
-    """Solve F(x) = 0 from ``x_guess`` with :func:`scipy.optimize.root` and classify it.
+def find_fixed_point(system, x0, t=0.0, tol=1e-12):
+    """Solve F(x) = 0 from ``x0`` with :func:`scipy.optimize.root` and classify it.
 
     For a forced system the field is frozen at time ``t``. For a map (``system.is_map``,
     e.g. a :class:`~nvlib.maps.StroboscopicMap`, whose fixed points are the periodic
@@ -159,7 +159,7 @@ def find_fixed_point(system, x_guess, t=0.0, tol=1e-12):
     >>> fp.x.round(6), fp.kind
     (array([1., 0.]), 'stable focus')
     """
-    x_guess = system.check_state(x_guess, "x_guess")
+    x0 = system.check_state(x0, "x0")
     if getattr(system, "is_map", False):
         eye = np.eye(system.n_states)
 
@@ -171,11 +171,11 @@ def find_fixed_point(system, x_guess, t=0.0, tol=1e-12):
             return system.rhs(t, x)
         jac = (lambda x: system.jacobian(t, x)) if system.has_jacobian else None
     with np.errstate(all="ignore"):
-        sol = root(residual_fn, x_guess, jac=jac, tol=tol)
+        sol = root(residual_fn, x0, jac=jac, tol=tol)
     x = sol.x
     residual = np.abs(residual_fn(x)).max() if np.all(np.isfinite(x)) else np.inf
     ok = bool(sol.success and residual < 1e-8 * max(1.0, np.abs(x).max()))
-    msg = sol.message if ok else f"no fixed point found from {x_guess}: {sol.message} (|F| = {residual:.3g})"
+    msg = sol.message if ok else f"no fixed point found from {x0}: {sol.message} (|F| = {residual:.3g})"
     if not np.all(np.isfinite(x)):
         return FixedPoint(x=x, jacobian=np.full((system.n_states,) * 2, np.nan),
                           eigenvalues=np.full(system.n_states, np.nan, complex),

@@ -130,7 +130,7 @@ def check_superposition(system, f1, f2, *, alpha=3.0, t_span=(0.0, 10.0), input_
     x_rest = np.zeros(n)
 
     def response(f):
-        traj = simulate(driven(f), t_span, x_rest, t_eval=t_eval, rtol=rtol, atol=atol)
+        traj = simulate(driven(f), x_rest, t_span, t_eval=t_eval, rtol=rtol, atol=atol)
         if not traj.success:
             raise RuntimeError(f"check_superposition: {traj.message}")
         return traj.x[out]

@@ -333,7 +333,7 @@ class HyperplaneMap(DiscreteMap):
         # a start on the plane registers as a crossing at t = 0: then stop at the second one
         section.terminal = 2 if on_plane else 1
         section.direction = self.direction
-        traj = simulate(flow, self.t_max, x0, n_points=2, rtol=self.rtol, atol=self.rtol * 1e-2,
+        traj = simulate(flow, x0, self.t_max, n_points=2, rtol=self.rtol, atol=self.rtol * 1e-2,
                         events=section)
         times, states = traj.t_events[0], traj.extras["y_events"][0]
         keep = times > 1e-9 * max(1.0, self.t_max)

@@ -1332,7 +1332,7 @@ class ModelComparison:
         return lines
 
 
-def compare_models(exact_system, truncated_system, x0, t_end, **simulate_kwargs):
+def compare_models(exact_system, truncated_system, x0, t_span, **simulate_kwargs):
     """Integrate an exact and an approximate model from ``x0`` and return the difference.
 
     Parameters
@@ -1342,7 +1342,7 @@ def compare_models(exact_system, truncated_system, x0, t_end, **simulate_kwargs)
         ``eom.taylor(3).to_system(p)``).
     x0 : array_like
         Initial state.
-    t_end : float
+    t_span : float
         Duration (s).
     **simulate_kwargs
         Passed to :func:`nvlib.simulate` (``n_points``, ``rtol``, ...).
@@ -1355,12 +1355,12 @@ def compare_models(exact_system, truncated_system, x0, t_end, **simulate_kwargs)
     if tuple(exact_system.states) != tuple(truncated_system.states):
         raise ValueError(f"The systems must have the same states, got {exact_system.states} "
                          f"and {truncated_system.states}.")
-    t_end = check_real("t_end", t_end, 0, low_open=True)
+    t_span = check_real("t_span", t_span, 0, low_open=True)
     kwargs = dict(simulate_kwargs)
     t_eval = kwargs.pop("t_eval", None)
-    a = simulate(exact_system, t_end, x0, t_eval=t_eval, **kwargs)
+    a = simulate(exact_system, x0, t_span, t_eval=t_eval, **kwargs)
     kwargs.pop("n_points", None)
-    b = simulate(truncated_system, t_end, x0, t_eval=a.t, **kwargs)
+    b = simulate(truncated_system, x0, t_span, t_eval=a.t, **kwargs)
     n = min(a.x.shape[1], b.x.shape[1])
     err = b.x[:, :n] - a.x[:, :n]
     ok = a.success and b.success

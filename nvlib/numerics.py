@@ -450,7 +450,7 @@ def _check_mechanical(system, t0, x0):
                     "that form.")
 
 
-def fixed_step(system, t_span, x0, dt, method="rk4", *, sample_every=1, max_amplitude=1e6):
+def fixed_step(system, x0, t_span, dt, method="rk4", *, sample_every=1, max_amplitude=1e6):
     """Integrate ``system`` at a fixed step with a hand-written one-step scheme.
 
     For ``x' = f(t, x)`` and step ``h``:
@@ -477,10 +477,10 @@ def fixed_step(system, t_span, x0, dt, method="rk4", *, sample_every=1, max_ampl
     Parameters
     ----------
     system : System
-    t_span : float or (float, float)
-        Duration ``T`` from t = 0, or ``(t0, tf)`` with ``tf > t0``.
     x0 : array_like, shape (n_states,)
         Initial state (finite).
+    t_span : float or (float, float)
+        Duration ``T`` from t = 0, or ``(t0, tf)`` with ``tf > t0``.
     dt : float
         Step (> 0); adjusted slightly so that ``round((tf - t0)/dt)`` steps reach ``tf``
         exactly (the step used is ``traj.extras["dt"]``).
@@ -517,7 +517,7 @@ def fixed_step(system, t_span, x0, dt, method="rk4", *, sample_every=1, max_ampl
     --------
     >>> import nvlib as nv
     >>> from nvlib import numerics
-    >>> traj = numerics.fixed_step(nv.LinearSDOF(k=1.0), 1.0, [1.0, 0.0], 0.1, "rk4")
+    >>> traj = numerics.fixed_step(nv.LinearSDOF(k=1.0), [1.0, 0.0], 1.0, 0.1, "rk4")
     >>> round(float(traj["x"][-1]), 6), traj.nfev
     (0.540303, 40)
     """
@@ -648,7 +648,7 @@ def convergence_order(step_sizes, errors):
 
 @dataclass(frozen=True, repr=False)
 class OrderStudy:
-    """Result of :func:`global_error`: global error at ``t_end`` against the step.
+    """Result of :func:`global_error`: global error at ``t_span`` against the step.
 
     Attributes
     ----------
@@ -656,7 +656,7 @@ class OrderStudy:
     dt : ndarray
         Steps actually used (see :func:`fixed_step`).
     error : ndarray
-        Max-norm error of the state at ``t_end``.
+        Max-norm error of the state at ``t_span``.
     nfev : ndarray of int
         Rule evaluations of each run.
     order : float
@@ -680,31 +680,31 @@ class OrderStudy:
         kwargs.setdefault("marker", "o")
         lines = ax.loglog(self.dt, self.error, **kwargs)
         ax.set_xlabel("step h")
-        ax.set_ylabel("global error at t_end")
+        ax.set_ylabel("global error at t_span")
         return lines
 
 
-def global_error(system, method, dts, t_end, x0, exact):
-    """Global error of :func:`fixed_step` at ``t_end`` for several steps.
+def global_error(system, x0, t_span, method, dts, exact):
+    """Global error of :func:`fixed_step` at ``t_span`` for several steps.
 
     Parameters
     ----------
     system : System
+    x0 : array_like
+        Initial state.
+    t_span : float
+        Integration from t = 0 to ``t_span`` (> 0).
     method : str
         One of :data:`FIXED_STEP_METHODS`.
     dts : array_like
         Steps (> 0), at least two different.
-    t_end : float
-        Integration from t = 0 to ``t_end`` (> 0).
-    x0 : array_like
-        Initial state.
     exact : callable or array_like
-        ``exact(t) -> state`` (shape (n_states,)) or the exact state at ``t_end``.
+        ``exact(t) -> state`` (shape (n_states,)) or the exact state at ``t_span``.
 
     Returns
     -------
     OrderStudy
-        Errors are ``max_i |x_i(t_end) - exact_i|``; ``order`` their log-log slope.
+        Errors are ``max_i |x_i(t_span) - exact_i|``; ``order`` their log-log slope.
 
     Raises
     ------
@@ -717,7 +717,7 @@ def global_error(system, method, dts, t_end, x0, exact):
     >>> from nvlib import numerics
     >>> osc = nv.LinearSDOF(k=1.0)
     >>> exact = lambda t: [np.cos(t), -np.sin(t)]
-    >>> study = numerics.global_error(osc, "heun", [0.02, 0.01, 0.005], 5.0, [1, 0], exact)
+    >>> study = numerics.global_error(osc, [1, 0], 5.0, "heun", [0.02, 0.01, 0.005], exact)
     >>> round(study.order, 1)
     2.0
     """
@@ -726,15 +726,15 @@ def global_error(system, method, dts, t_end, x0, exact):
     dts = check_array("dts", dts, ndim=1, min_size=2)
     if np.any(dts <= 0):
         raise ValueError("All `dts` must be positive.")
-    t_end = check_real("t_end", t_end, 0, low_open=True)
+    t_span = check_real("t_span", t_span, 0, low_open=True)
     x0 = system.check_state(x0)
-    ref = exact(t_end) if callable(exact) else exact
+    ref = exact(t_span) if callable(exact) else exact
     ref = check_array("exact", ref, ndim=1)
     if ref.size != system.n_states:
         raise ValueError(f"`exact` must give {system.n_states} state components, got {ref.size}.")
     used, errs, nfev = [], [], []
     for dt in dts:
-        traj = fixed_step(system, t_end, x0, float(dt), method)
+        traj = fixed_step(system, x0, t_span, float(dt), method)
         if not traj.success:
             raise ValueError(f"The run with dt = {dt:g} did not complete ({traj.status}); use "
                              "smaller `dts`.")

@@ -91,8 +91,8 @@ class PeriodicOrbit:
         from .simulate import simulate
         n_points = int(check_real("n_points", n_points, 3))
         if n_points not in self._cache:
-            self._cache[n_points] = simulate(self.system, (self.t0, self.t0 + self.period),
-                                             self.x0, n_points=n_points, rtol=self.rtol,
+            self._cache[n_points] = simulate(self.system, self.x0,
+                                             (self.t0, self.t0 + self.period), n_points=n_points, rtol=self.rtol,
                                              atol=self.atol)
         return self._cache[n_points]
 
@@ -144,7 +144,7 @@ def _failed(system, x, T, t0, flow, autonomous, tol, status, message, it, res, r
                          residual_norm=float(res), rtol=rtol, atol=atol)
 
 
-def shoot(system, x0_guess, *, period=None, period_guess=None, phase_index=0, tol=1e-10,
+def shoot(system, x0, *, period=None, period_guess=None, phase_index=0, tol=1e-10,
           max_iter=30, rtol=1e-10, atol=1e-12, t0=0.0, stability_tol=1e-6,
           max_amplitude=1e6):
     r"""Find a periodic orbit by shooting: Newton's method on the periodicity condition.
@@ -163,7 +163,7 @@ def shoot(system, x0_guess, *, period=None, period_guess=None, phase_index=0, to
     **Autonomous systems** (no period; ``period_guess`` given): the unknowns are
     :math:`(\mathbf x_0, T)`.  Any point of the orbit would do, so a *Poincaré-section
     phase condition* pins one: component :math:`k` = ``phase_index`` of
-    :math:`\mathbf x_0` stays at its value in ``x0_guess``, :math:`x_{0,k} = c`.  The
+    :math:`\mathbf x_0` stays at its value in ``x0``, :math:`x_{0,k} = c`.  The
     bordered Newton system is
 
     .. math::
@@ -174,7 +174,7 @@ def shoot(system, x0_guess, *, period=None, period_guess=None, phase_index=0, to
         = -\begin{bmatrix} \boldsymbol\varphi_T(\mathbf x_0) - \mathbf x_0 \\
                            x_{0,k} - c \end{bmatrix}.
 
-    Choose ``phase_index`` and ``x0_guess`` so that the orbit crosses the section
+    Choose ``phase_index`` and ``x0`` so that the orbit crosses the section
     :math:`x_k = c` transversally (:math:`f_k \ne 0` there), e.g. ``v = 0`` at a turning
     point of an oscillator; a tangential section makes the matrix singular.
 
@@ -185,7 +185,7 @@ def shoot(system, x0_guess, *, period=None, period_guess=None, phase_index=0, to
     Parameters
     ----------
     system : System
-    x0_guess : array_like, shape (n_states,)
+    x0 : array_like, shape (n_states,)
         Initial guess of the state at ``t0`` (e.g. from harmonic balance, or the end of a
         long simulation).
     period : float, optional
@@ -218,7 +218,7 @@ def shoot(system, x0_guess, *, period=None, period_guess=None, phase_index=0, to
     Raises
     ------
     ValueError
-        For a malformed ``x0_guess``, a period or ``period_guess`` not > 0, a missing
+        For a malformed ``x0``, a period or ``period_guess`` not > 0, a missing
         ``period_guess`` for an autonomous system, both ``period`` and ``period_guess``,
         a bad ``phase_index`` or tolerances out of range.
 
@@ -244,7 +244,7 @@ def shoot(system, x0_guess, *, period=None, period_guess=None, phase_index=0, to
     rtol, atol, tol = _check_common(system, rtol, atol, tol)
     stability_tol = check_real("stability_tol", stability_tol, 0, 1, low_open=True,
                                high_open=True)
-    x = system.check_state(x0_guess, "x0_guess")
+    x = system.check_state(x0, "x0")
     t0 = check_real("t0", t0)
     max_iter = int(check_real("max_iter", max_iter, 1))
     max_amplitude = check_real("max_amplitude", max_amplitude, 0, low_open=True)

@@ -112,7 +112,7 @@ def _time_span(t_span):
     return t0, tf
 
 
-def simulate(system, t_span, x0, *, t_eval=None, n_points=2001, method="DOP853",
+def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
              rtol=1e-9, atol=1e-12, max_step=np.inf, max_amplitude=1e6, events=None):
     """Integrate ``system`` from ``x0`` over ``t_span`` with :func:`scipy.integrate.solve_ivp`.
 
@@ -120,10 +120,10 @@ def simulate(system, t_span, x0, *, t_eval=None, n_points=2001, method="DOP853",
     ----------
     system : System
         Any nvlib system.
-    t_span : float or (float, float)
-        Duration ``T`` (from t = 0) or interval ``(t0, tf)`` in s.
     x0 : array_like, shape (n_states,)
         Initial state (finite).
+    t_span : float or (float, float)
+        Duration ``T`` (from t = 0) or interval ``(t0, tf)`` in s.
     t_eval : array_like, optional
         Output times; default ``n_points`` evenly spaced samples.
     method : str
@@ -150,7 +150,7 @@ def simulate(system, t_span, x0, *, t_eval=None, n_points=2001, method="DOP853",
     Examples
     --------
     >>> import nvlib as nv
-    >>> traj = nv.simulate(nv.LinearSDOF(m=1, c=0.2, k=4), 10.0, [1.0, 0.0])
+    >>> traj = nv.simulate(nv.LinearSDOF(m=1, c=0.2, k=4), [1.0, 0.0], 10.0)
     >>> traj.status, traj.x.shape
     ('completed', (2, 2001))
     """
@@ -285,11 +285,11 @@ class Oscillation:
         return artists
 
 
-def measure_oscillation(system, x0, t_end, *, observe=0, rtol=1e-11, atol=1e-12, skip=0.0,
+def measure_oscillation(system, x0, t_span, *, observe=0, rtol=1e-11, atol=1e-12, t_transient=0.0,
                         n_points=2001, method="DOP853"):
     r"""Maxima, minima, period and frequency of one state of a simulated oscillation.
 
-    The system is integrated once with :func:`simulate` from ``x0`` over (0, t_end).  An
+    The system is integrated once with :func:`simulate` from ``x0`` over (0, t_span).  An
     extremum of the observed state x_i is a zero of its rate of change, the i-th component
     of the rule,
 
@@ -306,16 +306,16 @@ def measure_oscillation(system, x0, t_end, *, observe=0, rtol=1e-11, atol=1e-12,
         Any nvlib system.
     x0 : array_like, shape (n_states,)
         Initial state at t = 0.
-    t_end : float
+    t_span : float
         Duration of the simulation in s, > 0; it must hold at least two maxima after
-        ``skip``.
+        ``t_transient``.
     observe : int or str
         The observed state (index or name).
     rtol, atol : float
         Solver tolerances (tight by default: the event times inherit the accuracy of the
         solution).
-    skip : float
-        Transient in s: extrema at t <= skip are ignored, 0 <= skip < t_end.  An extremum
+    t_transient : float
+        Transient in s: extrema at t <= t_transient are ignored, 0 <= t_transient < t_span.  An extremum
         at the start itself (a release from rest) is never counted.
     n_points : int
         Samples of the stored trajectory (used by ``.plot()`` only; 2 is fastest).
@@ -326,13 +326,13 @@ def measure_oscillation(system, x0, t_end, *, observe=0, rtol=1e-11, atol=1e-12,
     -------
     Oscillation
         With ``success=False`` and status ``"too_few_maxima"`` when fewer than two maxima
-        are found (``t_end`` too short, or no oscillation), or with the status of the
+        are found (``t_span`` too short, or no oscillation), or with the status of the
         simulation when it escaped or failed.
 
     Raises
     ------
     ValueError
-        For a bad ``t_end``, ``skip``, ``observe``, tolerance or ``x0``.
+        For a bad ``t_span``, ``t_transient``, ``observe``, tolerance or ``x0``.
 
     Examples
     --------
@@ -341,8 +341,8 @@ def measure_oscillation(system, x0, t_end, *, observe=0, rtol=1e-11, atol=1e-12,
     >>> osc.success, round(osc.period, 9), round(osc.amplitude, 9)
     (True, 3.141592654, 1.0)
     """
-    t_end = check_real("t_end", t_end, 0.0, low_open=True)
-    skip = check_real("skip", skip, 0.0, t_end, high_open=True)
+    t_span = check_real("t_span", t_span, 0.0, low_open=True)
+    t_transient = check_real("t_transient", t_transient, 0.0, t_span, high_open=True)
     if isinstance(observe, (bool, np.bool_)):
         raise ValueError(f"`observe` must be a state index or name, got {observe!r}.")
     if isinstance(observe, (int, np.integer)):
@@ -368,9 +368,9 @@ def measure_oscillation(system, x0, t_end, *, observe=0, rtol=1e-11, atol=1e-12,
         return rate(t, x)
     minimum.direction = 1.0
 
-    traj = simulate(system, t_end, x0, n_points=n_points, method=method, rtol=rtol, atol=atol,
+    traj = simulate(system, x0, t_span, n_points=n_points, method=method, rtol=rtol, atol=atol,
                     events=[maximum, minimum])
-    t_start = skip if skip > 0 else 1e-12 * t_end
+    t_start = t_transient if t_transient > 0 else 1e-12 * t_span
 
     def picked(k):
         t = np.asarray(traj.t_events[k], dtype=float)
@@ -391,7 +391,7 @@ def measure_oscillation(system, x0, t_end, *, observe=0, rtol=1e-11, atol=1e-12,
     elif t_max.size < 2:
         success, status = False, "too_few_maxima"
         message = (f"Only {t_max.size} maximum/maxima of {system.states[i]!r} found in "
-                   f"({skip:g}, {t_end:g}] s: at least two are needed (increase `t_end`).")
+                   f"({t_transient:g}, {t_span:g}] s: at least two are needed (increase `t_span`).")
     else:
         period = float((t_max[-1] - t_max[0]) / (t_max.size - 1))
         frequency = 2.0 * np.pi / period

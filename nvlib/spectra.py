@@ -508,14 +508,14 @@ def amplitude_spectrum(t, x, *, window=None, detrend="mean"):
                     window=name, detrend=detrend)
 
 
-def steady_state_spectrum(system, x0, *, n_transient=100, n_periods=64, samples_per_period=64,
+def steady_state_spectrum(system, x0, *, n_transient=100, n_periods=64, steps_per_period=64,
                           state=0, rtol=1e-10, atol=1e-12, window=None, detrend="mean",
                           method="DOP853"):
     """Spectrum of the steady response of a periodically forced system.
 
     Integrates ``system`` from ``x0`` with :func:`nvlib.simulate` for ``n_transient``
     forcing periods T, then samples ``n_periods`` further periods at
-    ``samples_per_period`` points per period (the end point excluded), so that the record
+    ``steps_per_period`` points per period (the end point excluded), so that the record
     spans exactly ``n_periods`` T and every harmonic k Omega = 2 pi k / T falls on bin
     ``k * n_periods``.
 
@@ -532,8 +532,8 @@ def steady_state_spectrum(system, x0, *, n_transient=100, n_periods=64, samples_
     n_periods : int
         Periods analysed (>= 1).  Use a multiple of q to read a sub-harmonic of order 1/q on
         a bin (e.g. 48 or 96 for both 1/2 and 1/3), and of the response period in general.
-    samples_per_period : int
-        Samples per forcing period (>= 4); harmonics up to ``samples_per_period / 2``
+    steps_per_period : int
+        Samples per forcing period (>= 4); harmonics up to ``steps_per_period / 2``
         times Omega are resolved.
     state : int or str
         The state analysed (default the first, usually the displacement).
@@ -575,13 +575,13 @@ def steady_state_spectrum(system, x0, *, n_transient=100, n_periods=64, samples_
     x0 = system.check_state(x0)
     n_transient = int(check_real("n_transient", n_transient, 0))
     n_periods = int(check_real("n_periods", n_periods, 1))
-    spp = int(check_real("samples_per_period", samples_per_period, 4))
+    spp = int(check_real("steps_per_period", steps_per_period, 4))
     k = system.state_index(state)
     N = n_periods * spp
     t_start = n_transient * T
     t_eval = t_start + T * np.arange(N) / spp
     t_end = t_start + n_periods * T
-    traj = simulate(system, (0.0, t_end), x0, t_eval=t_eval, rtol=rtol, atol=atol,
+    traj = simulate(system, x0, (0.0, t_end), t_eval=t_eval, rtol=rtol, atol=atol,
                     method=method)
     W = 2 * math.pi / T
     if not traj.success or traj.t.size != N:

@@ -99,7 +99,7 @@ class Sweep:
 
 
 def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n_record=10,
-                    observe=0, direction="up", points_per_period=40, rtol=1e-8,
+                    observe=0, direction="up", steps_per_period=40, rtol=1e-8,
                     progress=False, method="adaptive"):
     """Step a parameter through ``values`` and record the steady amplitude at each step.
 
@@ -118,16 +118,16 @@ def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n
     observe : str or int
         State whose amplitude is recorded.
     direction : {"up", "down"}
-    points_per_period : int
+    steps_per_period : int
         Samples per recorded forcing period (>= 4); with ``method="rk4"`` also the
         integration steps per period.
     rtol : float
         Relative tolerance of the adaptive integration (absolute: ``rtol * 1e-3``).
     method : {"adaptive", "rk4"}
         ``"adaptive"``: :func:`nvlib.simulate` (solve_ivp) at every step.  ``"rk4"``: the
-        fixed-step classical RK4 of :func:`nvlib.integrate_ensemble` with ``points_per_period``
+        fixed-step classical RK4 of :func:`nvlib.integrate_ensemble` with ``steps_per_period``
         steps per period (``rtol`` unused; global error about
-        ``(2 pi / points_per_period)**4``).  For a rule numba compiles (the nvlib models) a
+        ``(2 pi / steps_per_period)**4``).  For a rule numba compiles (the nvlib models) a
         step then costs well under a millisecond after a one-off compilation of 1-2 s, so
         long transients and fine grids become cheap; other rules use the slower numpy path.
 
@@ -143,7 +143,7 @@ def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n
     values = np.sort(values) if direction == "up" else np.sort(values)[::-1]
     n_transient = int(check_real("n_transient", n_transient, 0))
     n_record = int(check_real("n_record", n_record, 1))
-    points_per_period = int(check_real("points_per_period", points_per_period, 4))
+    steps_per_period = int(check_real("steps_per_period", steps_per_period, 4))
     if method not in ("adaptive", "rk4"):
         raise ValueError(f"`method` must be 'adaptive' or 'rk4', got {method!r}.")
     idx = system.state_index(observe)
@@ -157,16 +157,16 @@ def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n
             raise ValueError(f"{sys_v!r} is not periodically forced at {param} = {val:g}.")
         if method == "rk4":
             run = integrate_ensemble(sys_v, x, (0.0, (n_transient + n_record) * T),
-                                     T / points_per_period, sample_every=1)
+                                     T / steps_per_period, sample_every=1)
             if not run.success:
                 success, message = False, f"stopped at {param} = {val:g}: {run.message}"
                 break
-            xs = run.x[n_transient * points_per_period:, idx, 0]
+            xs = run.x[n_transient * steps_per_period:, idx, 0]
             final = run.final_state[:, 0]
         else:
-            traj = simulate(sys_v, (0.0, (n_transient + n_record) * T), x,
+            traj = simulate(sys_v, x, (0.0, (n_transient + n_record) * T),
                             t_eval=np.linspace(n_transient * T, (n_transient + n_record) * T,
-                                               n_record * points_per_period + 1), rtol=rtol,
+                                               n_record * steps_per_period + 1), rtol=rtol,
                             atol=rtol * 1e-3)
             if not traj.success:
                 success, message = False, f"stopped at {param} = {val:g}: {traj.message}"

@@ -159,7 +159,7 @@ class Explorer:
 # ---------------------------------------------------------------------------------------
 # Explorers used in the lectures
 # ---------------------------------------------------------------------------------------
-def free_response_explorer(m=1.0, k=100.0, t_end=3.0):
+def free_response_explorer(m=1.0, k=100.0, t_span=3.0):
     """Lecture 1.1: total response of m x'' + c x' + k x = F sin(omega t) from rest.
 
     Controls: damping ratio, frequency ratio and force amplitude.  The closed form
@@ -167,7 +167,7 @@ def free_response_explorer(m=1.0, k=100.0, t_end=3.0):
     """
     from .linear import forced_response, steady_state
     wn = math.sqrt(k / m)
-    t = np.linspace(0.0, t_end, 1200)
+    t = np.linspace(0.0, t_span, 1200)
 
     def draw(ax, zeta, r, F):
         c = 2 * zeta * math.sqrt(k * m)
@@ -320,11 +320,11 @@ class EquationExplorer(Explorer):
 
     def _draw(self, axes, **values):
         from .simulate import simulate
-        model, x0, t_end = self.equations[self.selector.value]
+        model, x0, t_span = self.equations[self.selector.value]
         model = model.with_params(**values)
         # rtol 1e-5 keeps the drawn curve within ~1e-4 of a tight solution (invisible at
         # this size) at half the cost of 1e-7: the redraw stays under 100 ms
-        traj = simulate(model, t_end, x0, n_points=self.n_points, rtol=1e-5, atol=1e-8)
+        traj = simulate(model, x0, t_span, n_points=self.n_points, rtol=1e-5, atol=1e-8)
         ax1, ax2 = axes
         traj.plot(ax=ax1, lw=0.9)
         half = traj.t >= traj.t[-1] / 2
@@ -366,7 +366,7 @@ def equation_explorer():
 # ---------------------------------------------------------------------------------------
 # Module 5: live basins and Poincare sections (compiled ensemble kernels)
 # ---------------------------------------------------------------------------------------
-def basin_explorer(n=90, t_final=40.0):
+def basin_explorer(n=90, t_span=40.0):
     """Lecture 5.3: basins of the unforced two-well Duffing recomputed as damping changes.
 
     x'' + delta x' - x + x^3 = 0 on an ``n`` x ``n`` grid of initial conditions in
@@ -380,7 +380,7 @@ def basin_explorer(n=90, t_final=40.0):
     def draw(ax, delta):
         duff = Duffing(delta=delta, alpha=-1.0, beta=1.0)
         basin = basin_of_attraction(duff, (-2, 2), (-2, 2), [[-1.0, 0.0], [1.0, 0.0]], n=n,
-                                    t_final=t_final, dt=0.05, tol=0.15)
+                                    t_span=t_span, dt=0.05, tol=0.15)
         basin.plot(ax=ax)
         ax.set_title(f"δ = {delta:.3g}: basin of x = -1 (blue) and x = +1 (orange); "
                      f"unresolved {basin.unresolved_fraction:.1%}", fontsize="small")
@@ -433,12 +433,12 @@ def integrator_explorer(method="rk4", dt=0.25, periods=5):
     if not 1 <= periods <= 20:
         raise ValueError(f"`periods` = {periods!r} is outside the allowed range [1, 20].")
     osc = LinearSDOF(m=1.0, k=1.0)
-    t_end = 2 * math.pi * periods
-    t_fine = np.linspace(0.0, t_end, 600)
+    t_span = 2 * math.pi * periods
+    t_fine = np.linspace(0.0, t_span, 600)
 
     def draw(axes, dt, method):
         ax1, ax2 = axes
-        traj = fixed_step(osc, t_end, [1.0, 0.0], dt, method, max_amplitude=1e12)
+        traj = fixed_step(osc, [1.0, 0.0], t_span, dt, method, max_amplitude=1e12)
         x, v = traj.x
         err = np.abs(x - np.cos(traj.t)).max()
         dE = 0.5 * (x * x + v * v) - 0.5
@@ -556,7 +556,7 @@ def pendulum_truncation_explorer(theta0=60.0, periods=3.0, g=9.81, l=1.0):
         ax1, ax2 = axes
         a = math.radians(theta0)
         for model, label, color in models:
-            tr = simulate(model, t[-1], [a, 0.0], t_eval=t, rtol=1e-7, atol=1e-9,
+            tr = simulate(model, [a, 0.0], t[-1], t_eval=t, rtol=1e-7, atol=1e-9,
                           max_amplitude=escape)
             ax1.plot(tr.t / T0, np.degrees(tr.x[0]), color=color, lw=1.2,
                      ls="-" if color == "k" else "--",
@@ -768,7 +768,7 @@ def action_explorer(t2=0.8, k=1, theta0=1.0, g=9.81, l=1.0, eta_max=0.4, n_nodes
         fine = np.linspace(0.0, t2, 161)
         times = np.concatenate([fine, nodes])
         order = np.argsort(times)
-        traj = simulate(pend, (0.0, t2), [theta0, 0.0], t_eval=times[order], rtol=1e-11,
+        traj = simulate(pend, [theta0, 0.0], (0.0, t2), t_eval=times[order], rtol=1e-11,
                         atol=1e-12)
         x = np.empty_like(traj.x)
         x[:, order] = traj.x
@@ -819,7 +819,7 @@ def action_explorer(t2=0.8, k=1, theta0=1.0, g=9.81, l=1.0, eta_max=0.4, n_nodes
     return Explorer(draw, controls, ncols=2, figsize=(9.5, 3.6))
 
 
-def ordering_explorer(zeta=0.5, alpha=1.0, t_end=120.0):
+def ordering_explorer(zeta=0.5, alpha=1.0, t_span=120.0):
     """Lecture 10 (2.7): soft (Eq. 1.3.8) against hard (Eq. 1.3.9) forcing at the same eps.
 
     x'' + x + 2 eps zeta x' + eps alpha x^3 = eps f cos(Omega t) (left, soft) and
@@ -847,17 +847,17 @@ def ordering_explorer(zeta=0.5, alpha=1.0, t_end=120.0):
         raise ValueError(f"`zeta` = {zeta!r} is outside the allowed range (0, 2].")
     if not -2.0 <= alpha <= 5.0:
         raise ValueError(f"`alpha` = {alpha!r} is outside the allowed range [-2, 5].")
-    if not 10.0 <= t_end <= 1000.0:
-        raise ValueError(f"`t_end` = {t_end!r} is outside the allowed range [10, 1000].")
+    if not 10.0 <= t_span <= 1000.0:
+        raise ValueError(f"`t_span` = {t_span!r} is outside the allowed range [10, 1000].")
     dt = 0.02
-    every = max(1, int(round(t_end / dt / 600)))
+    every = max(1, int(round(t_span / dt / 600)))
 
     def draw(axes, eps, r, f):
         ax1, ax2 = axes
         hard_ok = abs(1.0 - r * r) >= 0.1
         lam = f / (1.0 - r * r) if hard_ok else 0.0
         model = StronglyForcedDuffing(eps=eps, zeta=zeta, alpha=alpha, f=f, Omega=r)
-        run = integrate_ensemble(model, np.array([[0.0, lam], [0.0, 0.0]]), (0.0, t_end), dt,
+        run = integrate_ensemble(model, np.array([[0.0, lam], [0.0, 0.0]]), (0.0, t_span), dt,
                                  sample_every=every, params={"f": [eps * f, f]},
                                  max_amplitude=1e3)
         t, xs, xh = run.t, run.x[:, 0, 0], run.x[:, 0, 1]
@@ -897,7 +897,7 @@ def ordering_explorer(zeta=0.5, alpha=1.0, t_end=120.0):
     return Explorer(draw, controls, ncols=2, figsize=(9.0, 3.4))
 
 
-def spring_pendulum_explorer(ratio=2.0, stretch=0.05, theta0=0.005, t_end=100.0, r0=1.0,
+def spring_pendulum_explorer(ratio=2.0, stretch=0.05, theta0=0.005, t_span=100.0, r0=1.0,
                              dt=0.01):
     """Lecture 05 (2.2): energy exchange of the spring pendulum near the 2:1 resonance.
 
@@ -906,7 +906,7 @@ def spring_pendulum_explorer(ratio=2.0, stretch=0.05, theta0=0.005, t_end=100.0,
     from rest with the spring stretched by ``stretch`` (m) beyond r0 and a small swing seed
     ``theta0`` (rad).  Left: the shares E_r/(E_r + E_theta) and E_theta/(E_r + E_theta) of
     the two linear modes (:meth:`~nvlib.models.SpringPendulum.modal_energies`) over
-    ``t_end`` s.  Right: the path of the bob.  The Mathieu band of the first-order theory,
+    ``t_span`` s.  Right: the path of the bob.  The Mathieu band of the first-order theory,
     abs(ratio - 2) < (ratio^2 - 1) stretch / (2 r0), is quoted in the title.  Integrated
     with the compiled fixed-step RK4 of :func:`nvlib.integrate_ensemble` (step ``dt``), so
     a redraw stays well under 100 ms once the kernel is compiled (first draw).
@@ -917,23 +917,23 @@ def spring_pendulum_explorer(ratio=2.0, stretch=0.05, theta0=0.005, t_end=100.0,
     from .models import SpringPendulum
     if not 0.0 < theta0 <= 0.5:
         raise ValueError(f"`theta0` = {theta0!r} is outside the allowed range (0, 0.5] rad.")
-    if not 1.0 <= t_end <= 400.0:
-        raise ValueError(f"`t_end` = {t_end!r} is outside the allowed range [1, 400] s.")
+    if not 1.0 <= t_span <= 400.0:
+        raise ValueError(f"`t_span` = {t_span!r} is outside the allowed range [1, 400] s.")
     if not (r0 > 0 and 0 < dt <= 0.05):
         raise ValueError(f"`r0` must be > 0 and `dt` in (0, 0.05] s, got {r0!r}, {dt!r}.")
-    every = max(1, int(round(t_end / dt / 2000)))       # about 2000 samples drawn
+    every = max(1, int(round(t_span / dt / 2000)))       # about 2000 samples drawn
 
     def draw(axes, ratio, stretch):
         ax1, ax2 = axes
         pend = SpringPendulum.tuned(ratio, r0=r0)
-        run = integrate_ensemble(pend, [r0 + stretch, 0.0, theta0, 0.0], (0.0, t_end), dt,
+        run = integrate_ensemble(pend, [r0 + stretch, 0.0, theta0, 0.0], (0.0, t_span), dt,
                                  sample_every=every)
         x = run.x[:, :, 0].T
         e_r, e_th = pend.modal_energies(x)
         total = e_r + e_th
         ax1.plot(run.t, e_r / total, color="tab:blue", lw=1.0, label="spring mode E_r")
         ax1.plot(run.t, e_th / total, color="tab:red", lw=1.0, label="swing mode E_θ")
-        ax1.set_xlim(0.0, t_end)
+        ax1.set_xlim(0.0, t_span)
         ax1.set_ylim(-0.02, 1.25)
         ax1.set_xlabel("t [s]")
         ax1.set_ylabel("share of the modal energy")
@@ -1041,7 +1041,7 @@ def _hopf_lienard_rule(t, x, p):
     return (y_, -x_ + (p.mu + p.c * x_ * x_ - x_ * x_ * x_ * x_) * y_)
 
 
-def hopf_normal_form_explorer(t_end=150.0, mu=0.05, c=-1.0):
+def hopf_normal_form_explorer(t_span=150.0, mu=0.05, c=-1.0):
     """Lecture 3.9: Hopf normal form of x'' - (mu + c x^2 - x^4) x' + x = 0.
 
     The origin loses stability at mu = 0 with omega = 1.  The Hopf normal form of
@@ -1053,7 +1053,7 @@ def hopf_normal_form_explorer(t_end=150.0, mu=0.05, c=-1.0):
     the subcritical case.  Controls: mu in [-0.2, 0.2] and c in [-2, 2].
 
     Left: phase portrait with six trajectories from (x0, 0), integrated together by
-    :func:`nvlib.integrate_ensemble` (compiled RK4, step 0.05, up to ``t_end``), and the
+    :func:`nvlib.integrate_ensemble` (compiled RK4, step 0.05, up to ``t_span``), and the
     predicted cycle (solid stable, dashed unstable).  Right: the amplitude-mu diagram of the
     normal form (:meth:`~nvlib.perturbation.HopfNormalForm.plot`), the first-order
     averaging branches including the x^4 term (a^2 = c +/- sqrt(c^2 + 8 mu), thin grey) and,
@@ -1064,7 +1064,7 @@ def hopf_normal_form_explorer(t_end=150.0, mu=0.05, c=-1.0):
 
     Parameters
     ----------
-    t_end : float
+    t_span : float
         Integration time in s, in [20, 500].
     mu, c : float
         Initial slider values, in [-0.2, 0.2] and [-2, 2].
@@ -1075,14 +1075,14 @@ def hopf_normal_form_explorer(t_end=150.0, mu=0.05, c=-1.0):
     from .perturbation import normal_form_hopf
     from .plotting import plot_branch
     from .systems import System
-    if not 20.0 <= t_end <= 500.0:
-        raise ValueError(f"`t_end` = {t_end!r} is outside the allowed range [20, 500].")
+    if not 20.0 <= t_span <= 500.0:
+        raise ValueError(f"`t_span` = {t_span!r} is outside the allowed range [20, 500].")
     if not -0.2 <= mu <= 0.2:
         raise ValueError(f"`mu` = {mu!r} is outside the allowed range [-0.2, 0.2].")
     if not -2.0 <= c <= 2.0:
         raise ValueError(f"`c` = {c!r} is outside the allowed range [-2, 2].")
     xs, ys, ms, cs = sp.symbols("x y mu c", real=True)
-    hopf = normal_form_hopf((ys, -xs + (ms + cs * xs**2 - xs**4) * ys), (xs, ys), parameter=ms)
+    hopf = normal_form_hopf((ys, -xs + (ms + cs * xs**2 - xs**4) * ys), (xs, ys), param=ms)
     a_of_c = sp.lambdify(cs, hopf.a)                   # c/8
     d = float(hopf.d)                                  # 1/2
     system = System(_hopf_lienard_rule, states=("x", "y"), params={"mu": mu, "c": c},
@@ -1096,7 +1096,7 @@ def hopf_normal_form_explorer(t_end=150.0, mu=0.05, c=-1.0):
 
     def draw(axes, mu, c):
         ax1, ax2 = axes
-        run = integrate_ensemble(system.with_params(mu=mu, c=c), x0, (0.0, t_end), dt,
+        run = integrate_ensemble(system.with_params(mu=mu, c=c), x0, (0.0, t_span), dt,
                                  sample_every=every, max_amplitude=50.0)
         X, Y = run.x[:, 0, :], run.x[:, 1, :]
         for j, col in enumerate(colors):
@@ -1134,7 +1134,7 @@ def hopf_normal_form_explorer(t_end=150.0, mu=0.05, c=-1.0):
                             label="averaging with x⁴ term" if sign > 0 else None)
         amp = 0.5 * (np.nanmax(X[-n_last:], axis=0) - np.nanmin(X[-n_last:], axis=0))
         ax2.plot(np.full(amp.size, mu), amp, "o", ms=4, color="tab:red", zorder=6,
-                 markerfacecolor="white", label=f"trajectories at t = {t_end:g}")
+                 markerfacecolor="white", label=f"trajectories at t = {t_span:g}")
         ax2.axvline(mu, color="tab:red", lw=0.8, ls=":")
         ax2.set_xlim(-0.2, 0.2)
         ax2.set_ylim(0.0, 2.5)
@@ -1147,7 +1147,7 @@ def hopf_normal_form_explorer(t_end=150.0, mu=0.05, c=-1.0):
         ax2.set_xlabel("μ")
         ax2.set_ylabel("amplitude")
         keep = [h for h in ax2.get_lines() if h.get_label() in
-                ("limit cycle", "averaging with x⁴ term", f"trajectories at t = {t_end:g}")]
+                ("limit cycle", "averaging with x⁴ term", f"trajectories at t = {t_span:g}")]
         ax2.legend(handles=keep, loc="upper left", fontsize="x-small")
         ax2.set_title(f"first Lyapunov coefficient l1 = c/8 = {a:.3g}", fontsize="medium")
 
@@ -1332,13 +1332,13 @@ def multiple_scales_free_explorer(t_max=300.0, dt=0.02):
 
     def draw(axes, eps, mu, a0, system):
         ax1, ax2 = axes
-        t_end = float(np.clip(5.0 / eps, 30.0, t_max))
+        t_span = float(np.clip(5.0 / eps, 30.0, t_max))
         k3, cv, cr = specs[system][1]
         run = integrate_ensemble(full.with_params(eps=eps, mu=mu, k3=k3, cv=cv, cr=cr),
-                                 [a0, 0.0], (0.0, t_end), dt, sample_every=1,
+                                 [a0, 0.0], (0.0, t_span), dt, sample_every=1,
                                  max_amplitude=1e3)
         t, x = run.t, run.x[:, 0, 0]
-        slow = simulate(flows[system].to_system(eps=eps, mu=mu), t_end, [a0, 0.0], t_eval=t,
+        slow = simulate(flows[system].to_system(eps=eps, mu=mu), [a0, 0.0], t_span, t_eval=t,
                         rtol=1e-9, atol=1e-12)
         amp, beta = slow.x
         tp, up = _sampled_maxima(t, x)
@@ -1348,7 +1348,7 @@ def multiple_scales_free_explorer(t_max=300.0, dt=0.02):
         ax1.plot(tp, up, ".", color="k", ms=2.5, label="numerical peaks")
         ax1.plot(ts, amps, color="tab:blue", lw=1.5, label="slow flow ±a(t)")
         ax1.plot(ts, -amps, color="tab:blue", lw=1.5)
-        ax1.set_xlim(0.0, t_end)
+        ax1.set_xlim(0.0, t_span)
         ax1.set_xlabel("t")
         ax1.set_ylabel("u")
         ax1.legend(loc="upper right", fontsize="x-small", ncol=3)
@@ -1373,7 +1373,7 @@ def multiple_scales_free_explorer(t_max=300.0, dt=0.02):
         ax2.plot(ts, np.maximum(err_u, 1e-7), color="0.6", lw=0.5, label="|u − a cos(t + β)|")
         ax2.plot(tp, np.maximum(err_p, 1e-7), ".-", color="tab:red", lw=1.0, ms=3,
                  label="|peak − a(t)|")
-        ax2.set_xlim(0.0, t_end)
+        ax2.set_xlim(0.0, t_span)
         ax2.set_ylim(1e-6, 3.0)
         ax2.set_xlabel("t")
         ax2.set_ylabel("error")
@@ -1420,7 +1420,7 @@ def _plain_log_formatter():
     return FuncFormatter(lambda y, _: f"1e{int(round(math.log10(y)))}" if y > 0 else "")
 
 
-def straightforward_expansion_explorer(eps=0.1, a=1.0, order=1, t_end=80.0, dt=0.01):
+def straightforward_expansion_explorer(eps=0.1, a=1.0, order=1, t_span=80.0, dt=0.01):
     """Lecture 3.1: the straightforward expansion of u'' + u + eps u^3 = 0 and its error.
 
     u = u0 + eps u1 (+ eps^2 u2) from
@@ -1449,19 +1449,19 @@ def straightforward_expansion_explorer(eps=0.1, a=1.0, order=1, t_end=80.0, dt=0
     model = Duffing(delta=0.0, alpha=1.0, beta=eps)
     colours = {1: "tab:blue", 2: "tab:orange"}
 
-    def draw(axes, eps, a, order, t_end):
+    def draw(axes, eps, a, order, t_span):
         ax1, ax2 = axes
-        n_steps = int(round(t_end / dt))
+        n_steps = int(round(t_span / dt))
         every = max(1, n_steps // 1200)
         run = integrate_ensemble(model.with_params(beta=eps), np.array([a, 0.0]),
-                                 (0.0, t_end), dt, sample_every=every)
+                                 (0.0, t_span), dt, sample_every=every)
         t, ref = run.t, run.x[:, 0, 0]
         approx = expansions[order](t, a, eps=eps)
         err = np.abs(approx - ref)
         ax1.plot(t, ref, color="k", lw=1.0, label="numerical")
         ax1.plot(t, approx, "--", color=colours[order], lw=1.0,
                  label="expansion to " + ("O(ε)", "O(ε²)")[order - 1])
-        ax1.set_xlim(0.0, t_end)
+        ax1.set_xlim(0.0, t_span)
         ax1.set_ylim(-1.8 * a, 1.8 * a)
         ax1.set_ylabel("u")
         ax1.legend(loc="lower left", fontsize="small", ncol=2)
@@ -1469,7 +1469,7 @@ def straightforward_expansion_explorer(eps=0.1, a=1.0, order=1, t_end=80.0, dt=0
                      label="abs(expansion − numerical)")
         ax2.axhline(0.1 * a, color="0.5", lw=0.8, ls="--", label="0.1 a")
         t_est = estimate[order] / (eps * a * a)
-        if t_est < t_end:
+        if t_est < t_span:
             ax2.axvline(t_est, color="k", ls=":", lw=1.0,
                         label=f"estimate εa²t = {estimate[order]:.2f}")
         hit = np.flatnonzero(err >= 0.1 * a)
@@ -1478,8 +1478,8 @@ def straightforward_expansion_explorer(eps=0.1, a=1.0, order=1, t_end=80.0, dt=0
             ax2.axvline(t_hit, color="tab:red", lw=1.0)
             text = f"error reaches 0.1a at t = {t_hit:.1f} (εa²t = {eps * a * a * t_hit:.2f})"
         else:
-            text = f"error stays below 0.1a up to t = {t_end:.0f}"
-        ax2.set_xlim(0.0, t_end)
+            text = f"error stays below 0.1a up to t = {t_span:.0f}"
+        ax2.set_xlim(0.0, t_span)
         ax2.set_ylim(1e-9 * a, 20.0 * a)
         ax2.set_xlabel("t")
         ax2.set_ylabel("error")
@@ -1497,7 +1497,7 @@ def straightforward_expansion_explorer(eps=0.1, a=1.0, order=1, t_end=80.0, dt=0
                 "a": slider("amplitude a = u(0)", a, 0.2, 2.0, 0.05),
                 "order": w.ToggleButtons(options=[("O(ε)", 1), ("O(ε²)", 2)], value=order,
                                          description="order"),
-                "t_end": slider("time span", t_end, 10.0, 300.0, 10.0)}
+                "t_span": slider("time span", t_span, 10.0, 300.0, 10.0)}
     return Explorer(draw, controls, nrows=2, figsize=(8.0, 4.8))
 
 
@@ -1622,28 +1622,28 @@ def lindstedt_poincare_explorer(eps=0.5, a=1.0, order=2, system="Duffing, harden
             ax3.set_title("", fontsize="medium")
         else:
             ax1.plot([w_now], [a], "o", color="k", markerfacecolor="white")
-            t_end = periods * 2 * np.pi / w_now
-            n_steps = int(round(t_end / dt))
+            t_span = periods * 2 * np.pi / w_now
+            n_steps = int(round(t_span / dt))
             every = max(1, n_steps // 1200)
             if system == "pendulum":
                 model, scale = models[system], np.sqrt(eps)
             else:
                 model, scale = models[system].with_params(beta=eps * models[system].p.beta), 1.0
-            run = integrate_ensemble(model, np.array([scale * a, 0.0]), (0.0, t_end), dt,
+            run = integrate_ensemble(model, np.array([scale * a, 0.0]), (0.0, t_span), dt,
                                      sample_every=every)
             t, ref = run.t, run.x[:, 0, 0] / scale
             approx = lp_fns(system, order)[1](t, a, eps)
             ax2.plot(t, ref, color="k", lw=1.0, label="numerical")
             ax2.plot(t, approx, "--", color=colours[order], lw=1.0,
                      label="LP " + _ORDER_LABELS[order])
-            ax2.set_xlim(0.0, t_end)
+            ax2.set_xlim(0.0, t_span)
             ax2.set_ylim(-1.7 * a, 1.7 * a)
             ax2.set_xlabel("t")
             ax2.set_ylabel("u (LP dashed)")
             ax2.set_title(f"{system}, {label}", fontsize="medium")
             ax3.semilogy(t, np.maximum(np.abs(approx - ref), 1e-12), color=colours[order],
                          lw=0.8)
-            ax3.set_xlim(0.0, t_end)
+            ax3.set_xlim(0.0, t_span)
             ax3.set_ylim(1e-9 * a, 10.0 * a)
             ax3.set_xlabel("t")
             ax3.set_ylabel("abs(LP − numerical)")
@@ -1778,7 +1778,7 @@ def higher_order_mms_explorer(mu=0.25, Omega_range=(0.6, 1.8), n_omega=120):
     sf2 = multiple_scales(osc, 2, "primary").slow_flow
     W = np.linspace(lo, hi, int(n_omega))
     for sf in (sf1, sf2):                                    # build the lambdified functions
-        sf.frequency_sweep(W[:3], eps=0.2, mu=mu, alpha=1.0, f=1.0)
+        sf.steady_states(W[:3], eps=0.2, mu=mu, alpha=1.0, f=1.0)
 
     def one_term_amplitudes(Om, delta, beta, gamma):
         """Positive roots a of the one-term balance at each Omega (rows, NaN-padded)."""
@@ -1804,7 +1804,7 @@ def higher_order_mms_explorer(mu=0.25, Omega_range=(0.6, 1.8), n_omega=120):
         text, spur = [], np.array([])
         for sf, col, name in ((sf1, "tab:blue", "MMS, 1st order"),
                               (sf2, "tab:red", "MMS, 2nd order")):
-            sw = sf.frequency_sweep(W, **P)
+            sw = sf.steady_states(W, **P)
             sw.plot(ax=ax1, color=col, label=name, max_amplitude=top, lw=1.2)
             Wp, Ap, Sp = sw.points()
             idx = np.searchsorted(W, Wp)
@@ -1903,10 +1903,10 @@ def averaging_explorer(t_max=300.0, dt=0.02):
 
     def draw(axes, eps, law, a0):
         ax1, ax2 = axes
-        t_end = float(np.clip(5.0 / eps, 30.0, t_max))
+        t_span = float(np.clip(5.0 / eps, 30.0, t_max))
         kv, kq, kc, kp = laws[law][1]
         run = integrate_ensemble(full.with_params(eps=eps, kv=kv, kq=kq, kc=kc, kp=kp),
-                                 [a0, 0.0], (0.0, t_end), dt, sample_every=1,
+                                 [a0, 0.0], (0.0, t_span), dt, sample_every=1,
                                  max_amplitude=1e3)
         tt, x, v = run.t, run.x[:, 0, 0], run.x[:, 1, 0]
         amp = np.hypot(x, v)                              # exact a (omega0 = 1)
@@ -1929,7 +1929,7 @@ def averaging_explorer(t_max=300.0, dt=0.02):
         elif law == "van der Pol":
             text += ", limit cycle a = 2"
         elif law == "viscous":
-            text += f", a(t_end) = {avg[-1]:.3g}"
+            text += f", a(t_span) = {avg[-1]:.3g}"
         else:
             text += f", a halves at t = 3π/(4εa0) = {3 * math.pi / (4 * eps * a0):.3g}"
         every = max(1, tt.size // 1200)                   # about 1200 points per curve
@@ -1938,7 +1938,7 @@ def averaging_explorer(t_max=300.0, dt=0.02):
         ax1.plot(ts, amp[::every], color="k", lw=0.8, label="exact a = √(u² + u′²)")
         ax1.plot(ts, avg[::every], color="tab:blue", lw=1.5, ls="--", label="averaged ±a(t)")
         ax1.plot(ts, -avg[::every], color="tab:blue", lw=1.5, ls="--")
-        ax1.set_xlim(0.0, t_end)
+        ax1.set_xlim(0.0, t_span)
         top = max(float(np.max(np.abs(x))), 0.1)
         ax1.set_ylim(-1.3 * top, 1.55 * top)
         ax1.set_xlabel("t")
@@ -1957,7 +1957,7 @@ def averaging_explorer(t_max=300.0, dt=0.02):
         ax2.plot(ts, np.maximum(err, 1e-7), color="0.5", lw=0.6, label="|exact a − averaged a|")
         ax2.plot(tp, np.maximum(err_p, 1e-7), ".", color="tab:red", ms=3,
                  label="at the turning points")
-        ax2.set_xlim(0.0, t_end)
+        ax2.set_xlim(0.0, t_span)
         ax2.set_ylim(1e-7, 3.0)
         ax2.set_xlabel("t")
         ax2.set_ylabel("error of the averaged amplitude")
@@ -2055,7 +2055,7 @@ def generalized_averaging_explorer(eps_max=1.0, n_table=20):
         ax1.legend(loc="lower left", fontsize="x-small")
         ax1.set_title(f"ε = {e:.3g}: ω = {w_num:.6f}, 1 − ε²/16 = {w2:.6f}",
                       fontsize="medium")
-        cyc = simulate(VanDerPol(omega0=1.0, eps=e), (0.0, Tn), [float(peak_of(e)), 0.0],
+        cyc = simulate(VanDerPol(omega0=1.0, eps=e), [float(peak_of(e)), 0.0], (0.0, Tn),
                        n_points=361, rtol=1e-9, atol=1e-11)
         xn, vn = cyc.x
         u2, v2 = A * np.cos(ps) + e * u1_f(ps), -A * np.sin(ps) + e * du1_f(ps)
@@ -2228,7 +2228,7 @@ def intrinsic_hb_explorer(q=0.5, mu_max=0.3, n_table=10):
     qq = sp.nsimplify(q, rational=True)
     rhs = (y, -x - qq * x**2 + (m - x**2) * y)
     orders = (2, 3, 4)
-    res = {N: intrinsic_harmonic_balance(rhs, N, states=(x, y), parameter=m) for N in orders}
+    res = {N: intrinsic_harmonic_balance(rhs, N, states=(x, y), param=m) for N in orders}
     system = Oscillator.from_expression(-u + eps * ((m - u**2) * v - qq * u**2)).to_system
     mu_tab = np.linspace(mu_max / n_table, mu_max, int(n_table))
     periods, amps, xs, ys = [], [], [], []
@@ -2242,7 +2242,7 @@ def intrinsic_hb_explorer(q=0.5, mu_max=0.3, n_table=10):
         if not orbit.success:
             raise RuntimeError(f"shooting failed at mu = {mv:.3g}: {orbit.message}")
         guess, T = orbit.x0, orbit.period
-        tr = simulate(s, T, orbit.x0, t_eval=np.linspace(0, T, 241), rtol=1e-10, atol=1e-12)
+        tr = simulate(s, orbit.x0, T, t_eval=np.linspace(0, T, 241), rtol=1e-10, atol=1e-12)
         amps.append(abs(np.fft.rfft(tr.x[0][:-1])[1]) * 2 / 240)
         periods.append(T)
         xs.append(tr.x[0])

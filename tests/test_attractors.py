@@ -15,7 +15,7 @@ TWO_WELL = dict(alpha=-1.0, beta=1.0)
 
 
 def _orbit(system, duration, x0, n_points=2001):
-    return nv.simulate(system, duration, x0, n_points=n_points, rtol=1e-11, atol=1e-12)
+    return nv.simulate(system, x0, duration, n_points=n_points, rtol=1e-11, atol=1e-12)
 
 
 # -- the unforced two-well oscillator: the answer is known ------------------------------
@@ -33,7 +33,7 @@ def test_unforced_two_well_time_2pi_map():
     np.testing.assert_array_equal(b.labels, 1 - b.labels[::-1, ::-1])
     # the existing point-to-point basin (attractors given) agrees on the same grid
     ref = nv.basin_of_attraction(duff, (-2, 2), (-2, 2), [[-1, 0], [1, 0]], n=40,
-                                 t_final=76 * 2 * math.pi, dt=2 * math.pi / 100)
+                                 t_span=76 * 2 * math.pi, dt=2 * math.pi / 100)
     mismatch = int((ref.labels != b.labels).sum())
     assert mismatch <= 8            # 0.5 % of the grid: boundary points at most (found: 0)
     # the generic map interface gives the same labels as the ensemble shortcut

@@ -101,7 +101,7 @@ def test_two_well_domains_match_point_mapping():
     assert wells == [(-1.0, 0.0), (1.0, 0.0)]
     assert abs(cm.fractions[0] - cm.fractions[1]) < 0.01 and cm.sink_fraction == 0.0
     basin = nv.basin_of_attraction(duff, (cm.x[0], cm.x[-1]), (cm.y[0], cm.y[-1]),
-                                   [[-1, 0], [1, 0]], n=n, t_final=60.0)
+                                   [[-1, 0], [1, 0]], n=n, t_span=60.0)
     cmp = cm.compare(basin)
     assert sorted(cmp.group_to_attractor) == [0, 1]
     assert cmp.agreement >= 0.95                     # found: 0.9955 (30 of 6642 cells)
@@ -122,7 +122,7 @@ def test_two_well_on_other_grids():
     saddle = [g for g in cm.groups if np.allclose(g.centres, 0.0)]
     assert len(cm.groups) == 3 and len(saddle) == 1 and saddle[0].period == 1
     basin = nv.basin_of_attraction(duff, (cm.x[0], cm.x[-1]), (cm.y[0], cm.y[-1]),
-                                   [[-1, 0], [1, 0]], n=41, t_final=60.0)
+                                   [[-1, 0], [1, 0]], n=41, t_span=60.0)
     cmp = cm.compare(basin)
     assert sorted(cmp.group_to_attractor) == [-1, 0, 1] and cmp.agreement > 0.95
     # even x even: v = 0 is a cell edge; the spiral focus at (+/-1, 0) splits into P-2
@@ -130,7 +130,7 @@ def test_two_well_on_other_grids():
     cm = simple_cell_mapping(step, (-2, 2), (-2, 2), n=60)
     assert all(g.period == 2 for g in cm.groups) and len(cm.groups) >= 2
     basin = nv.basin_of_attraction(duff, (cm.x[0], cm.x[-1]), (cm.y[0], cm.y[-1]),
-                                   [[-1, 0], [1, 0]], n=60, t_final=60.0)
+                                   [[-1, 0], [1, 0]], n=60, t_span=60.0)
     cmp = cm.compare(basin)
     assert set(cmp.group_to_attractor) == {0, 1} and cmp.agreement > 0.95
 
@@ -202,10 +202,10 @@ def test_bad_input():
             simple_cell_mapping(bad, (-1, 1), (-1, 1), n=5)
     cm = simple_cell_mapping(step, (-1, 1), (-1, 1), n=5)
     duff = nv.Duffing(delta=0.25, alpha=-1.0, beta=1.0)
-    wrong_grid = nv.basin_of_attraction(duff, (-1, 1), (-1, 1), [[1, 0]], n=5, t_final=1.0)
+    wrong_grid = nv.basin_of_attraction(duff, (-1, 1), (-1, 1), [[1, 0]], n=5, t_span=1.0)
     with pytest.raises(ValueError, match="cell centres"):
         cm.compare(wrong_grid)
-    other_shape = nv.basin_of_attraction(duff, (-1, 1), (-1, 1), [[1, 0]], n=6, t_final=1.0)
+    other_shape = nv.basin_of_attraction(duff, (-1, 1), (-1, 1), [[1, 0]], n=6, t_span=1.0)
     with pytest.raises(ValueError, match="shape"):
         cm.compare(other_shape)
     with pytest.raises(ValueError, match="Basin-like"):

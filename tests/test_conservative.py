@@ -28,7 +28,7 @@ def test_equilibria_of_example_1_3_1(example_1_3_1):
 
 def test_speed_on_energy_level_conserves_energy(example_1_3_1):
     h = 1.0
-    traj = nv.simulate(example_1_3_1, 20.0, [0.0, math.sqrt(2 * h)])
+    traj = nv.simulate(example_1_3_1, [0.0, math.sqrt(2 * h)], 20.0)
     speed = example_1_3_1.velocity(traj["x"], h)
     np.testing.assert_allclose(np.abs(traj["v"]), speed, atol=1e-6)
     assert np.isnan(example_1_3_1.velocity(2.5, 1.0))   # F(2.5) = 2.15 > h

@@ -240,7 +240,7 @@ def test_period_doubling_of_the_two_well_duffing_orbit():
     # parameter sensitivity) has a multiplier -1
     from nvlib.floquet import monodromy
     duff = nv.Duffing(delta=0.3, alpha=-1.0, beta=1.0, gamma=0.1, omega=1.2)
-    settled = nv.simulate(duff, 100 * duff.period, [1.0, 0.0], t_eval=[100 * duff.period])
+    settled = nv.simulate(duff, [1.0, 0.0], 100 * duff.period, t_eval=[100 * duff.period])
     br = continue_periodic_orbits(duff, "gamma", settled.final_state, (0.1, 0.4), ds=0.02,
                                   ds_max=0.05)
     assert br.success
@@ -259,9 +259,9 @@ def test_no_solution_at_the_start_is_reported():
 
 
 def test_bad_input_raises_value_error_naming_the_argument():
-    with pytest.raises(ValueError, match="u0"):
+    with pytest.raises(ValueError, match="x0"):
         continuation(saddle_node, [], 1.0)
-    with pytest.raises(ValueError, match="u0"):
+    with pytest.raises(ValueError, match="x0"):
         continuation(saddle_node, [np.nan], 1.0)
     with pytest.raises(ValueError, match="lam0"):
         continuation(saddle_node, [1.0], np.nan)

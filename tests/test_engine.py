@@ -57,7 +57,7 @@ def test_compiled_ensemble_matches_solve_ivp_with_swept_parameter():
     T = duff.period
     res = nv.integrate_ensemble(duff, np.zeros((2, 3)), (0.0, 5 * T), T / 400, params={"gamma": gammas})
     for j, g in enumerate(gammas):
-        ref = nv.simulate(duff.with_params(gamma=g), 5 * T, [0.0, 0.0], rtol=1e-12, atol=1e-13)
+        ref = nv.simulate(duff.with_params(gamma=g), [0.0, 0.0], 5 * T, rtol=1e-12, atol=1e-13)
         np.testing.assert_allclose(res.final_state[:, j], ref.final_state, atol=1e-8)
 
 
@@ -108,7 +108,7 @@ def test_stroboscopic_map_of_a_linear_oscillator_is_exact():
     x_exact = -float(ss.amplitude) * math.sin(float(ss.phase))          # x at t = kT
     np.testing.assert_allclose(orbit.x[:, 0, 0], x_exact, atol=1e-9)
     one = smap.image([0.1, 0.2])
-    ref = nv.simulate(sdof, sdof.period, [0.1, 0.2], rtol=1e-12, atol=1e-13).final_state
+    ref = nv.simulate(sdof, [0.1, 0.2], sdof.period, rtol=1e-12, atol=1e-13).final_state
     np.testing.assert_allclose(one, ref, atol=1e-9)
     with pytest.raises(ValueError, match="periodically forced"):
         StroboscopicMap(nv.VanDerPol())
@@ -170,7 +170,7 @@ def test_rosenstein_on_logistic_and_lorenz_series():
     res = largest_lyapunov_exponent(series, 1.0, embedding_dimension=1, min_separation=0,
                                     horizon=10, fit_range=(0, 4))
     assert res.exponent == pytest.approx(math.log(2.0), rel=0.05)
-    traj = nv.simulate(nv.Lorenz(), (0.0, 300.0), [1.0, 1.0, 1.0], n_points=30001)
+    traj = nv.simulate(nv.Lorenz(), [1.0, 1.0, 1.0], (0.0, 300.0), n_points=30001)
     res = largest_lyapunov_exponent(traj["x"][2000:], 0.01, embedding_dimension=5, lag=10,
                                     horizon=300)
     assert res.exponent == pytest.approx(0.9056, rel=0.15)

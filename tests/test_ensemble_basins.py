@@ -13,7 +13,7 @@ def test_ensemble_matches_simulate_and_rk4_order():
     errs = []
     for dt in (0.02, 0.01):
         ens = nv.integrate_ensemble(duff, x0, (0.0, 10.0), dt)
-        err = max(np.abs(ens.final_state[:, j] - nv.simulate(duff, 10.0, x0[:, j], rtol=1e-12,
+        err = max(np.abs(ens.final_state[:, j] - nv.simulate(duff, x0[:, j], 10.0, rtol=1e-12,
                                                               atol=1e-13).final_state).max()
                   for j in range(3))
         errs.append(err)
@@ -60,9 +60,9 @@ def test_two_well_basin_is_symmetric_and_checked_by_simulate():
     duff = nv.Duffing(delta=0.25, alpha=-1.0, beta=1.0)
     wells = [fp.x for fp in nv.find_fixed_points(duff, [[-1, 0], [1, 0]])]
     # an odd grid would contain the saddle (0, 0) itself, which stays unresolved for ever
-    on_saddle = nv.basin_of_attraction(duff, (-2, 2), (-2, 2), wells, n=41, t_final=60.0)
+    on_saddle = nv.basin_of_attraction(duff, (-2, 2), (-2, 2), wells, n=41, t_span=60.0)
     assert on_saddle.labels[20, 20] == -1 and on_saddle.unresolved_fraction == 1 / 41**2
-    basin = nv.basin_of_attraction(duff, (-2, 2), (-2, 2), wells, n=40, t_final=60.0, dt=0.05)
+    basin = nv.basin_of_attraction(duff, (-2, 2), (-2, 2), wells, n=40, t_span=60.0, dt=0.05)
     assert basin.unresolved_fraction == 0.0
     fr = basin.fractions
     assert abs(fr[0] - fr[1]) < 1e-12 and fr.sum() == pytest.approx(1.0)
@@ -70,7 +70,7 @@ def test_two_well_basin_is_symmetric_and_checked_by_simulate():
     np.testing.assert_array_equal(basin.labels, 1 - basin.labels[::-1, ::-1])
     rng = np.random.default_rng(1)
     for i, j in rng.integers(0, 40, size=(8, 2)):
-        end = nv.simulate(duff, 60.0, [basin.x[j], basin.y[i]]).final_state
+        end = nv.simulate(duff, [basin.x[j], basin.y[i]], 60.0).final_state
         assert np.argmin([np.linalg.norm(end - w) for w in wells]) == basin.labels[i, j]
 
 
@@ -87,7 +87,7 @@ def test_basin_bad_grid():
 def test_basin_with_an_executor_equals_serial():
     from concurrent.futures import ThreadPoolExecutor
     duff = nv.Duffing(delta=0.25, alpha=-1.0, beta=1.0)
-    args = dict(n=20, t_final=40.0, dt=0.05)
+    args = dict(n=20, t_span=40.0, dt=0.05)
     serial = nv.basin_of_attraction(duff, (-2, 2), (-2, 2), [[-1, 0], [1, 0]], **args)
     with ThreadPoolExecutor(2) as pool:
         parallel = nv.basin_of_attraction(duff, (-2, 2), (-2, 2), [[-1, 0], [1, 0]],

@@ -60,7 +60,7 @@ def test_fixed_point_plot():
 
 
 def test_bad_guess():
-    with pytest.raises(ValueError, match="x_guess"):
+    with pytest.raises(ValueError, match="x0"):
         nv.find_fixed_point(nv.Duffing(), [0.0])
     with pytest.raises(ValueError, match="square"):
         nv.linear_flow([[1.0, 2.0]])

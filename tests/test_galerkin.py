@@ -179,8 +179,8 @@ def test_two_mode_versus_one_mode_cantilever():
     # small free vibration in mode 1: the second mode stays small and q1 agrees
     a = 0.05
     T = 4 * 2 * math.pi / one.frequencies[0]
-    tr1 = nv.simulate(one.to_system(), T, [a, 0.0], n_points=801, rtol=1e-11, atol=1e-13)
-    tr2 = nv.simulate(two.to_system(), T, [a, 0.0, 0.0, 0.0], n_points=801, rtol=1e-11,
+    tr1 = nv.simulate(one.to_system(), [a, 0.0], T, n_points=801, rtol=1e-11, atol=1e-13)
+    tr2 = nv.simulate(two.to_system(), [a, 0.0, 0.0, 0.0], T, n_points=801, rtol=1e-11,
                       atol=1e-13)
     assert np.max(np.abs(tr2["q2"])) < 1e-3 * a
     linear = a * np.cos(one.frequencies[0] * tr1.t)
@@ -201,7 +201,7 @@ def test_first_mode_hardening_higher_modes_softening():
     a = 0.05
     sys = one.to_system()
     w0 = one.frequencies[0]
-    tr = nv.simulate(sys, 6 * 2 * math.pi / w0, [a, 0.0], n_points=20001, rtol=1e-12,
+    tr = nv.simulate(sys, [a, 0.0], 6 * 2 * math.pi / w0, n_points=20001, rtol=1e-12,
                      atol=1e-14)
     q = tr["q1"]
     up = np.flatnonzero((q[:-1] < 0) & (q[1:] >= 0))
@@ -228,7 +228,7 @@ def test_to_system_damping_forcing_and_ensembles():
     # linear limit: the damped, forced first mode alone
     lin = model.to_system(damping=0.2, forcing=[1e-6, 0.0], frequency=1.0)
     w1 = model.frequencies[0]
-    tr = nv.simulate(lin, 60.0, [0.0, 0.0, 0.0, 0.0], n_points=6001)
+    tr = nv.simulate(lin, [0.0, 0.0, 0.0, 0.0], 60.0, n_points=6001)
     # steady amplitude 1e-6 / sqrt((w^2 - 1)^2 + (2 zeta w)^2)
     amp = 1e-6 / math.hypot(w1**2 - 1, 2 * 0.2 * w1)
     assert np.max(np.abs(tr["q1"][-1000:])) == pytest.approx(amp, rel=1e-3)

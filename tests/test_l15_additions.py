@@ -13,7 +13,7 @@ def test_rk4_sweep_of_a_linear_oscillator_matches_the_closed_form():
     w = np.linspace(0.5, 1.5, 11)
     for direction in ("up", "down"):
         sw = nv.frequency_sweep(sdof, w, direction=direction, n_transient=40, n_record=2,
-                                points_per_period=128, method="rk4")
+                                steps_per_period=128, method="rk4")
         assert sw.success and sw.direction == direction
         exact = F / np.sqrt((k - m * sw.values**2) ** 2 + (c * sw.values) ** 2)
         # sampled extrema: relative error <= 1 - cos(pi/128) = 3e-4
@@ -37,9 +37,9 @@ def test_rk4_sweeps_jump_near_the_multiple_scales_folds():
     sig = np.arange(0.0, 3.0001, 0.05)
     n_tr = int(4 / (2 * np.pi * eps * mu))                     # four decay times
     up = nv.frequency_sweep(model, 1 + eps * sig, param="Omega", n_transient=n_tr, n_record=2,
-                            points_per_period=64, method="rk4")
+                            steps_per_period=64, method="rk4")
     down = nv.frequency_sweep(model, 1 + eps * sig, param="Omega", n_transient=n_tr,
-                              n_record=2, direction="down", points_per_period=64,
+                              n_record=2, direction="down", steps_per_period=64,
                               method="rk4", x0=[0.0, 0.0])
     jumps = []
     for sw in (up, down):
@@ -58,5 +58,5 @@ def test_rk4_sweep_reports_an_escape_and_validates_method():
     duff = nv.Duffing(delta=0.1, alpha=1.0, beta=0.3, gamma=0.2)
     with pytest.raises(ValueError, match="method"):
         nv.frequency_sweep(duff, [1.0], method="euler")
-    with pytest.raises(ValueError, match="points_per_period"):
-        nv.frequency_sweep(duff, [1.0], points_per_period=2)
+    with pytest.raises(ValueError, match="steps_per_period"):
+        nv.frequency_sweep(duff, [1.0], steps_per_period=2)

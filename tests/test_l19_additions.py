@@ -11,7 +11,7 @@ import sympy as sp
 from nvlib.perturbation import normal_form_hopf
 
 x, y, m, c = sp.symbols("x y m c", real=True)
-HOPF = normal_form_hopf((y, -x + (m + c * x**2) * y), (x, y), parameter=m)
+HOPF = normal_form_hopf((y, -x + (m + c * x**2) * y), (x, y), param=m)
 
 
 def test_closed_form_coefficients():

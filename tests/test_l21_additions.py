@@ -43,7 +43,7 @@ def test_van_der_pol_third_order_amplitude_matches_shooting():
         orb = nv.shoot(s, [2.0, 0.0], period_guess=2 * np.pi, phase_index=1)
         assert orb.success and orb.stable
         n = 256
-        tr = nv.simulate(s, orb.period, orb.x0, rtol=1e-11,
+        tr = nv.simulate(s, orb.x0, orb.period, rtol=1e-11,
                          t_eval=np.linspace(0, orb.period, n, endpoint=False))
         a1 = abs(np.fft.rfft(tr.x[0])[1]) * 2 / n
         assert abs(a1 - r.amplitude_numeric(eps=e)) < 2e-3 * e**4
@@ -72,8 +72,8 @@ GENERIC = (M * X - Y + X**2 - X * Y + 2 * Y**2 - X**3,
 
 
 def test_hopf_coefficients_agree_with_normal_form():
-    r = intrinsic_harmonic_balance(GENERIC, 2, states=(X, Y), parameter=M)
-    nf = normal_form_hopf(GENERIC, (X, Y), parameter=M)
+    r = intrinsic_harmonic_balance(GENERIC, 2, states=(X, Y), param=M)
+    nf = normal_form_hopf(GENERIC, (X, Y), param=M)
     h = r.hopf_coefficients
     assert same(h["c3"], nf.a) and same(h["c1"], nf.d)
     assert same(h["b"], nf.b) and same(h["c"], nf.c)
@@ -86,8 +86,8 @@ def test_hopf_coefficients_agree_with_normal_form():
 def test_hopf_with_moving_equilibrium_brusselator():
     B = sp.Symbol("B", real=True)
     bru = (1 - (B + 1) * X + X**2 * Y, B * X - X**2 * Y)
-    r = intrinsic_harmonic_balance(bru, 2, states=(X, Y), parameter=B, equilibrium=(1, B))
-    nf = normal_form_hopf(bru, (X, Y), parameter=B, equilibrium=(1, B))
+    r = intrinsic_harmonic_balance(bru, 2, states=(X, Y), param=B, equilibrium=(1, B))
+    nf = normal_form_hopf(bru, (X, Y), param=B, equilibrium=(1, B))
     assert r.critical_value == 2 and nf.critical_value == 2
     assert same(r.hopf_coefficients["c3"], nf.a)
     assert same(r.hopf_coefficients["c1"], nf.d)
@@ -97,12 +97,12 @@ def test_hopf_with_moving_equilibrium_brusselator():
 def test_hopf_van_der_pol_scaling():
     """x = sqrt(m) X, t unchanged: X'' - m (1 - X^2) X' + X = 0, van der Pol with eps = m."""
     sysm = (Y, -X + (M - X**2) * Y)
-    r2 = intrinsic_harmonic_balance(sysm, 2, states=(X, Y), parameter=M)
+    r2 = intrinsic_harmonic_balance(sysm, 2, states=(X, Y), param=M)
     assert same(r2.a_dot, M * a / 2 - a**3 / 8)
     assert same(r2.amplitude[0], 2 * sp.sqrt(M))
     assert r2.hopf_coefficients == {"c1": sp.Rational(1, 2), "c3": -sp.Rational(1, 8),
                                     "c": 0, "b": 0}
-    r4 = intrinsic_harmonic_balance(sysm, 4, states=(X, Y), parameter=M)
+    r4 = intrinsic_harmonic_balance(sysm, 4, states=(X, Y), param=M)
     assert same(r4.limit_cycle_frequency[0], 1 - M**2 / 16)
     # the orbit: first state a cos(theta) + ..., second (velocity) -a sin(theta) + ...
     wf = r4.waveform(np.array([0.0, np.pi / 2]), 0.3, m=0.02)
@@ -120,7 +120,7 @@ def test_plot_branches_stable_solid_unstable_dashed():
     styles = {(ln.get_label(), ln.get_linestyle()) for ln in lines}
     assert any(ls == "-" for _, ls in styles) and any(ls == "--" for _, ls in styles)
     # subcritical Hopf: limit cycle for mu < 0, unstable
-    sub = intrinsic_harmonic_balance((Y, -X + (M + X**2) * Y), 2, states=(X, Y), parameter=M)
+    sub = intrinsic_harmonic_balance((Y, -X + (M + X**2) * Y), 2, states=(X, Y), param=M)
     assert same(sub.amplitude[0], 2 * sp.sqrt(-M))
     ax.clear()
     lines = sub.plot((-0.2, 0.2), ax=ax)
@@ -128,7 +128,7 @@ def test_plot_branches_stable_solid_unstable_dashed():
     assert cyc and all(ln.get_linestyle() == "--" for ln in cyc)
     assert np.all(np.concatenate([ln.get_xdata() for ln in cyc]) <= 0)
     # supercritical: the whole cycle branch is solid, from the bifurcation point on
-    sup = intrinsic_harmonic_balance((Y, -X + (M - X**2) * Y), 2, states=(X, Y), parameter=M)
+    sup = intrinsic_harmonic_balance((Y, -X + (M - X**2) * Y), 2, states=(X, Y), param=M)
     ax.clear()
     lines = sup.plot((-0.2, 0.2), ax=ax)
     cyc = [ln for ln in lines if np.nanmax(ln.get_ydata()) > 0]
@@ -143,12 +143,12 @@ def test_plot_branches_stable_solid_unstable_dashed():
     (dict(system=Oscillator.duffing(omega0=1, alpha=1, f=1, Omega=1)), "system"),
     (dict(system=Oscillator.from_expression(-u + eps * sp.sin(u))), "system"),
     (dict(system=(Y, -X)), "states"),
-    (dict(system=(Y, -X + M * Y), states=(X, Y)), "parameter"),
-    (dict(system=(Y, -X + M * Y), states=(X, Y), parameter=M, order=1), "order"),
-    (dict(system=(Y, -X + M * Y, X), states=(X, Y), parameter=M), "system"),
-    (dict(system=(Y + 1, -X + M * Y), states=(X, Y), parameter=M), "equilibrium"),
-    (dict(system=(Y, X + M * Y), states=(X, Y), parameter=M), "system"),
-    (dict(system=(Y, -X + M * Y), states=(X, Y), parameter=M, critical_value=1),
+    (dict(system=(Y, -X + M * Y), states=(X, Y)), "param"),
+    (dict(system=(Y, -X + M * Y), states=(X, Y), param=M, order=1), "order"),
+    (dict(system=(Y, -X + M * Y, X), states=(X, Y), param=M), "system"),
+    (dict(system=(Y + 1, -X + M * Y), states=(X, Y), param=M), "equilibrium"),
+    (dict(system=(Y, X + M * Y), states=(X, Y), param=M), "system"),
+    (dict(system=(Y, -X + M * Y), states=(X, Y), param=M, critical_value=1),
      "critical_value"),
     (dict(system="not a system"), "system"),
 ])

@@ -222,7 +222,7 @@ def test_frequency_sweep_first_order_is_the_closed_form_cubic():
     sf1, _ = _duffing_flows()
     P = dict(eps=0.1, mu=0.25, alpha=1.0, f=1.0)
     W = np.linspace(0.7, 1.4, 57)
-    sw = sf1.frequency_sweep(W, **P)
+    sw = sf1.steady_states(W, **P)
     assert set(np.unique(sw.n_states)) == {1, 3}
     for Wk, states in zip(sw.Omega, sw.states):
         s = (Wk - 1) / 0.1
@@ -239,7 +239,7 @@ def test_frequency_sweep_first_order_is_the_closed_form_cubic():
     rc = sf1.response_curve(**P)
     for Wk in (0.8, 1.0, 1.3):
         np.testing.assert_allclose(sw.amplitudes_at(Wk) if Wk in sw.Omega else
-                                   sf1.frequency_sweep(Wk, **P).amplitudes_at(Wk),
+                                   sf1.steady_states(Wk, **P).amplitudes_at(Wk),
                                    rc.amplitudes_at(Wk), rtol=1e-3)   # rc is sampled
 
 
@@ -256,7 +256,7 @@ def test_frequency_sweep_second_order_linear_error_is_second_order():
         W = 1 + 0.5 * e
         exact = e / math.hypot(1 - W**2, 2 * e * 0.25 * W)
         for i, sf in enumerate(flows):
-            (st,) = sf.frequency_sweep(W, eps=e, mu=0.25, f=1.0).states[0]
+            (st,) = sf.steady_states(W, eps=e, mu=0.25, f=1.0).states[0]
             assert st.stable
             errs[i, j] = abs(st.amplitude / exact - 1)
     assert np.all(errs[1] < 0.2 * errs[0])
@@ -267,7 +267,7 @@ def test_frequency_sweep_second_order_linear_error_is_second_order():
 def test_frequency_sweep_second_order_shows_extra_roots_and_checks_input():
     _, sf2 = _duffing_flows()
     P = dict(eps=0.2, mu=0.25, alpha=1.0, f=1.0)
-    sw = sf2.frequency_sweep([1.56, 0.8, 1.0], **P)
+    sw = sf2.steady_states([1.56, 0.8, 1.0], **P)
     np.testing.assert_allclose(sw.Omega, [0.8, 1.0, 1.56])              # sorted
     assert list(sw.n_states) == [1, 1, 5]
     big = [st for st in sw.states[2] if st.amplitude > 2.5]
@@ -277,12 +277,12 @@ def test_frequency_sweep_second_order_shows_extra_roots_and_checks_input():
     assert len(sw.plot(max_amplitude=2.0)) == 1         # one state below the cap each
     assert len(sw.plot()) == 6                           # a run of 1 state, then 5 states
     with pytest.raises(ValueError, match="Omega"):
-        sf2.frequency_sweep([], **P)
+        sf2.steady_states([], **P)
     with pytest.raises(ValueError, match="Omega"):
-        sf2.frequency_sweep([np.nan], **P)
+        sf2.steady_states([np.nan], **P)
     with pytest.raises(ValueError, match="mu"):
-        sf2.frequency_sweep(1.0, eps=0.2, alpha=1.0, f=1.0)
+        sf2.steady_states(1.0, eps=0.2, alpha=1.0, f=1.0)
     from nvlib.perturbation import Oscillator, multiple_scales
     free = multiple_scales(Oscillator.duffing(omega0=1), 2).slow_flow
     with pytest.raises(ValueError, match="forced"):
-        free.frequency_sweep(1.0, eps=0.1)
+        free.steady_states(1.0, eps=0.1)

@@ -93,7 +93,7 @@ def test_forced_response_matches_simulation_overdamped():
     # lecture 1.1, exercise 2: m = 1, k = 100, c = 100 (zeta = 5), F = 1
     for omega in (2.0, 10.0, 20.0):
         sdof = nv.LinearSDOF(m=1, c=100, k=100, F=1, omega=omega)
-        traj = nv.simulate(sdof, 5.0, [0.0, 0.0], method="Radau", rtol=1e-10, atol=1e-13)
+        traj = nv.simulate(sdof, [0.0, 0.0], 5.0, method="Radau", rtol=1e-10, atol=1e-13)
         exact = nv.forced_response(traj.t, 1, 100, 100, 1, omega)
         assert np.abs(traj["x"] - exact).max() < 1e-8
 
@@ -180,7 +180,7 @@ def test_modal_superposition_equals_direct_integration():
 
     full = nv.System(rule, [f"q{i}" for i in range(3)] + [f"v{i}" for i in range(3)])
     x0 = np.array([0.01, 0.0, -0.01])
-    traj = nv.simulate(full, 10.0, np.concatenate([x0, np.zeros(3)]), n_points=501)
+    traj = nv.simulate(full, np.concatenate([x0, np.zeros(3)]), 10.0, n_points=501)
     modal = nv.modal_response(M, C, K, F, omega, traj.t, x0=x0)
     assert np.abs(modal.x - traj.x[:3]).max() < 1e-9
     truncated = nv.modal_response(M, C, K, F, omega, traj.t, x0=x0, n_modes=1)

@@ -84,7 +84,7 @@ def test_pendulum_system_matches_hand_written_model(pendulum):
     np.testing.assert_allclose(np.array(out), np.array(ref.rule(0.0, X, ref.p)), atol=1e-12)
     ens = nv.integrate_ensemble(sys, X * 0.3, (0, 2), 1e-3)
     for j in range(3):
-        tr = nv.simulate(ref, 2.0, X[:, j] * 0.3)
+        tr = nv.simulate(ref, X[:, j] * 0.3, 2.0)
         np.testing.assert_allclose(ens.final_state[:, j], tr.final_state, atol=1e-9)
 
 
@@ -305,7 +305,7 @@ def test_exact_vs_truncated_pendulum_simulation(pendulum):
     from scipy.special import ellipk
     a_big = 2.0
     T_exact = 4 * ellipk(math.sin(a_big / 2) ** 2)
-    tr = nv.simulate(exact, 1.2 * T_exact, [a_big, 0.0], n_points=24001, rtol=1e-12,
+    tr = nv.simulate(exact, [a_big, 0.0], 1.2 * T_exact, n_points=24001, rtol=1e-12,
                      atol=1e-14)
     v = tr["theta_dot"]
     i = np.flatnonzero((v[:-1] < 0) & (v[1:] >= 0))[0]         # theta_dot up-crossing: T/2

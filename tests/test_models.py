@@ -68,7 +68,7 @@ def test_common_equations_cover_1_3_7_to_1_3_15():
 
 def test_double_pendulum_conserves_energy():
     dp = nv.DoublePendulum(m1=1.0, m2=0.5, l1=1.0, l2=0.7, g=9.81)
-    traj = nv.simulate(dp, 20.0, [1.2, 0.0, -0.8, 1.0], rtol=1e-11, atol=1e-12)
+    traj = nv.simulate(dp, [1.2, 0.0, -0.8, 1.0], 20.0, rtol=1e-11, atol=1e-12)
     E = traj.energy()
     assert traj.success
     assert np.ptp(E) < 1e-7 * abs(E[0])

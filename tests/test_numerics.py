@@ -171,52 +171,52 @@ def exact_osc(t):
     ("verlet", [0.04, 0.02, 0.01, 0.005], 2),
 ])
 def test_measured_order_of_accuracy_on_harmonic_oscillator(method, dts, order):
-    study = numerics.global_error(OSC, method, dts, 10.0, [1.0, 0.0], exact_osc)
+    study = numerics.global_error(OSC, [1.0, 0.0], 10.0, method, dts, exact_osc)
     assert abs(study.order - order) <= 0.15
     assert numerics.METHOD_ORDERS[method] == order
     assert np.all(np.diff(study.error) < 0)
-    assert study.nfev[0] == numerics.fixed_step(OSC, 10.0, [1, 0], dts[0], method).nfev
+    assert study.nfev[0] == numerics.fixed_step(OSC, [1, 0], 10.0, dts[0], method).nfev
 
 
 def test_rk2_schemes_differ_on_a_nonlinear_system_but_both_second_order():
     duf = nv.Duffing(alpha=1.0, beta=1.0)
-    ref = nv.simulate(duf, 5.0, [1.0, 0.0], rtol=1e-13, atol=1e-14).final_state
-    heun = numerics.global_error(duf, "heun", [0.02, 0.01, 0.005], 5.0, [1, 0], ref)
-    mid = numerics.global_error(duf, "midpoint", [0.02, 0.01, 0.005], 5.0, [1, 0], ref)
+    ref = nv.simulate(duf, [1.0, 0.0], 5.0, rtol=1e-13, atol=1e-14).final_state
+    heun = numerics.global_error(duf, [1, 0], 5.0, "heun", [0.02, 0.01, 0.005], ref)
+    mid = numerics.global_error(duf, [1, 0], 5.0, "midpoint", [0.02, 0.01, 0.005], ref)
     assert abs(heun.order - 2) < 0.15 and abs(mid.order - 2) < 0.15
     assert not np.allclose(heun.error, mid.error, rtol=1e-3)
 
 
 def test_rk4_matches_the_ensemble_integrator_and_solve_ivp():
     duf = nv.Duffing(delta=0.1, alpha=-1.0, beta=1.0, gamma=0.3, omega=1.2)
-    mine = numerics.fixed_step(duf, 20.0, [0.5, 0.0], 0.01, "rk4")
+    mine = numerics.fixed_step(duf, [0.5, 0.0], 20.0, 0.01, "rk4")
     ens = nv.integrate_ensemble(duf, [0.5, 0.0], (0.0, 20.0), 0.01)
-    ref = nv.simulate(duf, 20.0, [0.5, 0.0], rtol=1e-12, atol=1e-13)
+    ref = nv.simulate(duf, [0.5, 0.0], 20.0, rtol=1e-12, atol=1e-13)
     np.testing.assert_allclose(mine.final_state, ens.final_state[:, 0], atol=1e-11)
     np.testing.assert_allclose(mine.final_state, ref.final_state, atol=1e-7)
     assert mine.nfev == 4 * 2000 and mine.extras["n_steps"] == 2000
 
 
 def test_trajectory_layout_sampling_and_forced_system():
-    traj = numerics.fixed_step(OSC, (1.0, 3.0), [1.0, 0.0], 0.1, "heun", sample_every=5)
+    traj = numerics.fixed_step(OSC, [1.0, 0.0], (1.0, 3.0), 0.1, "heun", sample_every=5)
     assert traj.status == "completed" and traj.success
     np.testing.assert_allclose(traj.t, np.linspace(1.0, 3.0, 5))
     assert traj.x.shape == (2, 5) and traj["v"].shape == (5,)
     assert traj.extras == {"method": "heun", "dt": pytest.approx(0.1), "n_steps": 20}
     # the step is adjusted so that it divides the span
-    assert numerics.fixed_step(OSC, 1.0, [1, 0], 0.3).extras["dt"] == pytest.approx(1 / 3)
+    assert numerics.fixed_step(OSC, [1, 0], 1.0, 0.3).extras["dt"] == pytest.approx(1 / 3)
     # forcing: x'' + x = cos(2t) from rest, x = (cos t - cos 2t)/3
     forced = nv.LinearSDOF(k=1.0, F=1.0, omega=2.0)          # F sin(omega t)
-    tr = numerics.fixed_step(forced, 5.0, [0.0, 0.0], 0.01, "rk4")
+    tr = numerics.fixed_step(forced, [0.0, 0.0], 5.0, 0.01, "rk4")
     exact = (2 * np.sin(tr.t) - np.sin(2 * tr.t)) / 3        # x'' + x = sin 2t from rest
     assert np.abs(tr["x"] - exact).max() < 1e-9
-    tv = numerics.fixed_step(forced, 5.0, [0.0, 0.0], 0.001, "verlet")
+    tv = numerics.fixed_step(forced, [0.0, 0.0], 5.0, 0.001, "verlet")
     assert np.abs(tv["x"] - (2 * np.sin(tv.t) - np.sin(2 * tv.t)) / 3).max() < 1e-6
 
 
 def test_tuple_rule_of_a_user_system():
     sys = nv.System(lambda t, x, p: (x[1], -p.k * x[0]), ("q", "v"), {"k": 4.0})
-    tr = numerics.fixed_step(sys, 1.0, [1.0, 0.0], 0.01, "verlet")
+    tr = numerics.fixed_step(sys, [1.0, 0.0], 1.0, 0.01, "verlet")
     assert abs(tr["q"][-1] - math.cos(2.0)) < 1e-4
 
 
@@ -224,11 +224,11 @@ DUFFING = nv.Duffing(alpha=1.0, beta=1.0)          # x'' + x + x^3 = 0, V'' > 0 
 
 
 def test_explicit_euler_energy_grows_monotonically():
-    tr = numerics.fixed_step(DUFFING, 30.0, [1.0, 0.0], 0.01, "euler")
+    tr = numerics.fixed_step(DUFFING, [1.0, 0.0], 30.0, 0.01, "euler")
     E = tr.energy()
     assert tr.success and np.all(np.diff(E) > 0)
     assert E[-1] > 1.1 * E[0]
-    lin = numerics.fixed_step(OSC, 10.0, [1.0, 0.0], 0.1, "euler")       # E_n = (1 + h^2)^n E_0
+    lin = numerics.fixed_step(OSC, [1.0, 0.0], 10.0, 0.1, "euler")       # E_n = (1 + h^2)^n E_0
     np.testing.assert_allclose(lin.energy(), 0.5 * 1.01 ** np.arange(101), rtol=1e-12)
 
 
@@ -236,7 +236,7 @@ def test_explicit_euler_energy_grows_monotonically():
 def test_symplectic_energy_error_stays_bounded_over_1000_periods(method, bound):
     # period of x'' + x + x^3 = 0 from amplitude 1 is about 4.77; 1000 periods ~ 4800 s
     h = 0.1
-    tr = numerics.fixed_step(DUFFING, 4800.0, [1.0, 0.0], h, method)
+    tr = numerics.fixed_step(DUFFING, [1.0, 0.0], 4800.0, h, method)
     assert tr.success
     dE = tr.energy() - tr.energy()[0]
     n = dE.size // 10
@@ -244,7 +244,7 @@ def test_symplectic_energy_error_stays_bounded_over_1000_periods(method, bound):
     assert first < bound and last < bound
     assert last < 1.05 * first                     # no secular growth
     assert np.abs(dE[-n:].mean()) < 0.75 * last    # oscillates, does not sit on one side
-    rk4 = numerics.fixed_step(DUFFING, 4800.0, [1.0, 0.0], h, "rk4", sample_every=100)
+    rk4 = numerics.fixed_step(DUFFING, [1.0, 0.0], 4800.0, h, "rk4", sample_every=100)
     drift = np.abs(rk4.energy() - rk4.energy()[0])
     assert drift[-1] > 5 * drift[drift.size // 10]  # RK4's energy drifts (secular)
 
@@ -253,8 +253,8 @@ def test_escape_is_reported():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         blow = nv.System(lambda t, x, p: (x[1], x[0] ** 3), ("x", "v"))
-        tr = numerics.fixed_step(blow, 10.0, [1.0, 1.0], 0.01, "rk4", max_amplitude=1e3)
-        huge = numerics.fixed_step(blow, 10.0, [1.0, 1.0], 0.5, "euler", max_amplitude=1e300)
+        tr = numerics.fixed_step(blow, [1.0, 1.0], 10.0, 0.01, "rk4", max_amplitude=1e3)
+        huge = numerics.fixed_step(blow, [1.0, 1.0], 10.0, 0.5, "euler", max_amplitude=1e300)
     assert tr.status == "escaped" and not tr.success and "escaped" in tr.message
     assert tr.t[-1] < 10.0 and np.all(np.isfinite(tr.x))
     assert np.abs(tr.x[:, -1]).max() > 1e3
@@ -263,20 +263,20 @@ def test_escape_is_reported():
 
 def test_fixed_step_bad_input():
     with pytest.raises(ValueError, match="method"):
-        numerics.fixed_step(OSC, 1.0, [1, 0], 0.1, "rk5")
+        numerics.fixed_step(OSC, [1, 0], 1.0, 0.1, "rk5")
     with pytest.raises(ValueError, match="dt"):
-        numerics.fixed_step(OSC, 1.0, [1, 0], 0.0)
+        numerics.fixed_step(OSC, [1, 0], 1.0, 0.0)
     with pytest.raises(ValueError, match="x0"):
-        numerics.fixed_step(OSC, 1.0, [1, np.nan], 0.1)
+        numerics.fixed_step(OSC, [1, np.nan], 1.0, 0.1)
     with pytest.raises(ValueError, match="t_span"):
-        numerics.fixed_step(OSC, (1.0, 0.0), [1, 0], 0.1)
+        numerics.fixed_step(OSC, [1, 0], (1.0, 0.0), 0.1)
     with pytest.raises(ValueError, match="sample_every"):
-        numerics.fixed_step(OSC, 1.0, [1, 0], 0.1, sample_every=0)
+        numerics.fixed_step(OSC, [1, 0], 1.0, 0.1, sample_every=0)
     with pytest.raises(ValueError, match="mechanical|dq_i/dt"):
-        numerics.fixed_step(nv.Lorenz(), 1.0, [1, 1, 1], 0.01, "verlet")
+        numerics.fixed_step(nv.Lorenz(), [1, 1, 1], 1.0, 0.01, "verlet")
     swapped = nv.System(lambda t, x, p: (-x[1], x[0]), ("v", "x"))       # (v, x) order
     with pytest.raises(ValueError, match="dq_i/dt"):
-        numerics.fixed_step(swapped, 1.0, [0.0, 1.0], 0.01, "symplectic_euler")
+        numerics.fixed_step(swapped, [0.0, 1.0], 1.0, 0.01, "symplectic_euler")
 
 
 def test_convergence_order_and_global_error_checks():
@@ -291,9 +291,9 @@ def test_convergence_order_and_global_error_checks():
     with pytest.raises(ValueError, match="step_sizes"):
         numerics.convergence_order([0.1, -0.05], [1e-3, 1e-4])
     with pytest.raises(ValueError, match="exact"):
-        numerics.global_error(OSC, "rk4", [0.1, 0.05], 1.0, [1, 0], [1.0, 0.0, 0.0])
+        numerics.global_error(OSC, [1, 0], 1.0, "rk4", [0.1, 0.05], [1.0, 0.0, 0.0])
     with pytest.raises(ValueError, match="dts"):
-        numerics.global_error(OSC, "rk4", [0.1], 1.0, [1, 0], exact_osc)
+        numerics.global_error(OSC, [1, 0], 1.0, "rk4", [0.1], exact_osc)
 
 
 def test_result_plots_return_artists():
@@ -303,7 +303,7 @@ def test_result_plots_return_artists():
     fig, ax = plt.subplots()
     assert numerics.newton(cubic, 2.0).plot(ax=ax, exact=ROOT)
     assert numerics.bisection(cubic, 2.0, 3.0).plot(ax=ax, ms=3)
-    study = numerics.global_error(OSC, "rk4", [0.2, 0.1], 5.0, [1, 0], exact_osc)
+    study = numerics.global_error(OSC, [1, 0], 5.0, "rk4", [0.2, 0.1], exact_osc)
     assert study.plot(ax=ax, marker="s") and "rk4" in repr(study)
 
 

@@ -126,7 +126,7 @@ def test_observe_any_state_of_any_system():
 def test_van_der_pol_limit_cycle_frequency():
     # omega = 1 - eps^2/16 + 17 eps^4/3072 + O(eps^6) on the limit cycle (omega0 = 1)
     eps = 0.1
-    osc = nv.measure_oscillation(nv.VanDerPol(omega0=1.0, eps=eps), [2.0, 0.0], 300.0, skip=150.0)
+    osc = nv.measure_oscillation(nv.VanDerPol(omega0=1.0, eps=eps), [2.0, 0.0], 300.0, t_transient=150.0)
     assert osc.success
     assert abs(osc.frequency - (1 - eps**2 / 16 + 17 * eps**4 / 3072)) < 1e-7
     assert osc.amplitude == pytest.approx(2.0, abs=2e-3)       # a = 2 + O(eps^2)
@@ -138,7 +138,7 @@ def test_too_short_simulation_reports_failure():
     osc = nv.measure_oscillation(system, [1.0, 0.0], 1.5 * 2 * np.pi)   # one maximum only
     assert not osc.success and osc.status == "too_few_maxima"
     assert osc.t_max.size == 1 and math.isnan(osc.period) and math.isnan(osc.frequency)
-    assert "t_end" in osc.message
+    assert "t_span" in osc.message
     # an overdamped system has no maxima at all
     osc = nv.measure_oscillation(nv.LinearSDOF(m=1.0, c=5.0, k=1.0), [1.0, 0.0], 20.0)
     assert not osc.success and osc.t_max.size == 0 and math.isnan(osc.amplitude)
@@ -151,13 +151,13 @@ def test_escaping_simulation_reports_its_status():
 
 
 @pytest.mark.parametrize("kwargs, name", [
-    ({"t_end": 0.0}, "t_end"),
-    ({"t_end": -1.0}, "t_end"),
-    ({"t_end": 10.0, "skip": 10.0}, "skip"),
-    ({"t_end": 10.0, "skip": -1.0}, "skip"),
-    ({"t_end": 10.0, "observe": 2}, "observe"),
-    ({"t_end": 10.0, "observe": "w"}, "observe"),
-    ({"t_end": 10.0, "rtol": 0.0}, "rtol"),
+    ({"t_span": 0.0}, "t_span"),
+    ({"t_span": -1.0}, "t_span"),
+    ({"t_span": 10.0, "t_transient": 10.0}, "t_transient"),
+    ({"t_span": 10.0, "t_transient": -1.0}, "t_transient"),
+    ({"t_span": 10.0, "observe": 2}, "observe"),
+    ({"t_span": 10.0, "observe": "w"}, "observe"),
+    ({"t_span": 10.0, "rtol": 0.0}, "rtol"),
 ])
 def test_measure_oscillation_rejects_bad_input(kwargs, name):
     with pytest.raises(ValueError, match=f"`{name}`"):

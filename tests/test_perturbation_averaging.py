@@ -33,7 +33,7 @@ def test_van_der_pol_amplitude_two_and_its_transient():
     assert same(hist**2, expected**2)       # (sympy cannot take sqrt(1/x) = 1/sqrt(x))
     e = 0.05
     t_eval = np.linspace(0, 150, 15001)
-    x = nv.simulate(nv.VanDerPol(omega0=1.0, eps=e), (0, 150), [0.2, 0.0], t_eval=t_eval)["x"]
+    x = nv.simulate(nv.VanDerPol(omega0=1.0, eps=e), [0.2, 0.0], (0, 150), t_eval=t_eval)["x"]
     tp, xp = peaks(x, t_eval)
     env = sp.lambdify((t,), hist.subs({a0: 0.2, eps: e}))(tp)
     np.testing.assert_allclose(xp, env, rtol=0.03)
@@ -72,8 +72,8 @@ def test_decay_laws_against_simulation():
     t_eval = np.linspace(0, 60, 60001)
     # quadratic damping: algebraic decay
     quad = averaging(Oscillator.damped("quadratic", omega0=1, c=c))
-    x = nv.simulate(Oscillator.damped("quadratic", omega0=1, c=c).to_system(eps=e), (0, 60),
-                    [1.0, 0.0], t_eval=t_eval)["u"]
+    x = nv.simulate(Oscillator.damped("quadratic", omega0=1, c=c).to_system(eps=e), [1.0, 0.0],
+                    (0, 60), t_eval=t_eval)["u"]
     tp, xp = peaks(x, t_eval)
     law = sp.lambdify((t,), quad.amplitude_history().subs({a0: 1.0, eps: e}))
     np.testing.assert_allclose(xp, law(tp), rtol=0.01)
@@ -81,7 +81,7 @@ def test_decay_laws_against_simulation():
     # (integrated while the amplitude is well above the sticking limit eps c / omega0^2)
     coul = Oscillator.damped("coulomb", omega0=1, c=c)
     t_eval = np.linspace(0, 26, 26001)
-    x = nv.simulate(coul.to_system(eps=e), (0, 26), [1.0, 0.0], t_eval=t_eval,
+    x = nv.simulate(coul.to_system(eps=e), [1.0, 0.0], (0, 26), t_eval=t_eval,
                     max_step=0.01)["u"]
     tp, xp = peaks(x, t_eval)
     assert xp.size >= 4
@@ -123,7 +123,7 @@ def test_generalized_averaging_van_der_pol_frequency():
     e = 0.1
     t_end = 40 * 2 * math.pi
     t_eval = np.linspace(10 * 2 * math.pi, t_end, 150001)
-    x = nv.simulate(nv.VanDerPol(omega0=1.0, eps=e), (0, t_end), [2.0, 0.0], t_eval=t_eval,
+    x = nv.simulate(nv.VanDerPol(omega0=1.0, eps=e), [2.0, 0.0], (0, t_end), t_eval=t_eval,
                     rtol=1e-12, atol=1e-12)["x"]
     i = np.flatnonzero((x[:-1] < 0) & (x[1:] >= 0))
     tc = t_eval[i] - x[i] * (t_eval[i + 1] - t_eval[i]) / (x[i + 1] - x[i])

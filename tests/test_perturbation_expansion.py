@@ -44,7 +44,7 @@ def test_agreement_with_the_numerical_solution_only_while_eps_t_is_small():
     se = straightforward_expansion(DUFF, 1)
     sys = DUFF.to_system(eps=e)
     t_eval = np.linspace(0, 150, 3001)
-    ref = nv.simulate(sys, (0, 150), [amp, 0.0], t_eval=t_eval)["u"]
+    ref = nv.simulate(sys, [amp, 0.0], (0, 150), t_eval=t_eval)["u"]
     approx = se.solution_numeric(t_eval, amp, eps=e)
     err = np.abs(approx - ref)
     short = t_eval <= 2.0
@@ -59,7 +59,7 @@ def test_second_order_is_better_for_small_times_only():
     e, amp = 0.05, 1.0
     se1, se2 = straightforward_expansion(DUFF, 1), straightforward_expansion(DUFF, 2)
     t_eval = np.linspace(0, 3, 301)
-    ref = nv.simulate(DUFF.to_system(eps=e), (0, 3), [amp, 0.0], t_eval=t_eval)["u"]
+    ref = nv.simulate(DUFF.to_system(eps=e), [amp, 0.0], (0, 3), t_eval=t_eval)["u"]
     e1 = np.abs(se1.solution_numeric(t_eval, amp, eps=e) - ref).max()
     e2 = np.abs(se2.solution_numeric(t_eval, amp, eps=e) - ref).max()
     assert e2 < 0.2 * e1

@@ -19,7 +19,7 @@ def numerical_period(system, amplitude, n_periods=20, T_guess=2 * math.pi):
     """Mean period from upward zero crossings of u (linear interpolation; u'' ~ 0 there)."""
     t_end = (n_periods + 0.5) * T_guess
     t_eval = np.linspace(0, t_end, int(t_end / 2e-3))
-    x = nv.simulate(system, (0, t_end), [amplitude, 0.0], t_eval=t_eval, rtol=1e-12,
+    x = nv.simulate(system, [amplitude, 0.0], (0, t_end), t_eval=t_eval, rtol=1e-12,
                     atol=1e-14).x[0]
     i = np.flatnonzero((x[:-1] < 0) & (x[1:] >= 0))
     tc = t_eval[i] - x[i] * (t_eval[i + 1] - t_eval[i]) / (x[i + 1] - x[i])
@@ -95,7 +95,7 @@ def test_solution_follows_the_simulation_over_many_periods():
     lp = lindstedt_poincare(Oscillator.from_expression(-u - eps * u**3), 2)
     e = 0.1
     t_eval = np.linspace(0, 60, 1201)
-    ref = nv.simulate(nv.Duffing(alpha=1.0, beta=e), (0, 60), [1.0, 0.0], t_eval=t_eval,
+    ref = nv.simulate(nv.Duffing(alpha=1.0, beta=e), [1.0, 0.0], (0, 60), t_eval=t_eval,
                       rtol=1e-11, atol=1e-13)["x"]
     # uniformly valid: the phase error after ~10 periods is still O(eps^3 t)
     assert np.abs(lp.solution_numeric(t_eval, 1.0, eps=e) - ref).max() < 0.02

@@ -24,7 +24,7 @@ def same(x, y):
 
 
 def steady_amplitude(system, x0, t_end, n_last=2000):
-    traj = nv.simulate(system, (0, t_end), x0, t_eval=np.linspace(0.9 * t_end, t_end, n_last),
+    traj = nv.simulate(system, x0, (0, t_end), t_eval=np.linspace(0.9 * t_end, t_end, n_last),
                        rtol=1e-9, atol=1e-11)
     x = traj.x[0]
     return 0.5 * (x.max() - x.min())
@@ -51,7 +51,7 @@ def test_free_decay_envelope_matches_nvlib_weakly_forced_duffing():
     e, zeta, wn = 0.05, 0.2, 1.0
     model = nv.WeaklyForcedDuffing(omega_n=wn, eps=e, zeta=zeta, alpha=1.0, f=0.0)
     t_eval = np.linspace(0, 100, 20001)
-    x = nv.simulate(model, (0, 100), [1.0, 0.0], t_eval=t_eval)["x"]
+    x = nv.simulate(model, [1.0, 0.0], (0, 100), t_eval=t_eval)["x"]
     i = np.flatnonzero((x[1:-1] > x[:-2]) & (x[1:-1] > x[2:])) + 1
     env = np.exp(-e * zeta * wn * t_eval[i])
     np.testing.assert_allclose(x[i], env, rtol=0.01)

@@ -24,7 +24,7 @@ def same(p, q):
 
 def limit_cycle_amplitude(rule, x0, t_end, params=None):
     sys = nv.System(rule, states=("x", "y"), params=params or {})
-    traj = nv.simulate(sys, (0, t_end), x0, t_eval=np.linspace(0.9 * t_end, t_end, 20001),
+    traj = nv.simulate(sys, x0, (0, t_end), t_eval=np.linspace(0.9 * t_end, t_end, 20001),
                        rtol=1e-10, atol=1e-12)
     return 0.5 * (traj.x[0].max() - traj.x[0].min())
 
@@ -65,18 +65,18 @@ def test_first_lyapunov_coefficient_of_the_hopf_normal_form():
     A, B = sp.symbols("A B", real=True)
     r2 = x**2 + y**2
     hopf = normal_form_hopf((m * x - y + A * r2 * x - B * r2 * y,
-                             x + m * y + A * r2 * y + B * r2 * x), (x, y), parameter=m)
+                             x + m * y + A * r2 * y + B * r2 * x), (x, y), param=m)
     assert hopf.critical_value == 0 and hopf.omega == 1
     assert hopf.a == A and hopf.b == B and hopf.d == 1 and hopf.c == 0
     assert hopf.l1 == A and hopf.criticality == "undetermined"
-    sup = normal_form_hopf((m * x - y - r2 * x, x + m * y - r2 * y), (x, y), parameter=m)
+    sup = normal_form_hopf((m * x - y - r2 * x, x + m * y - r2 * y), (x, y), param=m)
     assert sup.a == -1 and sup.criticality == "supercritical"
     assert same(sup.limit_cycle_amplitude, sp.sqrt(mu))
 
 
 def test_lienard_van_der_pol_hopf_agrees_with_averaging_and_simulation():
     """x'' - (m - x^2) x' + x = 0: a = -1/8, d = 1/2 (supercritical), so r = 2 sqrt(m)."""
-    hopf = normal_form_hopf((y, -x + (m - x**2) * y), (x, y), parameter=m)
+    hopf = normal_form_hopf((y, -x + (m - x**2) * y), (x, y), param=m)
     assert (hopf.a, hopf.d, hopf.omega, hopf.criticality) == (-R(1, 8), R(1, 2), 1,
                                                               "supercritical")
     assert same(hopf.limit_cycle_amplitude, 2 * sp.sqrt(mu))
@@ -96,7 +96,7 @@ def test_lienard_van_der_pol_hopf_agrees_with_averaging_and_simulation():
 
 
 def test_subcritical_example():
-    hopf = normal_form_hopf((y, -x + (m + x**2) * y), (x, y), parameter=m)
+    hopf = normal_form_hopf((y, -x + (m + x**2) * y), (x, y), param=m)
     assert hopf.a == R(1, 8) and hopf.criticality == "subcritical"
 
 
@@ -105,7 +105,7 @@ def test_brusselator_hopf_point_and_limit_cycle():
     a = -(A^2 + 2)/(8 A^2) < 0 (supercritical, in coordinates with xi = x - A); the cycle
     amplitude sqrt(-d (B - Bc)/a) is checked by simulation at A = 1."""
     A, B = sp.symbols("A B", positive=True)
-    hopf = normal_form_hopf((A - (B + 1) * x + x**2 * y, B * x - x**2 * y), (x, y), parameter=B,
+    hopf = normal_form_hopf((A - (B + 1) * x + x**2 * y, B * x - x**2 * y), (x, y), param=B,
                             equilibrium=(A, B / A))
     assert same(hopf.critical_value, 1 + A**2) and same(hopf.omega, A)
     assert same(hopf.a, -(A**2 + 2) / (8 * A**2)) and hopf.criticality == "supercritical"
@@ -125,7 +125,7 @@ def test_brusselator_hopf_point_and_limit_cycle():
     ((-x - y, x - y), {}, "tr J"),                            # a stable focus
     ((y, -x), {"equilibrium": (1, 0)}, "equilibrium"),
     ((y, x), {}, "det J"),                                    # centre-less, det < 0
-    ((m * x + y, -x + m * y - x**2), {"parameter": m, "critical_value": 1}, "tr J"),
+    ((m * x + y, -x + m * y - x**2), {"param": m, "critical_value": 1}, "tr J"),
 ])
 def test_not_a_hopf_point_raises(rhs, kw, word):
     with pytest.raises(ValueError, match=word):
@@ -133,7 +133,7 @@ def test_not_a_hopf_point_raises(rhs, kw, word):
 
 
 def test_hopf_result_plots_a_bifurcation_diagram():
-    hopf = normal_form_hopf((y, -x + (m - x**2) * y), (x, y), parameter=m)
+    hopf = normal_form_hopf((y, -x + (m - x**2) * y), (x, y), param=m)
     lines = hopf.plot((-0.1, 0.1))
     styles = [ln.get_linestyle() for ln in lines]
     assert "-" in styles and "--" in styles                  # stable / unstable equilibrium

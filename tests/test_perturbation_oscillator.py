@@ -84,8 +84,8 @@ def test_to_system_is_the_same_equation_as_the_nvlib_model():
     sys_p = Oscillator.van_der_pol(omega0=1.3).to_system(eps=0.4)
     ref = nv.VanDerPol(omega0=1.3, eps=0.4)
     t_eval = np.linspace(0, 20, 201)
-    a = nv.simulate(sys_p, (0, 20), [0.5, 0.1], t_eval=t_eval)
-    b = nv.simulate(ref, (0, 20), [0.5, 0.1], t_eval=t_eval)
+    a = nv.simulate(sys_p, [0.5, 0.1], (0, 20), t_eval=t_eval)
+    b = nv.simulate(ref, [0.5, 0.1], (0, 20), t_eval=t_eval)
     np.testing.assert_allclose(a.x, b.x, atol=1e-8)
     with pytest.raises(ValueError, match="eps"):
         Oscillator.van_der_pol(omega0=1).to_system()
@@ -101,7 +101,7 @@ def test_frequency_sweep_of_the_twin_gives_the_linear_closed_form():
     twin = Oscillator.duffing(omega0=1, alpha=0, mu=1, f=1).to_system(eps=0.1, Omega=0.8)
     W = np.linspace(0.8, 1.2, 5)
     sweep = nv.frequency_sweep(twin, W, param="Omega", n_transient=120, n_record=4,
-                               method="rk4", points_per_period=200)
+                               method="rk4", steps_per_period=200)
     exact = 0.1 / np.sqrt((1 - W**2) ** 2 + (0.2 * W) ** 2)
     np.testing.assert_allclose(sweep.amplitude, exact, rtol=2e-3)
 

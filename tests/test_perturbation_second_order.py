@@ -93,7 +93,7 @@ def test_primary_resonance_second_order_is_closer_to_simulation():
         sys = Oscillator.duffing(omega0=1, alpha=1, mu=0.5, f=1, Omega=W).to_system(eps=0.1)
         T = 2 * math.pi / W
         tt = np.linspace(50 * T, 60 * T, 2001)[:-1]
-        x = nv.simulate(sys, (0, 60 * T), [0.0, 0.0], t_eval=tt)["u"]
+        x = nv.simulate(sys, [0.0, 0.0], (0, 60 * T), t_eval=tt)["u"]
         fund = math.hypot(2 * np.mean(x * np.cos(W * tt)), 2 * np.mean(x * np.sin(W * tt)))
         (a1,), (a2,) = rc1.amplitudes_at(W), rc2.amplitudes_at(W)
         assert abs(a2 / fund - 1) < 0.02

@@ -56,7 +56,7 @@ EXPLORERS = {
     "energy": lambda w: w.energy_explorer(nv.ConservativeSDOF.polynomial([0, 1, 0, -0.1]),
                                           (-6, 6), (-3, 3)),
     "equation": lambda w: w.equation_explorer(),
-    "basin": lambda w: w.basin_explorer(n=30, t_final=20.0),
+    "basin": lambda w: w.basin_explorer(n=30, t_span=20.0),
     "poincare": lambda w: w.poincare_explorer(n_points=100, n_transient=20),
     "integrator": lambda w: w.integrator_explorer(),
     "pendulum_truncation": lambda w: w.pendulum_truncation_explorer(),

@@ -75,7 +75,7 @@ def test_duffing_orbit_is_an_attractor_of_the_simulation():
     # independent of Newton: the stable large orbit at W = 1.2 is where a long run settles
     duff = DUFF.with_params(omega=1.2)
     orbit = shoot(duff, hb_guess(1.2, HB.amplitudes_at(1.2)[-1]))
-    traj = nv.simulate(duff, 200 * orbit.period, orbit.x0 + [0.05, -0.05],
+    traj = nv.simulate(duff, orbit.x0 + [0.05, -0.05], 200 * orbit.period,
                        t_eval=[200 * orbit.period])
     np.testing.assert_allclose(traj.final_state, orbit.x0, atol=1e-6)
 
@@ -159,9 +159,9 @@ def test_autonomous_shooting_onto_an_equilibrium_is_not_success():
 
 def test_bad_input_raises_value_error_naming_the_argument():
     duff = DUFF.with_params(omega=1.2)
-    with pytest.raises(ValueError, match="x0_guess"):
+    with pytest.raises(ValueError, match="x0"):
         shoot(duff, [0.0])
-    with pytest.raises(ValueError, match="x0_guess"):
+    with pytest.raises(ValueError, match="x0"):
         shoot(duff, [np.nan, 0.0])
     with pytest.raises(ValueError, match="period"):
         shoot(duff, [0.0, 0.0], period=0.0)

@@ -133,7 +133,7 @@ def test_forced_linear_oscillator_matches_steady_state():
     sdof = nv.LinearSDOF(m=m, c=c, k=k, F=F, omega=W)
     # zeta omega_n = 0.2 1/s; 80 periods = 335 s: the transient is e^-67 of its start
     s = steady_state_spectrum(sdof, [0.3, -0.2], n_transient=80, n_periods=8,
-                              samples_per_period=32)
+                              steps_per_period=32)
     ss = nv.steady_state(m, c, k, F, W)
     assert s.success and s.fundamental == pytest.approx(W)
     line = s.harmonic_content(max_order=5)
@@ -156,7 +156,7 @@ def test_duffing_superharmonic_resonance():
     for W in (0.6, 0.45):
         duff = nv.Duffing(delta=0.2, alpha=1.0, beta=1.0, gamma=2.5, omega=W)
         s = steady_state_spectrum(duff, [0.0, 0.0], n_transient=25, n_periods=6,
-                                  samples_per_period=64, rtol=1e-9)
+                                  steps_per_period=64, rtol=1e-9)
         h = s.harmonic_content(max_order=7, subharmonic_orders=(2, 3))
         a1 = h.amplitude(1)
         ratios[W] = h.amplitude(3) / a1
@@ -173,7 +173,7 @@ def test_duffing_subharmonic_of_order_one_third():
     # T-periodic one (basins found with nvlib.attractors; checked here by its spectrum).
     duff = nv.Duffing(delta=0.2, alpha=1.0, beta=1.0, gamma=8.0, omega=4.0)
     sub = steady_state_spectrum(duff, [-3.0, -3.0], n_transient=60, n_periods=24,
-                                samples_per_period=32)
+                                steps_per_period=32)
     h = sub.harmonic_content(max_order=3, subharmonic_orders=(3,))
     assert h[(1, 3)].on_bin and h[(1, 3)].kind == "subharmonic"
     assert h.amplitude(1, 3) > h.amplitude(1) > 0.3          # the free oscillation at W/3
@@ -182,7 +182,7 @@ def test_duffing_subharmonic_of_order_one_third():
     assert top[0][0] == pytest.approx(4.0 / 3) and top[1][0] == pytest.approx(4.0)
     # the T-periodic response from another initial state: no 1/3 line
     per = steady_state_spectrum(duff, [-2.0, -3.0], n_transient=60, n_periods=24,
-                                samples_per_period=32)
+                                steps_per_period=32)
     hp = per.harmonic_content(max_order=3, subharmonic_orders=(3,))
     assert hp.amplitude(1, 3) < 1e-3 * hp.amplitude(1)
 
@@ -249,8 +249,8 @@ def test_method_and_steady_state_bad_input():
     with pytest.raises(ValueError, match="periodically forced"):
         steady_state_spectrum(nv.Duffing(delta=0.1), [0.0, 0.0])
     forced = nv.Duffing(delta=0.1, gamma=0.5)
-    for kwargs, match in [({"n_periods": 0}, "n_periods"), ({"samples_per_period": 3},
-                          "samples_per_period"), ({"n_transient": -1}, "n_transient"),
+    for kwargs, match in [({"n_periods": 0}, "n_periods"), ({"steps_per_period": 3},
+                          "steps_per_period"), ({"n_transient": -1}, "n_transient"),
                           ({"state": "z"}, "Unknown state")]:
         with pytest.raises(ValueError, match=match):
             steady_state_spectrum(forced, [0.0, 0.0], **kwargs)

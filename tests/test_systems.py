@@ -117,7 +117,7 @@ def test_basin_on_a_process_pool():
     duff = nv.Duffing(delta=0.25, alpha=-1.0, beta=1.0)
     with ProcessPoolExecutor(2) as pool:
         basin = nv.basin_of_attraction(duff, (-2, 2), (-2, 2), [[-1, 0], [1, 0]], n=10,
-                                       t_final=30.0, executor=pool, n_chunks=2)
+                                       t_span=30.0, executor=pool, n_chunks=2)
     assert basin.unresolved_fraction == 0.0
 
 

@@ -121,7 +121,7 @@ class StraightforwardExpansion:
         if numerical:
             from ..simulate import simulate
             sys = self.oscillator.to_system(**params)
-            traj = simulate(sys, (0.0, float(t[-1])), [a, 0.0], t_eval=t)
+            traj = simulate(sys, [a, 0.0], (0.0, float(t[-1])), t_eval=t)
             lines += ax.plot(traj.t, traj["u"], "k", lw=0.8, label="numerical")
         ax.set_xlabel("t")
         ax.set_ylabel("u")

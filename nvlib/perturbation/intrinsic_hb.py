@@ -68,7 +68,7 @@ class IntrinsicHarmonicBalance:
         Linear frequency at the critical point (rad/s).
     states : tuple of Symbol
         ``(u, v)`` for an oscillator, the given states for a planar system.
-    parameter, critical_value : sympy objects or None
+    param, critical_value : sympy objects or None
         Bifurcation parameter p and p_c (Hopf); the results use p (i.e. p - p_c enters).
     a_dot : sympy.Expr
         Amplitude equation :math:`\dot a(a)` (eps kept for an oscillator; eps = 1 and
@@ -96,7 +96,7 @@ class IntrinsicHarmonicBalance:
     order: int
     omega0: sp.Expr
     states: tuple
-    parameter: object
+    param: object
     critical_value: object
     a_dot: sp.Expr
     frequency: sp.Expr
@@ -119,7 +119,7 @@ class IntrinsicHarmonicBalance:
 
     @property
     def _args(self):
-        return (S.eps,) if self.kind == "oscillator" else (self.parameter,)
+        return (S.eps,) if self.kind == "oscillator" else (self.param,)
 
     @cached_property
     def _numeric(self):
@@ -176,7 +176,7 @@ class IntrinsicHarmonicBalance:
         if x.ndim != 1 or x.size < 2 or not np.all(np.isfinite(x)):
             raise ValueError("`param_range` must be (lo, hi) or a 1-D array of finite values.")
         ax = get_ax(ax)
-        key = S.eps.name if self.kind == "oscillator" else self.parameter.name
+        key = S.eps.name if self.kind == "oscillator" else self.param.name
         key = "eps" if key == "epsilon" else key
         lin = np.array([float(self._numeric["slope"](1e-9, **{key: xi}, **params))
                         for xi in x])
@@ -197,12 +197,12 @@ class IntrinsicHarmonicBalance:
                     stable[born] = stable[near]
                 lines += plot_branch(x[ok], amp[ok], stable, ax=ax, color="C0",
                                      label=f"limit cycle (IMSHB, order {self.order})")
-        ax.set_xlabel("ε" if self.kind == "oscillator" else str(self.parameter))
+        ax.set_xlabel("ε" if self.kind == "oscillator" else str(self.param))
         ax.set_ylabel("amplitude a")
         return lines
 
 
-def intrinsic_harmonic_balance(system, order=2, *, states=None, parameter=None,
+def intrinsic_harmonic_balance(system, order=2, *, states=None, param=None,
                                critical_value=None, equilibrium=None):
     r"""Limit cycle and amplitude equation by intrinsic multiple-scale harmonic balance.
 
@@ -217,7 +217,7 @@ def intrinsic_harmonic_balance(system, order=2, *, states=None, parameter=None,
         (where the amplitude is O(eps) and p - p_c = O(eps**2)).
     states : (Symbol, Symbol)
         State symbols of a planar system (not used for an oscillator).
-    parameter : Symbol
+    param : Symbol
         Bifurcation parameter p of a planar system (required there).
     critical_value : optional
         p_c; solved from tr J = 0 (with det J > 0) when omitted.
@@ -232,7 +232,7 @@ def intrinsic_harmonic_balance(system, order=2, *, states=None, parameter=None,
     ------
     ValueError
         For an order out of range, a forced or non-polynomial oscillator, non-pair
-        ``system``/``states``, a missing or non-Symbol ``parameter``, a point that is not an
+        ``system``/``states``, a missing or non-Symbol ``param``, a point that is not an
         equilibrium or not a Hopf point.
 
     Notes
@@ -270,14 +270,14 @@ def intrinsic_harmonic_balance(system, order=2, *, states=None, parameter=None,
     if states is None or len(tuple(states)) != 2 or not all(
             isinstance(s, sp.Symbol) for s in states):
         raise ValueError(f"`states` must be two sympy Symbols, got {states!r}.")
-    if not isinstance(parameter, sp.Symbol):
-        raise ValueError(f"`parameter` must be a sympy Symbol, got {parameter!r}.")
+    if not isinstance(param, sp.Symbol):
+        raise ValueError(f"`param` must be a sympy Symbol, got {param!r}.")
     eq = ((sp.S.Zero, sp.S.Zero) if equilibrium is None
           else tuple(sp.sympify(e) for e in equilibrium))
     if len(eq) != 2:
         raise ValueError("`equilibrium` must be a pair (x*, y*).")
     crit = None if critical_value is None else sp.sympify(critical_value)
-    return _hopf_case(rhs, tuple(states), parameter, crit, eq, order)
+    return _hopf_case(rhs, tuple(states), param, crit, eq, order)
 
 
 # ---------------------------------------------------------------------------------------
@@ -444,7 +444,7 @@ def _oscillator_case(osc, order):
     amps = tuple(_cycle_series(A, order))
     lcf = tuple(_on_cycle(freq, am, order) for am in amps)
     return IntrinsicHarmonicBalance(
-        kind="oscillator", order=order, omega0=w0, states=(S.u, S.v), parameter=None,
+        kind="oscillator", order=order, omega0=w0, states=(S.u, S.v), param=None,
         critical_value=None, a_dot=a_dot, frequency=freq, harmonics=harm, solution=sol,
         amplitude=amps, limit_cycle_frequency=lcf, hopf_coefficients=None,
         corrections=tuple((A[k], Om[k], z[k]) for k in range(1, order + 1)))
@@ -521,7 +521,7 @@ def _hopf_case(rhs, X, par, crit, eq, order):
               "c": sp.simplify(sp.diff(Om[2], _MU2)),
               "b": sp.simplify(sp.expand(Om[2].subs(_MU2, 0)).coeff(S.a, 2))}
     return IntrinsicHarmonicBalance(
-        kind="hopf", order=order, omega0=sp.simplify(w0), states=X, parameter=par,
+        kind="hopf", order=order, omega0=sp.simplify(w0), states=X, param=par,
         critical_value=crit, a_dot=a_dot, frequency=freq, harmonics=harm,
         solution=tuple(sol), amplitude=tuple(amps), limit_cycle_frequency=lcf,
         hopf_coefficients=coeffs,

@@ -225,7 +225,7 @@ class HopfNormalForm:
     d, c : sympy.Expr or None
         :math:`d\,\mathrm{Re}\lambda/d\mu` and :math:`d\,\mathrm{Im}\lambda/d\mu` at the
         critical value (None without a parameter).
-    parameter, critical_value : sympy objects or None
+    param, critical_value : sympy objects or None
     criticality : str
         "supercritical" (a < 0), "subcritical" (a > 0), "degenerate" (a = 0) or
         "undetermined" (the sign depends on the parameters).
@@ -240,7 +240,7 @@ class HopfNormalForm:
     l1: sp.Expr
     d: object
     c: object
-    parameter: object
+    param: object
     critical_value: object
     criticality: str
     transform: sp.Matrix = field(hash=False)
@@ -276,7 +276,7 @@ class HopfNormalForm:
         from ..plotting import get_ax, plot_branch
         if self.d is None:
             raise ValueError("plot needs the bifurcation parameter (normal_form_hopf(..., "
-                             "parameter=...)).")
+                             "param=...)).")
         ax = get_ax(ax)
         m = np.linspace(*mu_range, 400) if np.size(mu_range) == 2 else np.asarray(mu_range)
         # a and d may depend on different parameters: accept the union of both
@@ -299,7 +299,7 @@ class HopfNormalForm:
         return lines
 
 
-def normal_form_hopf(rhs, states, parameter=None, critical_value=None, equilibrium=None):
+def normal_form_hopf(rhs, states, param=None, critical_value=None, equilibrium=None):
     r"""Hopf normal form and first Lyapunov coefficient of a planar system.
 
     Parameters
@@ -309,12 +309,12 @@ def normal_form_hopf(rhs, states, parameter=None, critical_value=None, equilibri
         third-order Taylor terms are used).
     states : (Symbol, Symbol)
         The state symbols (x, y).
-    parameter : Symbol, optional
+    param : Symbol, optional
         Bifurcation parameter; gives d and c.
     critical_value : optional
-        Value of ``parameter`` at the Hopf point; solved from tr J = 0 when omitted.
+        Value of ``param`` at the Hopf point; solved from tr J = 0 when omitted.
     equilibrium : (expr, expr), optional
-        The equilibrium (default the origin); may depend on ``parameter``.
+        The equilibrium (default the origin); may depend on ``param``.
 
     Returns
     -------
@@ -336,7 +336,7 @@ def normal_form_hopf(rhs, states, parameter=None, critical_value=None, equilibri
     >>> import sympy as sp
     >>> from nvlib.perturbation import normal_form_hopf
     >>> x, y, m = sp.symbols("x y m", real=True)
-    >>> hopf = normal_form_hopf((y, -x + (m - x**2)*y), (x, y), parameter=m)
+    >>> hopf = normal_form_hopf((y, -x + (m - x**2)*y), (x, y), param=m)
     >>> hopf.a, hopf.d, hopf.criticality
     (-1/8, 1/2, 'supercritical')
     """
@@ -346,13 +346,13 @@ def normal_form_hopf(rhs, states, parameter=None, critical_value=None, equilibri
     X = tuple(states)
     if not all(isinstance(s, sp.Symbol) for s in X):
         raise ValueError(f"`states` must be two sympy Symbols, got {states!r}.")
-    if parameter is not None and not isinstance(parameter, sp.Symbol):
-        raise ValueError(f"`parameter` must be a sympy Symbol, got {parameter!r}.")
+    if param is not None and not isinstance(param, sp.Symbol):
+        raise ValueError(f"`param` must be a sympy Symbol, got {param!r}.")
     eq = ((sp.S.Zero, sp.S.Zero) if equilibrium is None
           else tuple(sp.sympify(e) for e in equilibrium))
     if len(eq) != 2:
         raise ValueError("`equilibrium` must be a pair (x*, y*).")
-    return _hopf(F, X, parameter, None if critical_value is None else sp.sympify(critical_value),
+    return _hopf(F, X, param, None if critical_value is None else sp.sympify(critical_value),
                  eq)
 
 
@@ -431,5 +431,5 @@ def _hopf(F, X, par, crit, eq):
     else:
         crit_s = "undetermined"
     return HopfNormalForm(omega=sp.simplify(w), a=a, b=b, c1=sp.simplify(c1),
-                          l1=sp.simplify(a / w), d=d, c=c, parameter=par, critical_value=crit,
+                          l1=sp.simplify(a / w), d=d, c=c, param=par, critical_value=crit,
                           criticality=crit_s, transform=T)

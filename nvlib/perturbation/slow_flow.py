@@ -36,7 +36,7 @@ from . import _symbols as S
 from ._algebra import NumericFunction, keyword_of, latex_rows, short, tidy
 from ..continuation import branch_values_at
 
-__all__ = ["SlowFlow", "ResponseCurve", "SteadyState", "FrequencySweep"]
+__all__ = ["SlowFlow", "ResponseCurve", "SteadyState", "SteadyStateSweep"]
 
 
 def _is_stable(eig, tol=1e-9):
@@ -129,8 +129,8 @@ class ResponseCurve:
 
 
 @dataclass(frozen=True, repr=False)
-class FrequencySweep:
-    r"""Steady states at a grid of forcing frequencies (:meth:`SlowFlow.frequency_sweep`).
+class SteadyStateSweep:
+    r"""Steady states at a grid of forcing frequencies (:meth:`SlowFlow.steady_states`).
 
     Attributes
     ----------
@@ -150,7 +150,7 @@ class FrequencySweep:
 
     def __repr__(self):
         n = [len(s) for s in self.states]
-        return (f"FrequencySweep({self.label}, {self.Omega.size} frequencies, "
+        return (f"SteadyStateSweep({self.label}, {self.Omega.size} frequencies, "
                 f"{min(n) if n else 0}-{max(n) if n else 0} states each)")
 
     @property
@@ -780,7 +780,7 @@ class SlowFlow:
             return None
         return [self._numeric(c, (self.sigma,), f"r{k}") for k, c in enumerate(coeffs)]
 
-    def frequency_sweep(self, Omega, **params):
+    def steady_states(self, Omega, **params):
         r"""Every steady state at each of the forcing frequencies ``Omega`` (numeric).
 
         At a fixed frequency, hence a fixed detuning
@@ -802,7 +802,7 @@ class SlowFlow:
 
         Returns
         -------
-        FrequencySweep
+        SteadyStateSweep
             Frequencies sorted ascending.
 
         Raises
@@ -812,10 +812,10 @@ class SlowFlow:
             non-finite frequencies.
         """
         if self.sigma is None:
-            raise ValueError("frequency_sweep needs a resonant (forced) slow flow.")
+            raise ValueError("steady_states needs a resonant (forced) slow flow.")
         coeffs = self._amplitude_coefficients
         if coeffs is None or "cos" not in self._num:
-            raise ValueError("frequency_sweep needs a frequency-response relation that is "
+            raise ValueError("steady_states needs a frequency-response relation that is "
                              "polynomial in a (the phase entering through cos and sin only).")
         params = self._check_params(params)
         W = np.sort(np.atleast_1d(np.asarray(Omega, dtype=float)).ravel())
@@ -868,7 +868,7 @@ class SlowFlow:
         for m in n:
             states.append(tuple(flat[k:k + m]))
             k += m
-        return FrequencySweep(Omega=W, sigma=sig, states=tuple(states), label=self.label)
+        return SteadyStateSweep(Omega=W, sigma=sig, states=tuple(states), label=self.label)
 
     def to_system(self, **params):
         """The slow flow as a runnable nvlib System with states ``(a, phase)``."""

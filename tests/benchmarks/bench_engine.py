@@ -24,7 +24,7 @@ import nvlib._fast
 
 CASES = {
     "basin": ("nv.basin_of_attraction(nv.Duffing(delta=0.25, alpha=-1.0, beta=1.0), (-2, 2), (-2, 2),"
-              " [[-1, 0], [1, 0]], n=200, t_final=50 * 2 * math.pi, dt=2 * math.pi / 100)", 0.5),
+              " [[-1, 0], [1, 0]], n=200, t_span=50 * 2 * math.pi, dt=2 * math.pi / 100)", 0.5),
     "orbit": ("nv.orbit_diagram(nv.Duffing(delta=0.3, alpha=-1.0, beta=1.0, gamma=0.3, omega=1.2),"
               " 'gamma', np.linspace(0.2, 0.5, 400), n_transient=200, n_record=100,"
               " steps_per_period=100)", 0.1),
@@ -62,7 +62,7 @@ def solve_ivp_reference():
     basin = (time.perf_counter() - t0) / len(sample) * 200 * 200
     lor = nv.Lorenz()
     t0 = time.perf_counter()
-    nv.simulate(lor, 100.0, [1.0, 1.0, 1.0], rtol=1e-6, atol=1e-9)
+    nv.simulate(lor, [1.0, 1.0, 1.0], 100.0, rtol=1e-6, atol=1e-9)
     lorenz_100 = time.perf_counter() - t0
     return basin, lorenz_100
 
