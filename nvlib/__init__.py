@@ -42,6 +42,10 @@ from .attractors import (AttractorClassification, ForcedBasin, basin_of_forced,
 from .cellmap import CellMapping, simple_cell_mapping
 from .galerkin import (GalerkinModes, ReducedModel, galerkin_modes, reduce_inextensible_cantilever,
                        reduce_stretched_beam, reduce_string)
+from .stability import (TRACE_DETERMINANT_REGIONS, Definiteness, LyapunovTest, RouthHurwitz,
+                        TraceDeterminantPath, characteristic_polynomial,
+                        classify_trace_determinant, lyapunov_derivative, lyapunov_test,
+                        routh_hurwitz, trace_determinant_path)
 from . import numerics
 
 
