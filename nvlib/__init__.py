@@ -46,6 +46,10 @@ from .stability import (TRACE_DETERMINANT_REGIONS, Definiteness, LyapunovTest, R
                         TraceDeterminantPath, characteristic_polynomial,
                         classify_trace_determinant, lyapunov_derivative, lyapunov_test,
                         routh_hurwitz, trace_determinant_path)
+from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, CuspPoint,
+                          DuffingSlowFlow, EigenvalueCrossing, EigenvaluePath, FoldCurve, Hopf,
+                          ImperfectPitchfork, Pitchfork, SaddleNode, Transcritical,
+                          bifurcation_normal_form, continue_folds, eigenvalue_path)
 from . import numerics
 
 

@@ -1,0 +1,291 @@
+"""Bifurcation of fixed points: normal forms, eigenvalue paths, two-parameter fold curves."""
+import numpy as np
+import pytest
+
+import nvlib as nv
+
+
+# ---------------------------------------------------------------------------------------
+# Normal forms: closed form against the rule and against continuation
+# ---------------------------------------------------------------------------------------
+@pytest.mark.parametrize("kind", list(nv.NORMAL_FORMS))
+def test_closed_form_branches_are_equilibria_with_the_right_stability(kind):
+    model = nv.bifurcation_normal_form(kind, mu=0.0)
+    mu = np.linspace(-1.0, 1.0, 41)
+    diagram = model.diagram((-1.0, 1.0), n=41)
+    assert diagram.success and len(diagram.branches) >= 2
+    np.testing.assert_allclose(diagram.mu, mu)
+    for br in model.branches(mu):
+        ok = np.isfinite(br.x)
+        assert ok.any()
+        for m, x, stable in zip(mu[ok], br.x[ok], br.stable[ok]):
+            s = model.with_params(mu=float(m))
+            if kind.endswith("hopf"):     # x is the radius: check the polar equation
+                ell = s.p.l1
+                assert abs(m * x + ell * x**3) < 1e-12
+                lam = m + 3 * ell * x**2
+            else:
+                assert abs(s.rhs(0.0, [x])[0]) < 1e-12
+                lam = s.jacobian(0.0, [x])[0, 0]
+            if abs(lam) > 1e-12:
+                assert stable == (lam < 0)
+    assert diagram.plot()
+
+
+def test_saddle_node_continuation_reproduces_the_closed_form():
+    br = nv.continue_equilibria(nv.SaddleNode(mu=1.0), "mu", [1.0], (-1.0, 1.0), direction=-1)
+    assert br.success
+    np.testing.assert_allclose(br.u[:, 0] ** 2, br.lam, atol=1e-10)
+    np.testing.assert_array_equal(br.stable[np.abs(br.u[:, 0]) > 1e-6],
+                                  br.u[np.abs(br.u[:, 0]) > 1e-6, 0] > 0)
+    folds = br.special("fold")
+    assert len(folds) == 1 and abs(folds[0].lam) < 1e-10 and abs(folds[0].u[0]) < 1e-5
+
+
+def test_transcritical_continuation_exchange_of_stability():
+    model = nv.Transcritical(mu=-1.0)
+    trivial = nv.continue_equilibria(model, "mu", [0.0], (-1.0, 1.0))
+    np.testing.assert_allclose(trivial.u[:, 0], 0.0, atol=1e-12)
+    bp = trivial.special("branch point")
+    assert len(bp) == 1 and abs(bp[0].lam) < 1e-10
+    np.testing.assert_array_equal(trivial.stable[np.abs(trivial.lam) > 1e-9],
+                                  trivial.lam[np.abs(trivial.lam) > 1e-9] < 0)
+    other = nv.continue_equilibria(model, "mu", [-1.0], (-1.0, 1.0))
+    np.testing.assert_allclose(other.u[:, 0], other.lam, atol=1e-10)
+    np.testing.assert_array_equal(other.stable[np.abs(other.lam) > 1e-9],
+                                  other.lam[np.abs(other.lam) > 1e-9] > 0)
+
+
+@pytest.mark.parametrize("c", [-1.0, 1.0])
+def test_pitchfork_continuation(c):
+    model = nv.Pitchfork(mu=-1.0, c=c)
+    trivial = nv.continue_equilibria(model, "mu", [0.0], (-1.0, 1.0))
+    bp = trivial.special("branch point")
+    assert len(bp) == 1 and abs(bp[0].lam) < 1e-10
+    # the non-trivial branch x^2 = -mu/c, away from the branch point
+    mu0 = 1.0 if c < 0 else -1.0
+    rng = (0.1, 1.0) if c < 0 else (-1.0, -0.1)
+    br = nv.continue_equilibria(model.with_params(mu=mu0), "mu", [1.0], rng,
+                                direction=-1 if c < 0 else 1)
+    np.testing.assert_allclose(br.u[:, 0] ** 2, -br.lam / c, atol=1e-10)
+    assert np.all(br.stable == (c < 0))        # super: stable, sub: unstable
+
+
+def test_imperfect_pitchfork_fold_from_continuation_and_closed_form():
+    h = 0.1
+    model = nv.ImperfectPitchfork(h=h, mu=2.0)
+    lower = [b for b in model.branches([2.0]) if b.name == "lower"][0].x
+    br = nv.continue_equilibria(model, "mu", lower, (-1.0, 2.0), direction=-1)
+    fold = br.special("fold")
+    mu_f = 3 * (h / 2) ** (2 / 3)
+    assert len(fold) == 1 and abs(fold[0].lam - mu_f) < 1e-9
+    assert abs(fold[0].u[0] + np.sqrt(mu_f / 3)) < 1e-6
+    assert model.critical_points()[0]["mu"] == pytest.approx(mu_f, rel=1e-14)
+    x = br.u[:, 0]
+    np.testing.assert_allclose(h + br.lam * x - x**3, 0.0, atol=1e-10)
+    lam = br.lam - 3 * x**2
+    np.testing.assert_array_equal(br.stable[np.abs(lam) > 1e-8], lam[np.abs(lam) > 1e-8] < 0)
+
+
+@pytest.mark.parametrize("ell", [-1.0, 1.0])
+def test_hopf_normal_form_continuation_finds_the_hopf_point(ell):
+    omega = 2.0
+    br = nv.continue_equilibria(nv.Hopf(mu=-1.0, omega=omega, l1=ell), "mu", [0.0, 0.0],
+                                (-1.0, 1.0))
+    hopf = br.special("hopf")
+    assert len(hopf) == 1 and abs(hopf[0].lam) < 1e-10
+    assert np.max(np.abs(hopf[0].eigenvalues.imag)) == pytest.approx(omega, rel=1e-10)
+    # first Lyapunov coefficient from nvlib.perturbation: sign = criticality
+    sp = pytest.importorskip("sympy")
+    x, y, mu = sp.symbols("x y mu")
+    r2 = x**2 + y**2
+    nf = nv.perturbation.normal_form_hopf((mu * x - omega * y + ell * x * r2,
+                                           omega * x + mu * y + ell * y * r2), (x, y),
+                                          parameter=mu)
+    assert float(nf.a) == pytest.approx(ell) and float(nf.d) == pytest.approx(1.0)
+    assert nf.criticality == ("supercritical" if ell < 0 else "subcritical")
+
+
+def test_normal_form_factory_and_bad_input():
+    assert nv.bifurcation_normal_form("subcritical pitchfork").kind == "subcritical pitchfork"
+    assert isinstance(nv.bifurcation_normal_form("supercritical hopf", omega=3.0), nv.Hopf)
+    with pytest.raises(ValueError, match="kind"):
+        nv.bifurcation_normal_form("cusp")
+    with pytest.raises(ValueError, match="c"):
+        nv.Pitchfork(c=0.0)
+    with pytest.raises(ValueError, match="mu_range"):
+        nv.SaddleNode().diagram((1.0, -1.0))
+    with pytest.raises(ValueError, match="mu"):
+        nv.SaddleNode().branches([np.nan])
+
+
+# ---------------------------------------------------------------------------------------
+# Eigenvalue paths
+# ---------------------------------------------------------------------------------------
+def test_saddle_node_real_eigenvalue_through_zero_at_the_fold():
+    values = np.linspace(1.0, 0.01, 30)
+    path = nv.eigenvalue_path(nv.SaddleNode(mu=1.0), "mu", values, [1.0])
+    assert path.success and path.eigenvalues.shape == (1, 30) and path.x.shape == (1, 30)
+    np.testing.assert_allclose(path.eigenvalues[0].real, -2 * np.sqrt(values), rtol=1e-9)
+    # Newton per value cannot pass the fold: the loss is reported
+    lost = nv.eigenvalue_path(nv.SaddleNode(mu=1.0), "mu", np.linspace(1.0, -1.0, 21), [1.0])
+    assert not lost.success and lost.status == "lost branch"
+    # pseudo-arclength goes round it: the eigenvalue -2x changes sign at mu = 0
+    arc = nv.eigenvalue_path(nv.SaddleNode(mu=1.0), "mu", [1.0, -1.0], [1.0],
+                             follow="arclength")
+    assert arc.success
+    np.testing.assert_allclose(arc.eigenvalues[0].real, -2 * arc.x[0], atol=1e-9)
+    assert arc.eigenvalues[0, 0].real < 0 < arc.eigenvalues[0, -1].real
+    (c,) = arc.crossings
+    assert c.kind == "real" and abs(c.value) < 1e-10 and abs(c.eigenvalue) < 1e-5
+    assert np.isnan(c.speed)
+    assert arc.plot()
+
+
+@pytest.mark.parametrize("omega", [1.0, 2.5])
+def test_hopf_complex_pair_crosses_with_unit_speed(omega):
+    values = np.linspace(-1.0, 1.3, 24)
+    path = nv.eigenvalue_path(nv.Hopf(mu=-1.0, omega=omega), "mu", values, [0.0, 0.0])
+    lam = path.eigenvalues
+    np.testing.assert_allclose(np.sort(lam.imag, axis=0), [[-omega] * 24, [omega] * 24],
+                               atol=1e-12)
+    np.testing.assert_allclose(lam.real, [values, values], atol=1e-12)
+    (c,) = path.crossings
+    assert c.kind == "complex pair"
+    assert abs(c.value) < 1e-12
+    assert c.eigenvalue.imag == pytest.approx(omega, rel=1e-12)
+    assert c.speed == pytest.approx(1.0, abs=1e-8)          # transversality d Re/d mu = 1
+    assert path.plot()
+    arc = nv.eigenvalue_path(nv.Hopf(mu=-1.0, omega=omega), "mu", values, [0.0, 0.0],
+                             follow="arclength")
+    (ca,) = arc.crossings
+    assert ca.kind == "complex pair" and abs(ca.value) < 1e-10
+    assert ca.speed == pytest.approx(1.0, abs=1e-8)
+
+
+def test_transcritical_real_crossing_speed():
+    path = nv.eigenvalue_path(nv.Transcritical(mu=-1.0), "mu", np.linspace(-1, 1, 11) + 0.05,
+                              [0.0])
+    (c,) = path.crossings
+    assert c.kind == "real" and abs(c.value) < 1e-12 and c.speed == pytest.approx(1.0, abs=1e-8)
+
+
+def test_eigenvalue_path_bad_input():
+    sn = nv.SaddleNode(mu=1.0)
+    with pytest.raises(ValueError, match="values"):
+        nv.eigenvalue_path(sn, "mu", [], [1.0])
+    with pytest.raises(ValueError, match="values"):
+        nv.eigenvalue_path(sn, "mu", [1.0, np.nan], [1.0])
+    with pytest.raises(ValueError, match="param"):
+        nv.eigenvalue_path(sn, "lam", [1.0], [1.0])
+    with pytest.raises(ValueError, match="x0"):
+        nv.eigenvalue_path(sn, "mu", [1.0], [0.5])
+    with pytest.raises(ValueError, match="x0"):
+        nv.eigenvalue_path(sn, "mu", [1.0, 0.5], [0.5], follow="arclength")
+    with pytest.raises(ValueError, match="follow"):
+        nv.eigenvalue_path(sn, "mu", [1.0], [1.0], follow="secant")
+
+
+# ---------------------------------------------------------------------------------------
+# Two-parameter continuation of folds and cusps
+# ---------------------------------------------------------------------------------------
+def test_imperfect_pitchfork_fold_curve_and_cusp():
+    fc = nv.continue_folds(nv.ImperfectPitchfork(h=0.0, mu=1.0), ("h", "mu"), [1.0],
+                           (-0.5, 2.0))
+    assert fc.success and fc.status == "completed"
+    h, mu = fc.values
+    assert fc.x.shape == (1, h.size) and h.size > 20
+    # fold curve 27 h^2 = 4 mu^3, and x^2 = mu/3 on it
+    np.testing.assert_allclose(27 * h**2, 4 * mu**3, atol=1e-8 * max(1, np.max(mu) ** 3))
+    np.testing.assert_allclose(fc.x[0] ** 2, mu / 3, atol=1e-9)
+    assert h.min() < -1 and h.max() > 1                     # both sides of the cusp
+    (cusp,) = fc.cusps
+    assert cusp.refined and np.max(np.abs(cusp.values)) < 1e-9 and abs(cusp.x[0]) < 1e-9
+    # quadratic coefficient a = -3x (up to the orientation of the null vectors, which
+    # flips its sign): it changes sign there
+    a = fc.quadratic_coefficient
+    np.testing.assert_allclose(np.abs(a), 3 * np.abs(fc.x[0]), atol=1e-6)
+    np.testing.assert_allclose(a * np.sign(a[0] * fc.x[0, 0]), 3 * fc.x[0], atol=1e-6)
+    assert fc.plot()
+
+
+def _duffing_cusp_closed_form():
+    """Derive the cusp of a^2 [(sigma - 3 alpha a^2/8)^2 + mu^2] = f^2/4 with sympy: a triple
+    root in z = a^2 (the cubic, its first and second z-derivatives vanish)."""
+    sp = pytest.importorskip("sympy")
+    z, s, f = sp.symbols("z sigma f", positive=True)
+    mu, al = sp.symbols("mu alpha", positive=True)
+    G = z * ((s - sp.Rational(3, 8) * al * z) ** 2 + mu**2) - f**2 / 4
+    # fold = double root of G: discriminant zero; cusp = where the two folds merge, the
+    # triple root: G = G_z = G_zz = 0
+    z_c = sp.solve(sp.diff(G, z, 2), z)[0]
+    s_c = [r for r in sp.solve(sp.diff(G, z).subs(z, z_c), s) if r.is_positive][0]
+    f_c = [r for r in sp.solve(G.subs({z: z_c}).subs(s, s_c), f) if r.is_positive][0]
+    assert sp.simplify(s_c - sp.sqrt(3) * mu) == 0
+    # the cusp of the discriminant curve: disc = d disc/d sigma = 0 at the same point
+    disc = sp.discriminant(sp.expand(G), z)
+    at = {s: s_c, f: f_c}
+    assert sp.simplify(disc.subs(at)) == 0
+    assert sp.simplify(sp.diff(disc, s).subs(at)) == 0
+    # f_c^2 = 256 mu^3 / (9 sqrt(3) alpha), not 32 mu^3 / (3 sqrt(3) alpha)
+    assert sp.simplify(f_c**2 - 256 * mu**3 / (9 * sp.sqrt(3) * al)) == 0
+    assert sp.simplify(f_c**2 - 32 * mu**3 / (3 * sp.sqrt(3) * al)) != 0
+    return sp.lambdify((mu, al), (z_c.subs(s, s_c), s_c, f_c)), sp.lambdify(
+        (z, s, f, mu, al), (G, sp.diff(G, z)))
+
+
+@pytest.mark.parametrize("mu, alpha", [(0.1, 1.0), (0.05, 4.0)])
+def test_duffing_slow_flow_jumps_and_cusp(mu, alpha):
+    cusp_of, G_and_Gz = _duffing_cusp_closed_form()
+    z_c, s_c, f_c = cusp_of(mu, alpha)
+    flow = nv.DuffingSlowFlow(mu=mu, alpha=alpha, sigma=-0.5, f=2.5 * f_c)
+    fp = nv.find_fixed_point(flow, [0.0, 0.0])
+    assert fp.success
+    # jump points: folds of the response curve in sigma are double roots in a^2
+    br = nv.continue_equilibria(flow, "sigma", fp.x, (-0.5, 3.0))
+    folds = br.special("fold")
+    assert len(folds) == 2
+    for sp_ in folds:
+        g, gz = G_and_Gz(sp_.u @ sp_.u, sp_.lam, 2.5 * f_c, mu, alpha)
+        assert abs(g) < 1e-10 and abs(gz) < 1e-8
+    # fold curve in (sigma, f), continued in f with sigma free
+    fc = nv.continue_folds(flow, ("sigma", "f"), fp.x, (0.5 * f_c, 4 * f_c),
+                           p1_range=(-0.5, 3.0))
+    assert fc.success
+    sig, f = fc.values
+    z = np.sum(fc.x**2, axis=0)
+    g, gz = G_and_Gz(z, sig, f, mu, alpha)
+    assert np.max(np.abs(g)) < 1e-9 and np.max(np.abs(gz)) < 1e-8
+    assert f_c * (1 - 1e-9) <= f.min() < 1.01 * f_c          # no fold below the cusp
+    (cusp,) = fc.cusps
+    assert cusp.refined
+    assert abs(cusp.values[0] - s_c) < 1e-9 and abs(cusp.values[1] - f_c) < 1e-9
+    assert abs(cusp.x @ cusp.x - z_c) < 1e-8
+    # the curve turns back in f at the cusp (continuation sees a turning point)
+    assert any(abs(tp.lam - f_c) < 1e-8 for tp in fc.turning_points)
+
+
+def test_continue_folds_reports_failures_and_rejects_bad_input():
+    ip = nv.ImperfectPitchfork(h=0.0, mu=1.0)
+    with pytest.raises(ValueError, match="params"):
+        nv.continue_folds(ip, ("h", "k"), [1.0], (-0.5, 2.0))
+    with pytest.raises(ValueError, match="params"):
+        nv.continue_folds(ip, ("mu", "mu"), [1.0], (-0.5, 2.0))
+    with pytest.raises(ValueError, match="x0"):
+        nv.continue_folds(ip, ("h", "mu"), [0.5], (-0.5, 2.0))
+    with pytest.raises(ValueError, match="p2_range"):
+        nv.continue_folds(ip, ("h", "mu"), [1.0], (2.0, 3.0))
+    # no fold at all: reported, not raised
+    none = nv.continue_folds(nv.Hopf(mu=-1.0), ("mu", "omega"), [0.0, 0.0], (0.5, 2.0),
+                             p1_range=(-1.0, 1.0))
+    assert not none.success and none.status == "no fold" and none.values.shape == (2, 0)
+
+    # a vector field undefined beyond mu = 1.5: the fold curve is lost there, reported
+    def rule(t, x, p):
+        return (p.h + p.mu * x[0] - x[0] ** 3 + 0.0 * np.sqrt(1.5 - p.mu),)
+    with np.errstate(invalid="ignore"):
+        sick = nv.System(rule, ("x",), {"h": 0.0, "mu": 1.0})
+        lost = nv.continue_folds(sick, ("h", "mu"), [1.0], (-0.5, 2.0), max_steps=300)
+    assert not lost.success and lost.status != "completed"
+    assert lost.values.shape[1] > 10 and np.nanmax(lost.values[1]) <= 1.5
+    assert lost.cusps and np.max(np.abs(lost.cusps[0].values)) < 1e-9
