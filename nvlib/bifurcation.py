@@ -67,6 +67,13 @@ class ClosedFormBranch:
         rng = f"mu in [{self.mu[ok].min():.4g}, {self.mu[ok].max():.4g}]" if ok.any() else "empty"
         return f"ClosedFormBranch({self.name!r}, {rng})"
 
+    def plot(self, ax=None, **kwargs):
+        """Draw the branch (stable solid, unstable dashed); returns the lines."""
+        from .plotting import plot_branch
+        ok = np.isfinite(self.x)
+        return plot_branch(np.where(ok, self.mu, np.nan), self.x, self.stable, ax=ax,
+                           **kwargs)
+
 
 def _branch(name, mu, x, lam):
     x = np.asarray(x, dtype=float)
@@ -103,15 +110,12 @@ class BifurcationDiagram:
 
     def plot(self, ax=None, color="k", annotate=True):
         """Stable branches solid, unstable dashed (:func:`~nvlib.plotting.plot_branch`)."""
-        from .plotting import get_ax, plot_branch
+        from .plotting import get_ax
         ax = get_ax(ax)
         artists = []
         for br in self.branches:
-            ok = np.isfinite(br.x)
-            if ok.sum() < 2:
-                continue
-            artists += plot_branch(np.where(ok, br.mu, np.nan), br.x, br.stable, ax=ax,
-                                   color=color)
+            if np.isfinite(br.x).sum() >= 2:
+                artists += br.plot(ax=ax, color=color)
         if annotate:
             for c in self.critical_points:
                 artists += ax.plot([c["mu"]], [c["x"]], "o", color=color,
@@ -850,10 +854,11 @@ class _Augmented:
             return np.full(n + 1, np.nan)
         x = u[:n]
         try:
-            _, g, _ = self.bordered(s.jacobian(0.0, x))
-        except np.linalg.LinAlgError:
-            return np.full(n + 1, np.nan)
-        return np.append(s.rhs(0.0, x), g)
+            with np.errstate(all="ignore"):
+                _, g, _ = self.bordered(s.jacobian(0.0, x))
+                return np.append(s.rhs(0.0, x), g)
+        except (np.linalg.LinAlgError, ValueError, ArithmeticError):
+            return np.full(n + 1, np.nan)      # undefined here: the continuation says so
 
     def quadratic(self, x, v1, v2):
         """a = (1/2) w' D^2 f[v, v] / (|w| |v|^2), D^2 f[v, v] = (J(x + hv) - J(x - hv)) v / 2h."""
@@ -861,13 +866,14 @@ class _Augmented:
         if s is None:
             return np.nan
         try:
-            v, _, w = self.bordered(s.jacobian(0.0, x))
-        except np.linalg.LinAlgError:
+            with np.errstate(all="ignore"):
+                v, _, w = self.bordered(s.jacobian(0.0, x))
+                vn = v / np.linalg.norm(v)
+                h = np.finfo(float).eps ** 0.25 * max(1.0, float(np.max(np.abs(x))))
+                d2 = (s.jacobian(0.0, x + h * vn) - s.jacobian(0.0, x - h * vn)) @ vn / (2 * h)
+                return 0.5 * float(w @ d2) / np.linalg.norm(w)
+        except (np.linalg.LinAlgError, ValueError, ArithmeticError):
             return np.nan
-        vn = v / np.linalg.norm(v)
-        h = np.finfo(float).eps ** 0.25 * max(1.0, float(np.max(np.abs(x))))
-        d2 = (s.jacobian(0.0, x + h * vn) - s.jacobian(0.0, x - h * vn)) @ vn / (2 * h)
-        return 0.5 * float(w @ d2) / np.linalg.norm(w)
 
 
 def continue_folds(system, params, x0, p2_range, *, p1_range=(-np.inf, np.inf), direction=1,
@@ -967,6 +973,11 @@ def continue_folds(system, params, x0, p2_range, *, p1_range=(-np.inf, np.inf), 
         raise ValueError(f"{system!r} is periodically forced: its equilibria are not defined.")
     if direction not in (1, -1):
         raise ValueError(f"`direction` must be +1 or -1, got {direction!r}.")
+    taken = {"lam_range", "direction", "stability", "kind", "param_name", "state_names",
+             "jac"} & set(kw)
+    if taken:
+        raise ValueError(f"{sorted(taken)} are set by continue_folds; do not pass them "
+                         "(use p2_range, both, direction).")
     p1, p2 = params
     n = system.n_states
     x0 = system.check_state(x0, "x0")

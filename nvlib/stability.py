@@ -632,8 +632,9 @@ class LyapunovTest:
         The LaSalle check (when requested): the points where :math:`\dot V` and its Lie
         derivatives vanish, and whether only :math:`\mathbf x^*` remains.
     region_level : float
-        :math:`c^*`: the sublevel set :math:`\{V < c^*\}` around :math:`\mathbf x^*` (its
-        connected component) is an estimate of the region of attraction (0 if none).
+        :math:`c^*`: the connected component around :math:`\mathbf x^*` of the sublevel set
+        :math:`\{V - V(\mathbf x^*) < c^*\}` is an estimate of the region of attraction
+        (0 unless the verdict is asymptotic stability).
     grid : tuple of ndarray
         The sampling grid (one array per state, shape ``(n_grid,) * n``).
     region : ndarray of bool

@@ -289,3 +289,16 @@ def test_continue_folds_reports_failures_and_rejects_bad_input():
     assert not lost.success and lost.status != "completed"
     assert lost.values.shape[1] > 10 and np.nanmax(lost.values[1]) <= 1.5
     assert lost.cusps and np.max(np.abs(lost.cusps[0].values)) < 1e-9
+
+
+def test_continue_folds_survives_a_rule_that_raises():
+    import math
+
+    def rule(t, x, p):           # math.sqrt raises ValueError beyond mu = 1.5
+        return (p.h + p.mu * x[0] - x[0] ** 3 + 0.0 * math.sqrt(1.5 - p.mu),)
+    sick = nv.System(rule, ("x",), {"h": 0.0, "mu": 1.0})
+    lost = nv.continue_folds(sick, ("h", "mu"), [1.0], (-0.5, 2.0), max_steps=300)
+    assert not lost.success and lost.values.shape[1] > 10
+    assert np.nanmax(lost.values[1]) <= 1.5
+    with pytest.raises(ValueError, match="lam_range"):
+        nv.continue_folds(sick, ("h", "mu"), [1.0], (-0.5, 2.0), lam_range=(0, 1))
