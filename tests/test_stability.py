@@ -270,3 +270,18 @@ def test_trace_determinant_path_reports_a_lost_branch_and_bad_input():
     with pytest.raises(ValueError, match="planar"):
         nv.trace_determinant_path(nv.System(lambda t, x, p: (-x[0],), ("x",)), "mu", [1.0],
                                   [0.0])
+
+
+def test_three_state_lorenz_origin_below_rho_one():
+    sp = pytest.importorskip("sympy")
+    x, y, z = sp.symbols("x y z")
+    sigma, rho, beta = 10, 0.5, sp.Rational(8, 3)
+    V = x**2 / sigma + y**2 + z**2
+    rhs = [sigma * (y - x), rho * x - y - x * z, x * y - beta * z]
+    # Vdot = -2 [x^2 - (1 + rho) x y + y^2 + beta z^2]: negative definite for rho < 1
+    Vdot = nv.lyapunov_derivative(V, rhs, [x, y, z])
+    assert sp.expand(Vdot + 2 * (x**2 - (1 + rho) * x * y + y**2 + beta * z**2)) == 0
+    res = nv.lyapunov_test(V, rhs, [x, y, z], radius=2.0)
+    assert res.verdict == "asymptotically stable"
+    # the estimate is limited by the box only: min of V on its faces = 2^2 / sigma
+    assert res.region_level == pytest.approx(0.4, abs=1e-12)
