@@ -697,7 +697,8 @@ def eigenvalue_path(system, param, values, x0, *, follow="newton", x0_tol=1e-6, 
         for sp_ in branch.special_points:
             ev_sp = sp_.eigenvalues
             if ev_sp is None:
-                ev_sp = np.linalg.eigvals(start.with_params(**{param: sp_.lam}).jacobian(0.0, sp_.u))
+                s_ = start.with_params(**{param: sp_.lam})
+                ev_sp = np.linalg.eigvals(s_.jacobian(0.0, sp_.u))
             ev_sp = np.asarray(ev_sp, dtype=complex)
             lc = ev_sp[int(np.argmin(np.abs(ev_sp.real)))]
             if sp_.kind == "hopf":

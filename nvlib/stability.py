@@ -481,8 +481,8 @@ def _check_symbolic_field(V, rhs, states):
     states = tuple(states) if isinstance(states, (list, tuple)) else (states,)
     if not states or not all(isinstance(x, sp.Symbol) for x in states):
         raise ValueError(f"`states` must be a non-empty sequence of sympy Symbols, got {states}.")
-    rhs = tuple(rhs) if isinstance(rhs, (list, tuple)) or _is_sympy(rhs) and hasattr(rhs, "__len__") \
-        else (rhs,)
+    seq = isinstance(rhs, (list, tuple)) or (_is_sympy(rhs) and hasattr(rhs, "__len__"))
+    rhs = tuple(rhs) if seq else (rhs,)
     if len(rhs) != len(states):
         raise ValueError(f"`rhs` must have one component per state ({len(states)}), got "
                          f"{len(rhs)}.")
@@ -1114,11 +1114,12 @@ class TraceDeterminantPath:
             artists += ax.plot(tt, tt ** 2 / 4, color="0.4", lw=1.0)
             artists.append(ax.axhline(0.0, color="0.4", lw=1.0))
             artists += ax.plot([0, 0], [0, dmax], color="0.4", lw=1.0)
-            for txt, (xt, yt) in {"saddle": (0, 0.6 * dmin), "stable\nfocus": (-0.3 * span, 0.8 * dmax),
-                                  "unstable\nfocus": (0.3 * span, 0.8 * dmax),
-                                  "stable\nnode": (-0.85 * span, 0.08 * dmax),
-                                  "unstable\nnode": (0.85 * span, 0.08 * dmax),
-                                  "centre": (0.0, 1.02 * dmax)}.items():
+            names = {"saddle": (0, 0.6 * dmin), "stable\nfocus": (-0.3 * span, 0.8 * dmax),
+                     "unstable\nfocus": (0.3 * span, 0.8 * dmax),
+                     "stable\nnode": (-0.85 * span, 0.08 * dmax),
+                     "unstable\nnode": (0.85 * span, 0.08 * dmax),
+                     "centre": (0.0, 1.02 * dmax)}
+            for txt, (xt, yt) in names.items():
                 artists.append(ax.text(xt, yt, txt, ha="center", va="center", fontsize=8,
                                        color="0.35"))
         artists += ax.plot(tau, det, "-o", color=color, ms=3, lw=1.5)
