@@ -42,6 +42,14 @@ from .attractors import (AttractorClassification, ForcedBasin, basin_of_forced,
 from .cellmap import CellMapping, simple_cell_mapping
 from .galerkin import (GalerkinModes, ReducedModel, galerkin_modes, reduce_inextensible_cantilever,
                        reduce_stretched_beam, reduce_string)
+from .stability import (TRACE_DETERMINANT_REGIONS, Definiteness, LyapunovTest, RouthHurwitz,
+                        TraceDeterminantPath, characteristic_polynomial,
+                        classify_trace_determinant, lyapunov_derivative, lyapunov_test,
+                        routh_hurwitz, trace_determinant_path)
+from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, CuspPoint,
+                          DuffingSlowFlow, EigenvalueCrossing, EigenvaluePath, FoldCurve, Hopf,
+                          ImperfectPitchfork, Pitchfork, SaddleNode, Transcritical,
+                          bifurcation_normal_form, continue_folds, eigenvalue_path)
 from . import numerics
 
 
