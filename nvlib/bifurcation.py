@@ -559,8 +559,8 @@ def _track(eigs):
     return out.T
 
 
-def _eigs_at(system, param, lam, x_guess):
-    fp = find_fixed_point(system.with_params(**{param: float(lam)}), x_guess)
+def _eigs_at(system, param, lam, x0):
+    fp = find_fixed_point(system.with_params(**{param: float(lam)}), x0)
     if not fp.success:
         raise RuntimeError(fp.message)
     return fp.x, np.linalg.eigvals(fp.jacobian)

@@ -101,7 +101,7 @@ def test_hopf_normal_form_continuation_finds_the_hopf_point(ell):
     r2 = x**2 + y**2
     nf = nv.perturbation.normal_form_hopf((mu * x - omega * y + ell * x * r2,
                                            omega * x + mu * y + ell * y * r2), (x, y),
-                                          parameter=mu)
+                                          param=mu)
     assert float(nf.a) == pytest.approx(ell) and float(nf.d) == pytest.approx(1.0)
     assert nf.criticality == ("supercritical" if ell < 0 else "subcritical")
 
