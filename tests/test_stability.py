@@ -285,3 +285,56 @@ def test_three_state_lorenz_origin_below_rho_one():
     assert res.verdict == "asymptotically stable"
     # the estimate is limited by the box only: min of V on its faces = 2^2 / sigma
     assert res.region_level == pytest.approx(0.4, abs=1e-12)
+
+
+# ---------------------------------------------------------------------------------------
+# Lecture 23 explorer (nvlib.m4_explorers)
+# ---------------------------------------------------------------------------------------
+def test_m4_explorers_import_no_ipywidgets():
+    import subprocess
+    import sys
+    code = ("import sys, nvlib.m4_explorers; "
+            "assert 'ipywidgets' not in sys.modules; assert 'matplotlib' not in sys.modules")
+    subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_linear_phase_trajectories_match_closed_form():
+    from nvlib.m4_explorers import linear_phase_trajectories
+    # x'' + 2 x' + x = 0 (critically damped, defective A): x = (1 + t) e^-t from (1, 0)
+    t, x = linear_phase_trajectories([[0.0, 1.0], [-1.0, -2.0]], [[1.0], [0.0]], 5.0, 101)
+    np.testing.assert_allclose(x[:, 0, 0], (1 + t) * np.exp(-t), rtol=1e-12, atol=1e-14)
+    np.testing.assert_allclose(x[:, 1, 0], -t * np.exp(-t), rtol=1e-12, atol=1e-14)
+    with pytest.raises(ValueError, match="x0"):
+        linear_phase_trajectories(np.eye(2), [1.0, 0.0], 1.0)
+
+
+@pytest.mark.parametrize("c, k, kind", [
+    (0.5, 1.0, "stable focus"), (-0.5, 1.0, "unstable focus"), (0.0, 1.0, "centre"),
+    (3.0, 1.0, "stable node"), (-3.0, 1.0, "unstable node"), (1.0, -1.0, "saddle"),
+])
+def test_trace_determinant_figure_classifies_like_the_eigenvalues(c, k, kind):
+    import matplotlib.pyplot as plt
+    from nvlib.m4_explorers import draw_trace_determinant
+    fig, axes = plt.subplots(1, 2)
+    assert draw_trace_determinant(axes, c, k) == kind
+    assert nv.classify_eigenvalues(np.linalg.eigvals([[0.0, 1.0], [-k, -c]])) == kind
+    tau, det = axes[0].lines[-1].get_data()
+    assert (tau[0], det[0]) == (-c, k)
+
+
+def test_trace_determinant_explorer_redraws_fast():
+    import time
+    from matplotlib.figure import Figure
+    e = nv.widgets.trace_determinant_explorer()
+    e.update()                                         # warm-up
+    times = []
+    for c, k in ((0.5, 1.0), (-1.0, 2.0), (0.0, 1.0), (2.0, 1.0), (1.0, -1.5)):
+        tic = time.perf_counter()
+        fig = e.update(c=c, k=k)
+        times.append(time.perf_counter() - tic)
+        assert isinstance(fig, Figure)
+    assert sorted(times)[len(times) // 2] < 0.1, times      # median, well under 200 ms
+    assert e.to_png()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert e.widget().children                         # the ipywidgets box builds
+    with pytest.raises(ValueError, match="allowed range"):
+        nv.widgets.trace_determinant_explorer(c=5.0)
