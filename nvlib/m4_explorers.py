@@ -114,6 +114,7 @@ def draw_trace_determinant(axes, c, k, t_span=8.0):
     str
         The region name.
     """
+    from matplotlib.collections import LineCollection
     from matplotlib.ticker import FixedLocator, NullLocator
     from .stability import classify_trace_determinant
     ax1, ax2 = axes
@@ -133,9 +134,9 @@ def draw_trace_determinant(axes, c, k, t_span=8.0):
     X = np.where(outside[:, None, :], np.nan, X)
     colors = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown",
               "tab:pink", "tab:olive")
-    for j, col in enumerate(colors):
-        ax2.plot(X[:, 0, j], X[:, 1, j], color=col, lw=1.0)
-        ax2.plot(X[0, 0, j], X[0, 1, j], "o", ms=3, color=col)
+    segments = [np.column_stack([X[:, 0, j], X[:, 1, j]]) for j in range(X.shape[2])]
+    ax2.add_collection(LineCollection(segments, colors=colors, linewidths=1.0))
+    ax2.scatter(X[0, 0], X[0, 1], s=9, c=colors, zorder=4)
     if np.all(np.abs(lam.imag) < 1e-12):
         _, vecs = np.linalg.eig(A)
         s = np.linspace(-1.2 * _BOX, 1.2 * _BOX, 2)

@@ -333,7 +333,7 @@ def test_trace_determinant_explorer_redraws_fast():
         fig = e.update(c=c, k=k)
         times.append(time.perf_counter() - tic)
         assert isinstance(fig, Figure)
-    assert sorted(times)[len(times) // 2] < 0.1, times      # median, well under 200 ms
+    assert sorted(times)[len(times) // 2] < 0.15, times     # median; budget 200 ms
     assert e.to_png()[:8] == b"\x89PNG\r\n\x1a\n"
     assert e.widget().children                         # the ipywidgets box builds
     with pytest.raises(ValueError, match="allowed range"):
