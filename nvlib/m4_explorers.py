@@ -165,7 +165,9 @@ def trace_determinant_explorer(c=0.5, k=1.0):
     Sliders: damping c in [-3, 3] and stiffness k in [-2, 4] (per unit mass).  The point
     (τ, Δ) = (-c, k) moves on the plane (left) and the phase portrait (right) changes type
     as it crosses Δ = 0 (saddle), τ = 0 (centre: c = 0) and the parabola Δ = τ²/4
-    (critical damping, ζ = c/(2√k) = 1).  A redraw takes a few tens of ms.
+    (critical damping, ζ = c/(2√k) = 1).  A redraw takes a few tens of ms.  The
+    explorer's ``draw(axes, c=..., k=...)`` (:func:`draw_trace_determinant`, returning the
+    region name) also draws the same figure on any two axes, e.g. for a static figure.
 
     Parameters
     ----------
@@ -179,7 +181,7 @@ def trace_determinant_explorer(c=0.5, k=1.0):
         raise ValueError(f"`k` = {k!r} is outside the allowed range [-2, 4].")
 
     def draw(axes, c, k):
-        draw_trace_determinant(axes, c, k)
+        return draw_trace_determinant(axes, c, k)
 
     controls = {"c": slider("damping c", c, -3.0, 3.0, 0.05),
                 "k": slider("stiffness k", k, -2.0, 4.0, 0.05)}
