@@ -30,7 +30,7 @@ from .stability import _follow_equilibria
 from .systems import Model, Param, System
 
 __all__ = ["SaddleNode", "Transcritical", "Pitchfork", "ImperfectPitchfork", "Hopf",
-           "DuffingSlowFlow", "bifurcation_normal_form", "NORMAL_FORMS", "ClosedFormBranch",
+           "DuffingSlowFlow", "DuffingResponse", "bifurcation_normal_form", "NORMAL_FORMS", "ClosedFormBranch",
            "BifurcationDiagram", "eigenvalue_path", "EigenvaluePath", "EigenvalueCrossing",
            "continue_folds", "FoldCurve", "CuspPoint"]
 
@@ -447,6 +447,231 @@ class DuffingSlowFlow(Model):
         k = 0.75 * p.alpha
         nu = p.sigma - 0.375 * p.alpha * (u * u + v * v)
         return ((-p.mu + k * u * v, -nu + k * v * v), (nu - k * u * u, -p.mu - k * u * v))
+
+    # -- closed forms of the response curve, its folds and the cusp -----------------------
+    def _check_closed_form(self, need_mu=True):
+        if self.p.alpha == 0:
+            raise ValueError("`alpha` must be non-zero: the linear response has no folds.")
+        if need_mu and self.p.mu <= 0:
+            raise ValueError(f"`mu` must be > 0 for a bounded response curve, got {self.p.mu}.")
+
+    def response_curve(self, sigma_range=(-1.0, 1.0), n_points=400):
+        r"""Closed-form frequency response :math:`a(\sigma)` at the current ``mu, alpha, f``.
+
+        With :math:`\kappa = 3\alpha/8` and the peak :math:`a_{pk} = f/(2\mu)`, the
+        equilibria are, for :math:`\phi \in (0, \pi)`,
+
+        .. math::
+
+            a = a_{pk}\sin\phi, \qquad \sigma = \kappa a^2 - \mu\cot\phi ,
+
+        one curve in branch order (the branch below the backbone for :math:`\phi <
+        \pi/2`); stable where :math:`\det\mathbf J = \mu^2 + (\sigma - \kappa a^2)
+        (\sigma - 3\kappa a^2) > 0` (the trace is :math:`-2\mu`).  The jump points are
+        the real roots of the discriminant of the response cubic in :math:`z = a^2`, a
+        quartic in :math:`\sigma` (:meth:`jump_points`).
+
+        Parameters
+        ----------
+        sigma_range : (float, float)
+            Detuning window the curve must span (it is traced beyond it on both sides).
+        n_points : int
+            Number of points (>= 10).
+
+        Returns
+        -------
+        DuffingResponse
+
+        Examples
+        --------
+        >>> rc = DuffingSlowFlow(mu=0.1, alpha=1.0, f=0.3).response_curve((-0.5, 2.0))
+        >>> round(rc.peak[1], 12), len(rc.jumps)
+        (1.5, 2)
+        """
+        self._check_closed_form()
+        rng = check_array("sigma_range", sigma_range, shape=(2,))
+        n = int(check_real("n_points", n_points, 10, 1e7))
+        mu, kap, f = self.p.mu, 0.375 * self.p.alpha, self.p.f
+        a_pk = f / (2 * mu)
+        span = float(np.max(np.abs(rng))) + abs(kap) * a_pk ** 2 + mu
+        phi_min = math.atan(mu / span)
+        phi = np.linspace(phi_min, math.pi - phi_min, n)
+        a = a_pk * np.sin(phi)
+        sigma = kap * a ** 2 - mu / np.tan(phi)
+        det = mu ** 2 + (sigma - kap * a ** 2) * (sigma - 3 * kap * a ** 2)
+        return DuffingResponse(sigma=sigma, a=a, stable=det > 0, det=det,
+                               peak=(kap * a_pk ** 2, a_pk), jumps=self.jump_points())
+
+    def jump_points(self):
+        r"""The folds (jump points) of the response curve in :math:`\sigma`, closed form.
+
+        The response relation is a cubic in :math:`z = a^2`,
+        :math:`G = \kappa^2z^3 - 2\kappa\sigma z^2 + (\sigma^2 + \mu^2)z - f^2/4`; a fold
+        is a double root, where its discriminant vanishes.  The discriminant is a quartic
+        in :math:`\sigma` (the :math:`\sigma^6` terms cancel); at each real root the double
+        root is :math:`z = (9\kappa^2 d - bc)/(2(b^2 - 3\kappa^2 c))` with :math:`b =
+        -2\kappa\sigma`, :math:`c = \sigma^2 + \mu^2`, :math:`d = -f^2/4`.
+
+        Returns
+        -------
+        list of dict
+            ``sigma`` and ``a`` of each fold, by increasing ``sigma``; empty below the cusp.
+        """
+        self._check_closed_form(need_mu=False)
+        P = np.polynomial.Polynomial
+        mu, k2, f = self.p.mu, (0.375 * self.p.alpha) ** 2, self.p.f
+        b = P([0.0, -0.75 * self.p.alpha])
+        c = P([mu ** 2, 0.0, 1.0])
+        d = -0.25 * f ** 2
+        disc = 18 * k2 * b * c * d - 4 * b ** 3 * d + b ** 2 * c ** 2 - 4 * k2 * c ** 3 \
+            - 27 * k2 ** 2 * d ** 2
+        disc = disc.trim(tol=1e-14 * float(np.max(np.abs(disc.coef))))
+        out = []
+        for r in disc.roots():
+            if abs(r.imag) > 1e-9 * max(1.0, abs(r)):
+                continue
+            s = float(r.real)
+            bs, cs = b(s), c(s)
+            den = 2 * (bs ** 2 - 3 * k2 * cs)
+            if den == 0:
+                continue
+            z = (9 * k2 * d - bs * cs) / den
+            if z > 0:
+                out.append(dict(sigma=s, a=math.sqrt(z)))
+        return sorted(out, key=lambda j: j["sigma"])
+
+    def cusp(self):
+        r"""The cusp of the jump points in the :math:`(\sigma, f)` plane, closed form.
+
+        The two folds are born together where the response cubic in :math:`z = a^2` has a
+        triple root (:math:`G = G_z = G_{zz} = 0`):
+
+        .. math::
+
+            \sigma_c = \sqrt3\,\mu\operatorname{sign}\alpha, \qquad
+            f_c^2 = \frac{256\,\mu^3}{9\sqrt3\,\lvert\alpha\rvert}, \qquad
+            a_c^2 = \frac{16\,\sigma_c}{9\alpha} .
+
+        Returns
+        -------
+        dict
+            ``sigma``, ``f``, ``a``.
+        """
+        self._check_closed_form(need_mu=False)
+        mu, al = self.p.mu, self.p.alpha
+        s_c = math.copysign(math.sqrt(3.0) * mu, al)
+        return dict(sigma=s_c, f=math.sqrt(256 * mu ** 3 / (9 * math.sqrt(3.0) * abs(al))),
+                    a=math.sqrt(16 * s_c / (9 * al)))
+
+    def fold_curve(self, f_max, n_points=400):
+        r"""The fold curve in the :math:`(\sigma, f)` plane at the current ``mu, alpha``.
+
+        A fold satisfies the response relation and :math:`\det\mathbf J = 0`, so on it,
+        with :math:`z = a^2 \ge \mu/\lvert\kappa\rvert`,
+
+        .. math::
+
+            \sigma = 2\kappa z \pm \sqrt{\kappa^2z^2 - \mu^2}, \qquad
+            f^2 = 4z\left[(\sigma - \kappa z)^2 + \mu^2\right] .
+
+        The two signs join at :math:`z = \mu/\lvert\kappa\rvert`; the curve is returned in
+        one piece, in curve order: from ``f_max`` down along the folds that end the resonant
+        (upper) branch, through the cusp, and up along the folds that end the lower branch,
+        to ``f_max`` again.
+
+        Parameters
+        ----------
+        f_max : float
+            Largest forcing on the curve (> the cusp's :math:`f_c`).
+        n_points : int
+
+        Returns
+        -------
+        FoldCurve
+            ``params = ("sigma", "f")``, ``status="closed form"``, the cusp of :meth:`cusp`;
+            ``quadratic_coefficient`` is not evaluated (NaN).
+        """
+        self._check_closed_form(need_mu=False)
+        cusp = self.cusp()
+        f_max = check_real("f_max", f_max, cusp["f"], low_open=True)
+        n = int(check_real("n_points", n_points, 10, 1e7))
+        mu, kap = self.p.mu, 0.375 * self.p.alpha
+        z0 = mu / abs(kap)
+
+        def branch(sign, zz):
+            s = 2 * kap * zz + sign * np.sqrt(np.maximum(kap ** 2 * zz ** 2 - mu ** 2, 0.0))
+            return s, 2 * np.sqrt(zz * ((s - kap * zz) ** 2 + mu ** 2))
+
+        # z at f = f_max on each branch: f grows without bound, bracket and bisect
+        from scipy.optimize import brentq
+        ends = []
+        for sign in (-np.sign(kap), np.sign(kap)):
+            lo = cusp["a"] ** 2 if sign == -np.sign(kap) else z0
+            hi = 2 * lo
+            while branch(sign, hi)[1] < f_max:
+                hi *= 2
+            ends.append(brentq(lambda zz: branch(sign, zz)[1] - f_max, lo, hi, xtol=1e-14))
+        m = n // 2
+        zc_side = np.geomspace(ends[0], z0, m)        # jump-up side, through the cusp
+        other = np.geomspace(z0, ends[1], n - m + 1)[1:]
+        s1, f1 = branch(-np.sign(kap), zc_side)
+        s2, f2 = branch(np.sign(kap), other)
+        sig, ff = np.concatenate([s1, s2]), np.concatenate([f1, f2])
+        z = np.concatenate([zc_side, other])
+        nu = sig - kap * z
+        den = mu ** 2 + nu ** 2
+        X = np.vstack([-nu * ff / (2 * den), mu * ff / (2 * den)])
+        k = int(np.argmin(ff[:m]))
+        c_pt = CuspPoint(x=np.array([-(cusp["sigma"] - kap * cusp["a"] ** 2) * cusp["f"],
+                                     mu * cusp["f"]]) / (2 * (mu ** 2 + (cusp["sigma"] - kap
+                                                                         * cusp["a"] ** 2) ** 2)),
+                         values=np.array([cusp["sigma"], cusp["f"]]), index=min(k, z.size - 2),
+                         refined=True)
+        return FoldCurve(params=("sigma", "f"), x=X, values=np.vstack([sig, ff]),
+                         quadratic_coefficient=np.full(z.size, np.nan), cusps=[c_pt],
+                         turning_points=[], start={}, branches=(), success=True,
+                         status="closed form", message="fold curve in closed form")
+
+
+@dataclass(frozen=True, repr=False)
+class DuffingResponse:
+    r"""Closed-form response curve of :class:`DuffingSlowFlow` (:meth:`~DuffingSlowFlow.response_curve`).
+
+    Attributes
+    ----------
+    sigma, a : ndarray, shape (N,)
+        Detuning and amplitude, in branch order (round the peak).
+    stable : ndarray of bool
+    det : ndarray
+        :math:`\det\mathbf J` of the slow flow (the trace is :math:`-2\mu`).
+    peak : (float, float)
+        ``(sigma, a)`` of the peak, on the backbone.
+    jumps : list of dict
+        The folds (``sigma``, ``a``), by increasing ``sigma``.
+    """
+
+    sigma: np.ndarray
+    a: np.ndarray
+    stable: np.ndarray
+    det: np.ndarray
+    peak: tuple
+    jumps: list
+
+    def __repr__(self):
+        j = ", ".join(f"{d['sigma']:.6g}" for d in self.jumps)
+        return f"DuffingResponse(peak a={self.peak[1]:.6g} at sigma={self.peak[0]:.6g}, jumps at [{j}])"
+
+    def plot(self, ax=None, color="k", label=None, jumps=True):
+        """Stable solid, unstable dashed, jump points as open circles; returns artists."""
+        from .plotting import get_ax, plot_branch
+        ax = get_ax(ax)
+        artists = plot_branch(self.sigma, self.a, self.stable, ax=ax, color=color, label=label)
+        if jumps and self.jumps:
+            artists += ax.plot([j["sigma"] for j in self.jumps], [j["a"] for j in self.jumps],
+                               "o", color=color, markerfacecolor="white", zorder=5)
+        ax.set_xlabel("σ")
+        ax.set_ylabel("a")
+        return artists
 
 
 # ---------------------------------------------------------------------------------------

@@ -302,3 +302,70 @@ def test_continue_folds_survives_a_rule_that_raises():
     assert np.nanmax(lost.values[1]) <= 1.5
     with pytest.raises(ValueError, match="lam_range"):
         nv.continue_folds(sick, ("h", "mu"), [1.0], (-0.5, 2.0), lam_range=(0, 1))
+
+
+# ---------------------------------------------------------------------------------------
+# Closed forms of the Duffing response, its jump points and the cusp (lecture 24)
+# ---------------------------------------------------------------------------------------
+@pytest.mark.parametrize("alpha", [1.0, -2.0])
+def test_duffing_closed_form_response_jumps_and_cusp(alpha):
+    mu = 0.1
+    cusp_of, G_and_Gz = _duffing_cusp_closed_form()
+    z_c, s_c, f_c = cusp_of(mu, abs(alpha))
+    s_c = np.sign(alpha) * s_c                        # (sigma, alpha) -> (-sigma, -alpha)
+    flow = nv.DuffingSlowFlow(mu=mu, alpha=alpha, sigma=0.0, f=3 * f_c)
+    c = flow.cusp()
+    assert abs(c["sigma"] - s_c) < 1e-14 and abs(c["f"] - f_c) < 1e-14
+    assert abs(c["a"] ** 2 - z_c) < 1e-14
+    # the response curve: equilibria of the slow flow, stability from its eigenvalues
+    rc = flow.response_curve((-1.0, 1.0), n_points=300)
+    assert repr(rc).startswith("DuffingResponse")
+    g, _ = G_and_Gz(rc.a**2, np.sign(alpha) * rc.sigma, 3 * f_c, mu, abs(alpha))
+    assert np.max(np.abs(g)) < 1e-14
+    assert rc.peak[1] == pytest.approx(3 * f_c / (2 * mu), rel=1e-14)
+    for k in range(0, 300, 37):
+        gam = np.arctan2(2 * mu * rc.a[k] / (3 * f_c),
+                         -2 * rc.a[k] * (rc.sigma[k] - 0.375 * alpha * rc.a[k] ** 2) / (3 * f_c))
+        x = rc.a[k] * np.array([np.cos(gam), np.sin(gam)])
+        s = flow.with_params(sigma=float(rc.sigma[k]))
+        assert np.max(np.abs(s.rhs(0.0, x))) < 1e-13
+        ev = np.linalg.eigvals(s.jacobian(0.0, x))
+        if abs(rc.det[k]) > 1e-9:
+            assert rc.stable[k] == bool(np.all(ev.real < 0))
+    # jump points: the folds found by continuation in sigma
+    (j1, j2) = flow.jump_points()
+    fp = nv.find_fixed_point(flow.with_params(sigma=-1.0), [0.0, 0.0])
+    br = nv.continue_equilibria(flow.with_params(sigma=-1.0), "sigma", fp.x, (-1.0, 2.0)) \
+        if alpha > 0 else nv.continue_equilibria(flow.with_params(sigma=1.0), "sigma",
+                                                 nv.find_fixed_point(flow.with_params(
+                                                     sigma=1.0), [0.0, 0.0]).x, (-2.0, 1.0),
+                                                 direction=-1)
+    folds = sorted(br.special("fold"), key=lambda sp_: sp_.lam)
+    assert len(folds) == 2
+    for j, sp_ in zip((j1, j2), folds):
+        assert abs(j["sigma"] - sp_.lam) < 1e-8 and abs(j["a"] ** 2 - sp_.u @ sp_.u) < 1e-7
+    assert rc.plot()
+    # fold curve in (sigma, f): folds all along it, lowest forcing at the cusp
+    fc = flow.fold_curve(4 * f_c)
+    sig, f = fc.values
+    z = np.sum(fc.x**2, axis=0)
+    g, gz = G_and_Gz(z, np.sign(alpha) * sig, f, mu, abs(alpha))
+    assert np.max(np.abs(g)) < 1e-13 and np.max(np.abs(gz)) < 1e-12
+    assert f_c * (1 - 1e-12) <= f.min() < 1.001 * f_c
+    assert f[0] == pytest.approx(4 * f_c) and f[-1] == pytest.approx(4 * f_c)
+    (cp,) = fc.cusps
+    np.testing.assert_allclose(cp.values, [s_c, f_c], rtol=1e-14)
+    assert np.max(np.abs(flow.with_params(sigma=s_c, f=f_c).rhs(0.0, cp.x))) < 1e-14
+    assert fc.status == "closed form" and fc.plot()
+    # below the cusp: no jumps
+    assert flow.with_params(f=0.99 * f_c).jump_points() == []
+    assert len(flow.with_params(f=1.01 * f_c).jump_points()) == 2
+
+
+def test_duffing_closed_forms_reject_bad_input():
+    with pytest.raises(ValueError, match="alpha"):
+        nv.DuffingSlowFlow(alpha=0.0).cusp()
+    with pytest.raises(ValueError, match="mu"):
+        nv.DuffingSlowFlow(mu=0.0).response_curve()
+    with pytest.raises(ValueError, match="f_max"):
+        nv.DuffingSlowFlow(mu=0.1).fold_curve(0.01)
