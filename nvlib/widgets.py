@@ -2317,3 +2317,4 @@ def intrinsic_hb_explorer(q=0.5, mu_max=0.3, n_table=10):
 
 
 # ---- new explorers go above this line (anchor for concurrent appends; keep it last) ----
+from .m4_bifurcation_explorers import bifurcation_explorer, draw_duffing_folds, draw_normal_form, duffing_fold_explorer  # noqa: E402,E501
