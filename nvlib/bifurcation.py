@@ -502,42 +502,65 @@ class DuffingSlowFlow(Model):
         return DuffingResponse(sigma=sigma, a=a, stable=det > 0, det=det,
                                peak=(kap * a_pk ** 2, a_pk), jumps=self.jump_points())
 
+    def _fold_branch(self, sign, z):
+        """sigma and f on the fold locus, branch ``sign`` of sigma = 2 kappa z +- sqrt(...)."""
+        mu, kap = self.p.mu, 0.375 * self.p.alpha
+        z = np.asarray(z, dtype=float)
+        s = 2 * kap * z + sign * np.sqrt(np.maximum(kap ** 2 * z ** 2 - mu ** 2, 0.0))
+        return s, 2 * np.sqrt(z * ((s - kap * z) ** 2 + mu ** 2))
+
+    def _solve_fold(self, sign, f, lo, hi=None):
+        """z in [lo, hi] on branch ``sign`` where the fold forcing equals f (monotonic there)."""
+        from scipy.optimize import brentq
+        g = lambda zz: float(self._fold_branch(sign, zz)[1]) - f        # noqa: E731
+        if hi is None:
+            hi = 2 * lo + 1e-12
+            while g(hi) < 0:
+                hi *= 2
+        if g(lo) * g(hi) > 0:
+            return None
+        return brentq(g, lo, hi, xtol=1e-15, rtol=4 * np.finfo(float).eps)
+
     def jump_points(self):
         r"""The folds (jump points) of the response curve in :math:`\sigma`, closed form.
 
-        The response relation is a cubic in :math:`z = a^2`,
-        :math:`G = \kappa^2z^3 - 2\kappa\sigma z^2 + (\sigma^2 + \mu^2)z - f^2/4`; a fold
-        is a double root, where its discriminant vanishes.  The discriminant is a quartic
-        in :math:`\sigma` (the :math:`\sigma^6` terms cancel); at each real root the double
-        root is :math:`z = (9\kappa^2 d - bc)/(2(b^2 - 3\kappa^2 c))` with :math:`b =
-        -2\kappa\sigma`, :math:`c = \sigma^2 + \mu^2`, :math:`d = -f^2/4`.
+        A fold is a double root of the response cubic in :math:`z = a^2`: :math:`G = 0` and
+        :math:`G_z = \det\mathbf J = 0`.  The second gives :math:`\sigma = 2\kappa z \pm
+        \sqrt{\kappa^2z^2 - \mu^2}` and the first then :math:`f^2 = 4z[(\sigma - \kappa
+        z)^2 + \mu^2]` (:meth:`fold_curve`).  Along the branch through the cusp,
+        :math:`f` falls from :math:`z_0 = \mu/\lvert\kappa\rvert` to the cusp's
+        :math:`z_c` and rises beyond it, and along the other branch it rises from
+        :math:`z_0`; so each fold is the root of a monotonic equation in :math:`z`, solved
+        by Brent's method (well conditioned up to the cusp, where the two folds merge).
+        Equivalently the folds are the real roots of the discriminant of :math:`G`, a
+        quartic in :math:`\sigma`, but those become a near-double root at the cusp.
 
         Returns
         -------
         list of dict
-            ``sigma`` and ``a`` of each fold, by increasing ``sigma``; empty below the cusp.
+            ``sigma`` and ``a`` of each fold, by increasing ``sigma``; empty below the cusp,
+            the cusp itself once at :math:`f = f_c`.
         """
         self._check_closed_form(need_mu=False)
-        P = np.polynomial.Polynomial
-        mu, k2, f = self.p.mu, (0.375 * self.p.alpha) ** 2, self.p.f
-        b = P([0.0, -0.75 * self.p.alpha])
-        c = P([mu ** 2, 0.0, 1.0])
-        d = -0.25 * f ** 2
-        disc = 18 * k2 * b * c * d - 4 * b ** 3 * d + b ** 2 * c ** 2 - 4 * k2 * c ** 3 \
-            - 27 * k2 ** 2 * d ** 2
-        disc = disc.trim(tol=1e-14 * float(np.max(np.abs(disc.coef))))
+        cusp = self.cusp()
+        f, mu, kap = self.p.f, self.p.mu, 0.375 * self.p.alpha
+        if f < cusp["f"]:
+            return []
+        zc = cusp["a"] ** 2
+        if f == cusp["f"]:
+            return [dict(sigma=cusp["sigma"], a=cusp["a"])]
+        sc = -np.sign(kap)                               # the branch through the cusp
+        z0 = mu / abs(kap)
+        z_big = self._solve_fold(sc, f, zc)              # ends the resonant branch
+        f0 = float(self._fold_branch(sc, z0)[1])
+        if f <= f0 and zc > z0:
+            z_small, s_small = self._solve_fold(sc, f, z0, zc), sc
+        else:
+            z_small, s_small = self._solve_fold(-sc, f, z0), -sc
         out = []
-        for r in disc.roots():
-            if abs(r.imag) > 1e-9 * max(1.0, abs(r)):
-                continue
-            s = float(r.real)
-            bs, cs = b(s), c(s)
-            den = 2 * (bs ** 2 - 3 * k2 * cs)
-            if den == 0:
-                continue
-            z = (9 * k2 * d - bs * cs) / den
-            if z > 0:
-                out.append(dict(sigma=s, a=math.sqrt(z)))
+        for sign, zz in ((sc, z_big), (s_small, z_small)):
+            if zz is not None and zz > 0:
+                out.append(dict(sigma=float(self._fold_branch(sign, zz)[0]), a=math.sqrt(zz)))
         return sorted(out, key=lambda j: j["sigma"])
 
     def cusp(self):
@@ -598,9 +621,7 @@ class DuffingSlowFlow(Model):
         mu, kap = self.p.mu, 0.375 * self.p.alpha
         z0 = mu / abs(kap)
 
-        def branch(sign, zz):
-            s = 2 * kap * zz + sign * np.sqrt(np.maximum(kap ** 2 * zz ** 2 - mu ** 2, 0.0))
-            return s, 2 * np.sqrt(zz * ((s - kap * zz) ** 2 + mu ** 2))
+        branch = self._fold_branch
 
         # z at f = f_max on each branch: f grows without bound, bracket and bisect
         from scipy.optimize import brentq

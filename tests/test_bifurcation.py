@@ -360,6 +360,15 @@ def test_duffing_closed_form_response_jumps_and_cusp(alpha):
     # below the cusp: no jumps
     assert flow.with_params(f=0.99 * f_c).jump_points() == []
     assert len(flow.with_params(f=1.01 * f_c).jump_points()) == 2
+    # at and just above the cusp: the two folds are born at (sigma_c, a_c), on either side
+    assert flow.with_params(f=c["f"]).jump_points() == [dict(sigma=c["sigma"], a=c["a"])]
+    lo_j, hi_j = flow.with_params(f=(1 + 1e-8) * f_c).jump_points()
+    assert abs(lo_j["sigma"] - s_c) < 1e-8 and abs(hi_j["sigma"] - s_c) < 1e-8
+    assert min(lo_j["a"], hi_j["a"]) < c["a"] < max(lo_j["a"], hi_j["a"])
+    assert abs(lo_j["a"] - hi_j["a"]) < 1e-3
+    for j in (lo_j, hi_j):
+        g, gz = G_and_Gz(j["a"] ** 2, np.sign(alpha) * j["sigma"], (1 + 1e-8) * f_c, mu, abs(alpha))
+        assert abs(g) < 1e-15 and abs(gz) < 1e-12
 
 
 def test_duffing_closed_forms_reject_bad_input():
@@ -369,3 +378,47 @@ def test_duffing_closed_forms_reject_bad_input():
         nv.DuffingSlowFlow(mu=0.0).response_curve()
     with pytest.raises(ValueError, match="f_max"):
         nv.DuffingSlowFlow(mu=0.1).fold_curve(0.01)
+
+
+# ---------------------------------------------------------------------------------------
+# Lecture 24 explorers: they redraw, quickly
+# ---------------------------------------------------------------------------------------
+def _median_redraw_ms(explorer, settings):
+    import statistics
+    import time
+    from matplotlib.figure import Figure
+    assert isinstance(explorer.update(), Figure)              # warm-up
+    times = []
+    for values in settings:
+        t = time.perf_counter()
+        fig = explorer.update(**values)
+        times.append(time.perf_counter() - t)
+        assert isinstance(fig, Figure) and fig.axes
+    return 1e3 * statistics.median(times)
+
+
+def test_bifurcation_explorer_redraws_every_normal_form():
+    pytest.importorskip("ipywidgets")
+    from nvlib.m4_bifurcation_explorers import NORMAL_FORM_CHOICES
+    e = nv.widgets.bifurcation_explorer()
+    settings = [dict(kind=k, mu=m, h=h, subcritical=s) for k in NORMAL_FORM_CHOICES
+                for m, h, s in ((-0.6, 0.1, False), (0.0, 0.0, True), (0.7, -0.2, False))]
+    assert _median_redraw_ms(e, settings) < 150
+    ax_diag, ax_line, ax_eig = e.figure.axes
+    # the last drawing: imperfect pitchfork replaced by Hopf at mu = 0.7, supercritical
+    assert "hopf" in ax_diag.get_title() and ax_line.get_xlabel() == "r"
+    with pytest.raises(ValueError, match="kind"):
+        nv.widgets.bifurcation_explorer(kind="cusp")
+
+
+def test_duffing_fold_explorer_redraws():
+    pytest.importorskip("ipywidgets")
+    e = nv.widgets.duffing_fold_explorer()
+    settings = [dict(f=f, mu=m) for f in (0.05, 0.2, 0.45, 0.6) for m in (0.03, 0.1, 0.2)]
+    assert _median_redraw_ms(e, settings) < 150
+    e.update(f=0.3, mu=0.1)
+    assert "jumps at σ = 0.364, 0.847" in e.figure.axes[0].get_title()
+    e.update(f=0.1, mu=0.1)
+    assert "no jumps" in e.figure.axes[0].get_title()
+    with pytest.raises(ValueError, match="mu"):
+        nv.widgets.duffing_fold_explorer(mu=0.5)
