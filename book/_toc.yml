@@ -38,6 +38,7 @@ parts:
   - caption: "Module 4 — Stability and bifurcation"
     chapters:
       - file: modules/m4-stability-bifurcation
+      - file: lectures/m4-stability-bifurcation/l24-bifurcation-of-fixed-points
   - caption: "Module 5 — Numerical techniques"
     chapters:
       - file: modules/m5-numerical-techniques
