@@ -154,8 +154,8 @@ def draw_duffing_folds(axes, f=0.3, mu=0.1, alpha=1.0, f_max=0.6):
 
     (a) the first-order response curve a(sigma) (stable solid, unstable dashed), its jump
     points (open circles) with arrows to where a slow sweep lands, and the cusp amplitude;
-    (b) the fold curve in the (sigma, f) plane up to ``f_max`` with its cusp, the current
-    forcing as a horizontal line and the current jump points on it.
+    (b) the fold curve in the (sigma, f) plane up to ``f_max`` with its cusp, on the sigma
+    axis of (a), the current forcing as a horizontal line and the current jump points on it.
     """
     ax1, ax2 = axes
     flow = DuffingSlowFlow(mu=mu, alpha=alpha, f=f)
@@ -186,7 +186,7 @@ def draw_duffing_folds(axes, f=0.3, mu=0.1, alpha=1.0, f_max=0.6):
     if rc.jumps:
         ax2.plot([j["sigma"] for j in rc.jumps], [f] * len(rc.jumps), "o", color="k",
                  mfc="white", ms=6, zorder=6)
-    ax2.set_xlim(min(0.0, fc.values[0].min()), fc.values[0].max())
+    ax2.set_xlim(lo, hi)                              # the same sigma axis as (a)
     ax2.set_ylim(0.0, max(f_max, 1.05 * cusp["f"]))
     ax2.set_xlabel("detuning σ")
     ax2.set_ylabel("forcing f")
