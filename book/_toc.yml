@@ -39,6 +39,7 @@ parts:
     chapters:
       - file: modules/m4-stability-bifurcation
       - file: lectures/m4-stability-bifurcation/l23-stability-of-fixed-points
+      - file: lectures/m4-stability-bifurcation/l24-bifurcation-of-fixed-points
   - caption: "Module 5 — Numerical techniques"
     chapters:
       - file: modules/m5-numerical-techniques

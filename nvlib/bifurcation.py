@@ -30,7 +30,7 @@ from .stability import _follow_equilibria
 from .systems import Model, Param, System
 
 __all__ = ["SaddleNode", "Transcritical", "Pitchfork", "ImperfectPitchfork", "Hopf",
-           "DuffingSlowFlow", "bifurcation_normal_form", "NORMAL_FORMS", "ClosedFormBranch",
+           "DuffingSlowFlow", "DuffingResponse", "bifurcation_normal_form", "NORMAL_FORMS", "ClosedFormBranch",
            "BifurcationDiagram", "eigenvalue_path", "EigenvaluePath", "EigenvalueCrossing",
            "continue_folds", "FoldCurve", "CuspPoint"]
 
@@ -447,6 +447,252 @@ class DuffingSlowFlow(Model):
         k = 0.75 * p.alpha
         nu = p.sigma - 0.375 * p.alpha * (u * u + v * v)
         return ((-p.mu + k * u * v, -nu + k * v * v), (nu - k * u * u, -p.mu - k * u * v))
+
+    # -- closed forms of the response curve, its folds and the cusp -----------------------
+    def _check_closed_form(self, need_mu=True):
+        if self.p.alpha == 0:
+            raise ValueError("`alpha` must be non-zero: the linear response has no folds.")
+        if need_mu and self.p.mu <= 0:
+            raise ValueError(f"`mu` must be > 0 for a bounded response curve, got {self.p.mu}.")
+
+    def response_curve(self, sigma_range=(-1.0, 1.0), n_points=400):
+        r"""Closed-form frequency response :math:`a(\sigma)` at the current ``mu, alpha, f``.
+
+        With :math:`\kappa = 3\alpha/8` and the peak :math:`a_{pk} = f/(2\mu)`, the
+        equilibria are, for :math:`\phi \in (0, \pi)`,
+
+        .. math::
+
+            a = a_{pk}\sin\phi, \qquad \sigma = \kappa a^2 - \mu\cot\phi ,
+
+        one curve in branch order (the branch below the backbone for :math:`\phi <
+        \pi/2`); stable where :math:`\det\mathbf J = \mu^2 + (\sigma - \kappa a^2)
+        (\sigma - 3\kappa a^2) > 0` (the trace is :math:`-2\mu`).  The jump points are
+        the real roots of the discriminant of the response cubic in :math:`z = a^2`, a
+        quartic in :math:`\sigma` (:meth:`jump_points`).
+
+        Parameters
+        ----------
+        sigma_range : (float, float)
+            Detuning window the curve must span (it is traced beyond it on both sides).
+        n_points : int
+            Number of points (>= 10).
+
+        Returns
+        -------
+        DuffingResponse
+
+        Examples
+        --------
+        >>> rc = DuffingSlowFlow(mu=0.1, alpha=1.0, f=0.3).response_curve((-0.5, 2.0))
+        >>> round(rc.peak[1], 12), len(rc.jumps)
+        (1.5, 2)
+        """
+        self._check_closed_form()
+        rng = check_array("sigma_range", sigma_range, shape=(2,))
+        n = int(check_real("n_points", n_points, 10, 1e7))
+        mu, kap, f = self.p.mu, 0.375 * self.p.alpha, self.p.f
+        a_pk = f / (2 * mu)
+        span = float(np.max(np.abs(rng))) + abs(kap) * a_pk ** 2 + mu
+        phi_min = math.atan(mu / span)
+        phi = np.linspace(phi_min, math.pi - phi_min, n)
+        a = a_pk * np.sin(phi)
+        sigma = kap * a ** 2 - mu / np.tan(phi)
+        det = mu ** 2 + (sigma - kap * a ** 2) * (sigma - 3 * kap * a ** 2)
+        return DuffingResponse(sigma=sigma, a=a, stable=det > 0, det=det,
+                               peak=(kap * a_pk ** 2, a_pk), jumps=self.jump_points())
+
+    def _fold_branch(self, sign, z):
+        """sigma and f on the fold locus, branch ``sign`` of sigma = 2 kappa z +- sqrt(...)."""
+        mu, kap = self.p.mu, 0.375 * self.p.alpha
+        z = np.asarray(z, dtype=float)
+        s = 2 * kap * z + sign * np.sqrt(np.maximum(kap ** 2 * z ** 2 - mu ** 2, 0.0))
+        return s, 2 * np.sqrt(z * ((s - kap * z) ** 2 + mu ** 2))
+
+    def _solve_fold(self, sign, f, lo, hi=None):
+        """z in [lo, hi] on branch ``sign`` where the fold forcing equals f (monotonic there)."""
+        from scipy.optimize import brentq
+        g = lambda zz: float(self._fold_branch(sign, zz)[1]) - f        # noqa: E731
+        if hi is None:
+            hi = 2 * lo + 1e-12
+            while g(hi) < 0:
+                hi *= 2
+        if g(lo) * g(hi) > 0:
+            return None
+        return brentq(g, lo, hi, xtol=1e-15, rtol=4 * np.finfo(float).eps)
+
+    def jump_points(self):
+        r"""The folds (jump points) of the response curve in :math:`\sigma`, closed form.
+
+        A fold is a double root of the response cubic in :math:`z = a^2`: :math:`G = 0` and
+        :math:`G_z = \det\mathbf J = 0`.  The second gives :math:`\sigma = 2\kappa z \pm
+        \sqrt{\kappa^2z^2 - \mu^2}` and the first then :math:`f^2 = 4z[(\sigma - \kappa
+        z)^2 + \mu^2]` (:meth:`fold_curve`).  Along the branch through the cusp,
+        :math:`f` falls from :math:`z_0 = \mu/\lvert\kappa\rvert` to the cusp's
+        :math:`z_c` and rises beyond it, and along the other branch it rises from
+        :math:`z_0`; so each fold is the root of a monotonic equation in :math:`z`, solved
+        by Brent's method (well conditioned up to the cusp, where the two folds merge).
+        Equivalently the folds are the real roots of the discriminant of :math:`G`, a
+        quartic in :math:`\sigma`, but those become a near-double root at the cusp.
+
+        Returns
+        -------
+        list of dict
+            ``sigma`` and ``a`` of each fold, by increasing ``sigma``; empty below the cusp,
+            the cusp itself once at :math:`f = f_c`.
+        """
+        self._check_closed_form(need_mu=False)
+        cusp = self.cusp()
+        f, mu, kap = self.p.f, self.p.mu, 0.375 * self.p.alpha
+        if f < cusp["f"]:
+            return []
+        zc = cusp["a"] ** 2
+        if f == cusp["f"]:
+            return [dict(sigma=cusp["sigma"], a=cusp["a"])]
+        sc = -np.sign(kap)                               # the branch through the cusp
+        z0 = mu / abs(kap)
+        z_big = self._solve_fold(sc, f, zc)              # ends the resonant branch
+        f0 = float(self._fold_branch(sc, z0)[1])
+        if f <= f0 and zc > z0:
+            z_small, s_small = self._solve_fold(sc, f, z0, zc), sc
+        else:
+            z_small, s_small = self._solve_fold(-sc, f, z0), -sc
+        out = []
+        for sign, zz in ((sc, z_big), (s_small, z_small)):
+            if zz is not None and zz > 0:
+                out.append(dict(sigma=float(self._fold_branch(sign, zz)[0]), a=math.sqrt(zz)))
+        return sorted(out, key=lambda j: j["sigma"])
+
+    def cusp(self):
+        r"""The cusp of the jump points in the :math:`(\sigma, f)` plane, closed form.
+
+        The two folds are born together where the response cubic in :math:`z = a^2` has a
+        triple root (:math:`G = G_z = G_{zz} = 0`):
+
+        .. math::
+
+            \sigma_c = \sqrt3\,\mu\operatorname{sign}\alpha, \qquad
+            f_c^2 = \frac{256\,\mu^3}{9\sqrt3\,\lvert\alpha\rvert}, \qquad
+            a_c^2 = \frac{16\,\sigma_c}{9\alpha} .
+
+        Returns
+        -------
+        dict
+            ``sigma``, ``f``, ``a``.
+        """
+        self._check_closed_form(need_mu=False)
+        mu, al = self.p.mu, self.p.alpha
+        s_c = math.copysign(math.sqrt(3.0) * mu, al)
+        return dict(sigma=s_c, f=math.sqrt(256 * mu ** 3 / (9 * math.sqrt(3.0) * abs(al))),
+                    a=math.sqrt(16 * s_c / (9 * al)))
+
+    def fold_curve(self, f_max, n_points=400):
+        r"""The fold curve in the :math:`(\sigma, f)` plane at the current ``mu, alpha``.
+
+        A fold satisfies the response relation and :math:`\det\mathbf J = 0`, so on it,
+        with :math:`z = a^2 \ge \mu/\lvert\kappa\rvert`,
+
+        .. math::
+
+            \sigma = 2\kappa z \pm \sqrt{\kappa^2z^2 - \mu^2}, \qquad
+            f^2 = 4z\left[(\sigma - \kappa z)^2 + \mu^2\right] .
+
+        The two signs join at :math:`z = \mu/\lvert\kappa\rvert`; the curve is returned in
+        one piece, in curve order: from ``f_max`` down along the folds that end the resonant
+        (upper) branch, through the cusp, and up along the folds that end the lower branch,
+        to ``f_max`` again.
+
+        Parameters
+        ----------
+        f_max : float
+            Largest forcing on the curve (> the cusp's :math:`f_c`).
+        n_points : int
+
+        Returns
+        -------
+        FoldCurve
+            ``params = ("sigma", "f")``, ``status="closed form"``, the cusp of :meth:`cusp`;
+            ``quadratic_coefficient`` is not evaluated (NaN).
+        """
+        self._check_closed_form(need_mu=False)
+        cusp = self.cusp()
+        f_max = check_real("f_max", f_max, cusp["f"], low_open=True)
+        n = int(check_real("n_points", n_points, 10, 1e7))
+        mu, kap = self.p.mu, 0.375 * self.p.alpha
+        z0 = mu / abs(kap)
+
+        branch = self._fold_branch
+
+        # z at f = f_max on each branch: f grows without bound, bracket and bisect
+        from scipy.optimize import brentq
+        ends = []
+        for sign in (-np.sign(kap), np.sign(kap)):
+            lo = cusp["a"] ** 2 if sign == -np.sign(kap) else z0
+            hi = 2 * lo
+            while branch(sign, hi)[1] < f_max:
+                hi *= 2
+            ends.append(brentq(lambda zz: branch(sign, zz)[1] - f_max, lo, hi, xtol=1e-14))
+        m = n // 2
+        zc_side = np.geomspace(ends[0], z0, m)        # jump-up side, through the cusp
+        other = np.geomspace(z0, ends[1], n - m + 1)[1:]
+        s1, f1 = branch(-np.sign(kap), zc_side)
+        s2, f2 = branch(np.sign(kap), other)
+        sig, ff = np.concatenate([s1, s2]), np.concatenate([f1, f2])
+        z = np.concatenate([zc_side, other])
+        nu = sig - kap * z
+        den = mu ** 2 + nu ** 2
+        X = np.vstack([-nu * ff / (2 * den), mu * ff / (2 * den)])
+        k = int(np.argmin(ff[:m]))
+        c_pt = CuspPoint(x=np.array([-(cusp["sigma"] - kap * cusp["a"] ** 2) * cusp["f"],
+                                     mu * cusp["f"]]) / (2 * (mu ** 2 + (cusp["sigma"] - kap
+                                                                         * cusp["a"] ** 2) ** 2)),
+                         values=np.array([cusp["sigma"], cusp["f"]]), index=min(k, z.size - 2),
+                         refined=True)
+        return FoldCurve(params=("sigma", "f"), x=X, values=np.vstack([sig, ff]),
+                         quadratic_coefficient=np.full(z.size, np.nan), cusps=[c_pt],
+                         turning_points=[], start={}, branches=(), success=True,
+                         status="closed form", message="fold curve in closed form")
+
+
+@dataclass(frozen=True, repr=False)
+class DuffingResponse:
+    r"""Closed-form response curve of :class:`DuffingSlowFlow` (:meth:`~DuffingSlowFlow.response_curve`).
+
+    Attributes
+    ----------
+    sigma, a : ndarray, shape (N,)
+        Detuning and amplitude, in branch order (round the peak).
+    stable : ndarray of bool
+    det : ndarray
+        :math:`\det\mathbf J` of the slow flow (the trace is :math:`-2\mu`).
+    peak : (float, float)
+        ``(sigma, a)`` of the peak, on the backbone.
+    jumps : list of dict
+        The folds (``sigma``, ``a``), by increasing ``sigma``.
+    """
+
+    sigma: np.ndarray
+    a: np.ndarray
+    stable: np.ndarray
+    det: np.ndarray
+    peak: tuple
+    jumps: list
+
+    def __repr__(self):
+        j = ", ".join(f"{d['sigma']:.6g}" for d in self.jumps)
+        return f"DuffingResponse(peak a={self.peak[1]:.6g} at sigma={self.peak[0]:.6g}, jumps at [{j}])"
+
+    def plot(self, ax=None, color="k", label=None, jumps=True):
+        """Stable solid, unstable dashed, jump points as open circles; returns artists."""
+        from .plotting import get_ax, plot_branch
+        ax = get_ax(ax)
+        artists = plot_branch(self.sigma, self.a, self.stable, ax=ax, color=color, label=label)
+        if jumps and self.jumps:
+            artists += ax.plot([j["sigma"] for j in self.jumps], [j["a"] for j in self.jumps],
+                               "o", color=color, markerfacecolor="white", zorder=5)
+        ax.set_xlabel("σ")
+        ax.set_ylabel("a")
+        return artists
 
 
 # ---------------------------------------------------------------------------------------

@@ -302,3 +302,123 @@ def test_continue_folds_survives_a_rule_that_raises():
     assert np.nanmax(lost.values[1]) <= 1.5
     with pytest.raises(ValueError, match="lam_range"):
         nv.continue_folds(sick, ("h", "mu"), [1.0], (-0.5, 2.0), lam_range=(0, 1))
+
+
+# ---------------------------------------------------------------------------------------
+# Closed forms of the Duffing response, its jump points and the cusp (lecture 24)
+# ---------------------------------------------------------------------------------------
+@pytest.mark.parametrize("alpha", [1.0, -2.0])
+def test_duffing_closed_form_response_jumps_and_cusp(alpha):
+    mu = 0.1
+    cusp_of, G_and_Gz = _duffing_cusp_closed_form()
+    z_c, s_c, f_c = cusp_of(mu, abs(alpha))
+    s_c = np.sign(alpha) * s_c                        # (sigma, alpha) -> (-sigma, -alpha)
+    flow = nv.DuffingSlowFlow(mu=mu, alpha=alpha, sigma=0.0, f=3 * f_c)
+    c = flow.cusp()
+    assert abs(c["sigma"] - s_c) < 1e-14 and abs(c["f"] - f_c) < 1e-14
+    assert abs(c["a"] ** 2 - z_c) < 1e-14
+    # the response curve: equilibria of the slow flow, stability from its eigenvalues
+    rc = flow.response_curve((-1.0, 1.0), n_points=300)
+    assert repr(rc).startswith("DuffingResponse")
+    g, _ = G_and_Gz(rc.a**2, np.sign(alpha) * rc.sigma, 3 * f_c, mu, abs(alpha))
+    assert np.max(np.abs(g)) < 1e-14
+    assert rc.peak[1] == pytest.approx(3 * f_c / (2 * mu), rel=1e-14)
+    for k in range(0, 300, 37):
+        gam = np.arctan2(2 * mu * rc.a[k] / (3 * f_c),
+                         -2 * rc.a[k] * (rc.sigma[k] - 0.375 * alpha * rc.a[k] ** 2) / (3 * f_c))
+        x = rc.a[k] * np.array([np.cos(gam), np.sin(gam)])
+        s = flow.with_params(sigma=float(rc.sigma[k]))
+        assert np.max(np.abs(s.rhs(0.0, x))) < 1e-13
+        ev = np.linalg.eigvals(s.jacobian(0.0, x))
+        if abs(rc.det[k]) > 1e-9:
+            assert rc.stable[k] == bool(np.all(ev.real < 0))
+    # jump points: the folds found by continuation in sigma
+    (j1, j2) = flow.jump_points()
+    fp = nv.find_fixed_point(flow.with_params(sigma=-1.0), [0.0, 0.0])
+    br = nv.continue_equilibria(flow.with_params(sigma=-1.0), "sigma", fp.x, (-1.0, 2.0)) \
+        if alpha > 0 else nv.continue_equilibria(flow.with_params(sigma=1.0), "sigma",
+                                                 nv.find_fixed_point(flow.with_params(
+                                                     sigma=1.0), [0.0, 0.0]).x, (-2.0, 1.0),
+                                                 direction=-1)
+    folds = sorted(br.special("fold"), key=lambda sp_: sp_.lam)
+    assert len(folds) == 2
+    for j, sp_ in zip((j1, j2), folds):
+        assert abs(j["sigma"] - sp_.lam) < 1e-8 and abs(j["a"] ** 2 - sp_.u @ sp_.u) < 1e-7
+    assert rc.plot()
+    # fold curve in (sigma, f): folds all along it, lowest forcing at the cusp
+    fc = flow.fold_curve(4 * f_c)
+    sig, f = fc.values
+    z = np.sum(fc.x**2, axis=0)
+    g, gz = G_and_Gz(z, np.sign(alpha) * sig, f, mu, abs(alpha))
+    assert np.max(np.abs(g)) < 1e-13 and np.max(np.abs(gz)) < 1e-12
+    assert f_c * (1 - 1e-12) <= f.min() < 1.001 * f_c
+    assert f[0] == pytest.approx(4 * f_c) and f[-1] == pytest.approx(4 * f_c)
+    (cp,) = fc.cusps
+    np.testing.assert_allclose(cp.values, [s_c, f_c], rtol=1e-14)
+    assert np.max(np.abs(flow.with_params(sigma=s_c, f=f_c).rhs(0.0, cp.x))) < 1e-14
+    assert fc.status == "closed form" and fc.plot()
+    # below the cusp: no jumps
+    assert flow.with_params(f=0.99 * f_c).jump_points() == []
+    assert len(flow.with_params(f=1.01 * f_c).jump_points()) == 2
+    # at and just above the cusp: the two folds are born at (sigma_c, a_c), on either side
+    assert flow.with_params(f=c["f"]).jump_points() == [dict(sigma=c["sigma"], a=c["a"])]
+    lo_j, hi_j = flow.with_params(f=(1 + 1e-8) * f_c).jump_points()
+    assert abs(lo_j["sigma"] - s_c) < 1e-8 and abs(hi_j["sigma"] - s_c) < 1e-8
+    assert min(lo_j["a"], hi_j["a"]) < c["a"] < max(lo_j["a"], hi_j["a"])
+    assert abs(lo_j["a"] - hi_j["a"]) < 1e-3
+    for j in (lo_j, hi_j):
+        g, gz = G_and_Gz(j["a"] ** 2, np.sign(alpha) * j["sigma"], (1 + 1e-8) * f_c, mu, abs(alpha))
+        assert abs(g) < 1e-15 and abs(gz) < 1e-12
+
+
+def test_duffing_closed_forms_reject_bad_input():
+    with pytest.raises(ValueError, match="alpha"):
+        nv.DuffingSlowFlow(alpha=0.0).cusp()
+    with pytest.raises(ValueError, match="mu"):
+        nv.DuffingSlowFlow(mu=0.0).response_curve()
+    with pytest.raises(ValueError, match="f_max"):
+        nv.DuffingSlowFlow(mu=0.1).fold_curve(0.01)
+
+
+# ---------------------------------------------------------------------------------------
+# Lecture 24 explorers: they redraw, quickly
+# ---------------------------------------------------------------------------------------
+def _median_redraw_ms(explorer, settings):
+    import statistics
+    import time
+    from matplotlib.figure import Figure
+    assert isinstance(explorer.update(), Figure)              # warm-up
+    times = []
+    for values in settings:
+        t = time.perf_counter()
+        fig = explorer.update(**values)
+        times.append(time.perf_counter() - t)
+        assert isinstance(fig, Figure) and fig.axes
+    return 1e3 * statistics.median(times)
+
+
+def test_bifurcation_explorer_redraws_every_normal_form():
+    pytest.importorskip("ipywidgets")
+    from nvlib.m4_bifurcation_explorers import NORMAL_FORM_CHOICES
+    e = nv.widgets.bifurcation_explorer()
+    settings = [dict(kind=k, mu=m, h=h, subcritical=s) for k in NORMAL_FORM_CHOICES
+                for m, h, s in ((-0.6, 0.1, False), (0.0, 0.0, True), (0.7, -0.2, False))]
+    assert _median_redraw_ms(e, settings) < 150
+    ax_diag, ax_line, ax_eig = e.figure.axes
+    # the last drawing: imperfect pitchfork replaced by Hopf at mu = 0.7, supercritical
+    assert "hopf" in ax_diag.get_title() and ax_line.get_xlabel() == "r"
+    with pytest.raises(ValueError, match="kind"):
+        nv.widgets.bifurcation_explorer(kind="cusp")
+
+
+def test_duffing_fold_explorer_redraws():
+    pytest.importorskip("ipywidgets")
+    e = nv.widgets.duffing_fold_explorer()
+    settings = [dict(f=f, mu=m) for f in (0.05, 0.2, 0.45, 0.6) for m in (0.03, 0.1, 0.2)]
+    assert _median_redraw_ms(e, settings) < 150
+    e.update(f=0.3, mu=0.1)
+    assert "jumps at σ = 0.364, 0.847" in e.figure.axes[0].get_title()
+    e.update(f=0.1, mu=0.1)
+    assert "no jumps" in e.figure.axes[0].get_title()
+    with pytest.raises(ValueError, match="mu"):
+        nv.widgets.duffing_fold_explorer(mu=0.5)
