@@ -18,7 +18,7 @@ from ._validation import check_array, check_real
 from .systems import System
 
 __all__ = ["ConservativeSDOF", "Equilibrium", "duffing_free_frequency", "duffing_free_period",
-           "pendulum_period"]
+           "duffing_free_response", "pendulum_period"]
 
 
 @lru_cache(maxsize=8)
@@ -412,3 +412,58 @@ def pendulum_period(theta0, omega0=1.0):
         raise ValueError(f"`theta0` = {bad:g} is outside the allowed range "
                          "0 <= abs(theta0) < pi (rad): the orbit would reach the separatrix.")
     return _scalar_or_array(4.0 * ellipk(np.sin(th / 2.0) ** 2) / omega0, theta0)
+
+
+def duffing_free_response(t, amplitude, alpha, omega0=1.0):
+    r"""Exact free response of the undamped Duffing oscillator released from rest.
+
+    For u'' + omega0^2 u + alpha u^3 = 0 with u(0) = a, u'(0) = 0 the solution is a Jacobi
+    elliptic cosine,
+
+    .. math:: u(t) = a\,\mathrm{cn}(W t \mid m),\qquad W = \sqrt{\omega_0^2 + \alpha a^2},
+              \qquad m = \frac{\alpha a^2}{2W^2},
+
+    with period 4K(m)/W (:func:`duffing_free_period`).  A softening spring (alpha < 0) has
+    m < 0, evaluated through cn(x | m) = cd(x sqrt(1 - m) | -m/(1 - m)) so that the
+    parameter passed to ``scipy.special.ellipj`` lies in [0, 1).
+
+    Parameters
+    ----------
+    t : float or array_like
+        Times in s.
+    amplitude : float
+        Release displacement a, in the unit of u.
+    alpha : float
+        Cubic stiffness per unit mass, in rad^2/s^2 per unit of u squared; a negative value
+        (softening) needs abs(amplitude) < omega0/sqrt(-alpha).
+    omega0 : float
+        Linear natural frequency in rad/s, > 0.
+
+    Returns
+    -------
+    float or ndarray
+        u(t), shaped like ``t``.
+
+    Raises
+    ------
+    ValueError
+        As :func:`duffing_free_frequency` (bad ``omega0``, or a softening orbit outside the
+        separatrix).
+
+    Examples
+    --------
+    >>> T = duffing_free_period(1.0, 1.0)
+    >>> round(float(duffing_free_response(T / 2, 1.0, 1.0)), 12)     # half a period: u = -a
+    -1.0
+    """
+    from scipy.special import ellipj
+    w2, m = _duffing_parameter(float(amplitude), float(alpha), omega0)
+    a = float(amplitude)
+    tt = check_array("t", t)
+    x = np.sqrt(w2) * tt
+    if m >= 0.0:
+        u = a * ellipj(x, m)[1]
+    else:
+        sn, cn, dn, _ = ellipj(x * np.sqrt(1.0 - m), -m / (1.0 - m))
+        u = a * cn / dn
+    return float(u) if np.ndim(t) == 0 else u

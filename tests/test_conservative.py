@@ -62,3 +62,25 @@ def test_flat_minimum_is_a_centre_not_a_cusp():
     assert [e.kind for e in quartic.equilibria((-1, 1))] == ["centre"]
     flat_max = nv.ConservativeSDOF.polynomial([0.0, 0.0, 0.0, -1.0])   # x'' - x^3 = 0
     assert [e.kind for e in flat_max.equilibria((-1, 1))] == ["saddle"]
+
+
+@pytest.mark.parametrize("a, alpha, omega0", [(1.0, 1.0, 1.0), (0.8, -1.0, 1.0), (0.3, 5.0, 2.0)])
+def test_duffing_free_response_solves_the_equation(a, alpha, omega0):
+    from scipy.integrate import solve_ivp
+    T = nv.duffing_free_period(a, alpha, omega0)
+    t = np.linspace(0.0, 2 * T, 401)
+    u = nv.conservative.duffing_free_response(t, a, alpha, omega0)
+    ref = solve_ivp(lambda t, x: [x[1], -omega0**2 * x[0] - alpha * x[0] ** 3], (0.0, 2 * T),
+                    [a, 0.0], t_eval=t, rtol=1e-12, atol=1e-14, method="DOP853")
+    assert np.max(np.abs(u - ref.y[0])) < 1e-9 * a
+    # from rest at a: zero at a quarter period, -a at half a period
+    assert abs(nv.conservative.duffing_free_response(T / 4, a, alpha, omega0)) < 1e-12 * a
+    assert nv.conservative.duffing_free_response(T / 2, a, alpha, omega0) == pytest.approx(-a, abs=1e-12)
+
+
+def test_duffing_free_response_linear_limit_and_bad_input():
+    t = np.linspace(0.0, 10.0, 11)
+    assert np.allclose(nv.conservative.duffing_free_response(t, 0.5, 0.0, 3.0), 0.5 * np.cos(3.0 * t),
+                       rtol=0, atol=1e-14)
+    with pytest.raises(ValueError, match="amplitude"):
+        nv.conservative.duffing_free_response(t, 1.5, -1.0)       # outside the separatrix
