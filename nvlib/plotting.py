@@ -248,3 +248,69 @@ def draw_ground(start, end, ax=None, side=1, n_hatch=8, hatch=0.08, color="k", l
         b = a - hatch * u - side * hatch * n
         lines += ax.plot([a[0], b[0]], [a[1], b[1]], color=color, lw=0.8 * lw)
     return lines
+
+
+def draw_force(start, vector, ax=None, label=None, color="tab:red", inertial=False,
+               offset=(4, 4), fontsize=9, lw=1.4):
+    r"""Draw one force of a free-body diagram: an arrow from ``start`` along ``vector``.
+
+    Applied forces are drawn solid; with ``inertial=True`` the arrow is dashed, the
+    look used for d'Alembert's inertia forces (-m a, e.g. m l theta'' or the centrifugal
+    m Omega^2 R sin(theta)), so that a diagram reads as the balance
+    sum F + (-m a) = 0 (lecture 2.1).  The label sits at the tip, shifted by ``offset``
+    points.
+
+    Parameters
+    ----------
+    start : array_like, shape (2,)
+        Point of application, in data coordinates.
+    vector : array_like, shape (2,)
+        The arrow, tip minus tail, in data coordinates (its length is the drawing scale
+        of the force, not a physical unit); must be non-zero.
+    ax : matplotlib Axes, optional
+        Target axes (a new figure when omitted).
+    label : str, optional
+        Text at the tip, e.g. ``"mg"``.
+    color : str
+        Arrow and label colour.
+    inertial : bool
+        Dashed arrow for an inertia (d'Alembert) force.
+    offset : (float, float)
+        Label offset from the tip in points.
+    fontsize, lw : float
+        Label size and arrow line width.
+
+    Returns
+    -------
+    list
+        The arrow annotation, and the label text when there is one.
+
+    Raises
+    ------
+    ValueError
+        If ``start`` or ``vector`` is not a finite 2-vector, or ``vector`` is zero.
+
+    Examples
+    --------
+    >>> import matplotlib
+    >>> matplotlib.use("Agg")
+    >>> from nvlib import plotting
+    >>> arts = plotting.draw_force((0.0, -1.0), (0.0, -0.4), label="mg")
+    >>> arts[1].get_text()
+    'mg'
+    """
+    p0 = check_array("start", start, shape=(2,))
+    d = check_array("vector", vector, shape=(2,))
+    if not np.any(d):
+        raise ValueError("`vector` must be non-zero: a force arrow needs a direction.")
+    tip = p0 + d
+    ax = get_ax(ax)
+    arrow = ax.annotate("", xy=tuple(tip), xytext=tuple(p0),
+                        arrowprops=dict(arrowstyle="-|>", color=color, lw=lw,
+                                        linestyle="--" if inertial else "-",
+                                        shrinkA=0, shrinkB=0))
+    artists = [arrow]
+    if label is not None:
+        artists.append(ax.annotate(label, tuple(tip), textcoords="offset points", xytext=offset,
+                                   color=color, fontsize=fontsize))
+    return artists

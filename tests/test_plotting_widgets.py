@@ -112,3 +112,19 @@ def test_slider_validation():
     with pytest.raises(ValueError, match="outside"):
         widgets.slider("x", 5.0, 0.0, 1.0)
     assert widgets.damping_slider().continuous_update is False
+
+
+def test_draw_force_arrow_tip_label_and_inertial_style():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots()
+    arrow, text = plotting.draw_force((1.0, 2.0), (0.5, -0.25), ax=ax, label="N")
+    assert np.allclose(arrow.xy, (1.5, 1.75)) and np.allclose(arrow.xyann, (1.0, 2.0))
+    assert text.get_text() == "N" and np.allclose(text.xy, (1.5, 1.75))
+    assert arrow.arrow_patch.get_linestyle() == "-"
+    (dashed,) = plotting.draw_force((0.0, 0.0), (1.0, 0.0), ax=ax, inertial=True)
+    assert dashed.arrow_patch.get_linestyle() == "--"
+    with pytest.raises(ValueError, match="vector"):
+        plotting.draw_force((0.0, 0.0), (0.0, 0.0), ax=ax)
+    plt.close(fig)
