@@ -10,6 +10,7 @@ from .models import (COMMON_EQUATIONS, DoublePendulum, Duffing, DuffingMathieu, 
                      LinearSDOF, Mathieu, MultiFrequencyDuffing, Pendulum,
                      QuadraticCubicOscillator, Rayleigh, StronglyForcedDuffing, TunedAbsorber,
                      VanDerPol, WeaklyForcedDuffing, Lorenz, SpringPendulum)
+from .results import Result, ResponseCurve, ResultList
 from .simulate import Oscillation, Trajectory, measure_oscillation, simulate
 from .ensemble import EnsembleResult, integrate_ensemble
 from .linear import (ModalAnalysis, ModalResponse, damping_ratio, damping_regime,

@@ -24,13 +24,14 @@ from __future__ import annotations
 
 import math
 from collections import OrderedDict
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import brentq
 
 from ._validation import check_array, check_real
 from .floquet import _integrate
+from .results import ResponseCurve
 from .systems import System
 
 __all__ = ["continuation", "continue_equilibria", "continue_periodic_orbits", "branch_values_at", "Branch",
@@ -80,21 +81,22 @@ def branch_values_at(x, y, x0):
 
 @dataclass(frozen=True, repr=False)
 class SpecialPoint:
-    """A fold or bifurcation point detected along a :class:`Branch`.
+    """A fold, bifurcation or jump point of a response curve or :class:`Branch`.
 
     Attributes
     ----------
     kind : str
         ``"fold"``, ``"branch point"``, ``"hopf"`` (equilibria); ``"cyclic fold"``,
         ``"branch point"``, ``"period doubling"``, ``"neimark-sacker"`` (periodic orbits);
-        ``"fold"``, ``"branch point"``, ``"period doubling"``, ``"neimark-sacker"`` (maps).
+        ``"fold"``, ``"branch point"``, ``"period doubling"``, ``"neimark-sacker"`` (maps);
+        ``"jump"`` (a simulated sweep leaving a branch).
     index : int
         The special point lies between branch points ``index`` and ``index + 1``
         (for a natural-continuation fold: at the last point, ``index``).
     u : ndarray, shape (n,)
-        State at the special point.
+        State (or unknowns, e.g. Fourier coefficients) at the special point.
     lam : float
-        Parameter value at the special point.
+        Parameter value at the special point (also available as ``value``).
     eigenvalues : ndarray or None
         Eigenvalues (equilibria) or multipliers (maps, periodic orbits) there; for a Hopf
         point the imaginary part of the critical pair is the frequency of the emerging
@@ -103,6 +105,9 @@ class SpecialPoint:
         True when located by a root finder on the branch (to about 1e-10 in arclength);
         False when only bracketed (linear interpolation, or the failure point of natural
         continuation).
+    amplitude : float
+        The response amplitude there, as the curve that owns the point measures it (nan
+        until the owner fills it in).
     """
 
     kind: str
@@ -111,31 +116,45 @@ class SpecialPoint:
     lam: float
     eigenvalues: np.ndarray | None = None
     refined: bool = True
+    amplitude: float = float("nan")
+
+    @property
+    def value(self):
+        """The parameter value, ``lam``."""
+        return self.lam
 
     def __repr__(self):
-        u = ", ".join(f"{v:.6g}" for v in self.u)
-        return f"SpecialPoint({self.kind!r}, lam={self.lam:.8g}, u=[{u}], index={self.index})"
+        u = ", ".join(f"{v:.6g}" for v in np.atleast_1d(self.u))
+        a = f", amplitude={self.amplitude:.6g}" if np.isfinite(self.amplitude) else ""
+        return (f"SpecialPoint({self.kind!r}, lam={self.lam:.8g}{a}, u=[{u}], "
+                f"index={self.index})")
 
 
 @dataclass(frozen=True, repr=False)
-class Branch:
+class Branch(ResponseCurve):
     """A solution branch traced by :func:`continuation`.
+
+    A member of the response-curve family (:class:`nvlib.results.ResponseCurve`):
+    ``param``, ``values`` (= ``lam``), ``amplitude``, ``stable``, ``special_points``,
+    ``amplitudes_at``, ``stable_at``, ``state_at`` (the interpolated unknowns ``u``),
+    ``fold_window``, ``peak``.
 
     Attributes
     ----------
-    u : ndarray, shape (n_points, n)
-        Solutions along the branch, in branch order.
+    u : ndarray, shape (n, n_points)
+        Solutions along the branch, in branch order: one column per point (the unknowns
+        first, as every nvlib result; ``u[0]`` is the first unknown along the branch).
     lam : ndarray, shape (n_points,)
         Parameter values.
     stable : ndarray of bool, shape (n_points,)
         Stability of each point (see ``kind``).
-    eigenvalues : ndarray, shape (n_points, m)
+    eigenvalues : ndarray, shape (m, n_points)
         Eigenvalues (equilibria) or multipliers (maps, periodic orbits) at each point;
-        a list when their number varies.
-    tangents : ndarray, shape (n_points, n + 1)
+        a list (one array per point) when their number varies.
+    tangents : ndarray, shape (n + 1, n_points)
         Unit tangents :math:`(\\dot{\\mathbf u}, \\dot\\lambda)` of the branch.
-    special_points : list of SpecialPoint
-        Folds and bifurcations in branch order.
+    special_points : tuple of SpecialPoint
+        Folds and bifurcations in branch order, with ``amplitude`` filled in.
     status : str
         Why the continuation stopped: ``"lam_range reached"``, ``"completed"`` (the
         branch closed on itself), ``"max_steps"``, ``"step too small"`` (pseudo-arclength
@@ -148,9 +167,12 @@ class Branch:
     method, kind : str
         As passed to :func:`continuation`.
     param_name : str
-        Name of the parameter (axis label).
+        Name of the parameter (axis label; also ``param``).
     state_names : tuple of str or None
         Names of the components of ``u``.
+    amplitude : ndarray, shape (n_points,), optional
+        The amplitude of each point; default the first unknown ``u[0]``.  For periodic
+        orbits :meth:`with_orbit_amplitudes` sets it to half the peak-to-peak excursion.
     """
 
     u: np.ndarray
@@ -158,7 +180,7 @@ class Branch:
     stable: np.ndarray
     eigenvalues: object
     tangents: np.ndarray
-    special_points: list
+    special_points: tuple
     status: str
     reason: str
     success: bool
@@ -166,6 +188,27 @@ class Branch:
     kind: str
     param_name: str = "λ"
     state_names: tuple | None = None
+    amplitude: np.ndarray | None = None
+
+    def __post_init__(self):
+        u = np.asarray(self.u, dtype=float)
+        if self.amplitude is None:
+            amp = u[0].copy() if u.ndim == 2 and u.shape[0] else np.zeros(self.lam.size)
+            object.__setattr__(self, "amplitude", amp)
+        specials = tuple(self.special_points)
+        object.__setattr__(self, "special_points", specials)
+        filled = tuple(replace(sp, amplitude=self._amplitude_of(sp)) for sp in specials)
+        object.__setattr__(self, "special_points", filled)
+
+    def _amplitude_of(self, sp):
+        if self.n_points < 2:
+            return float(self.amplitude[0]) if self.n_points else float("nan")
+        i = min(max(sp.index, 0), self.n_points - 2)
+        a = np.append(self.u[:, i], self.lam[i])
+        b = np.append(self.u[:, i + 1], self.lam[i + 1])
+        p = np.append(sp.u, sp.lam)
+        th = np.clip(np.linalg.norm(p - a) / max(np.linalg.norm(b - a), 1e-300), 0, 1)
+        return float(self.amplitude[i] + th * (self.amplitude[i + 1] - self.amplitude[i]))
 
     @property
     def message(self):
@@ -173,13 +216,48 @@ class Branch:
         return self.reason
 
     @property
-    def n_points(self):
-        """Number of points on the branch."""
-        return int(self.lam.size)
+    def param(self):
+        """Name of the parameter, ``param_name``."""
+        return self.param_name
 
-    def special(self, kind=None):
-        """Special points, optionally only those of one ``kind`` (e.g. ``"hopf"``)."""
-        return [sp for sp in self.special_points if kind is None or sp.kind == kind]
+    @property
+    def values(self):
+        """The parameter values, ``lam``."""
+        return self.lam
+
+    def _state(self, i, s, value):
+        return self.u[:, i] + s * (self.u[:, i + 1] - self.u[:, i])
+
+    def with_orbit_amplitudes(self, system, component=0, n_points=257):
+        """The branch of periodic orbits with ``amplitude`` = half the peak-to-peak
+        excursion of one state over one period (each orbit integrated from ``u`` with
+        :func:`nvlib.simulate` at its parameter value).
+
+        Parameters
+        ----------
+        system : System
+            The system continued (``with_params(**{param: value})`` gives each point).
+        component : int or str
+            State whose excursion is measured.
+        n_points : int
+            Samples per period.
+
+        Returns
+        -------
+        Branch
+        """
+        from .simulate import simulate
+        k = system.state_index(component)
+        out = []
+        for i, W in enumerate(self.lam):
+            s = system.with_params(**{self.param_name: float(W)})
+            if s.period is None:
+                raise ValueError(f"`system` is not periodically forced at {self.param_name} = "
+                                 f"{W:g}: with_orbit_amplitudes needs periodic orbits.")
+            x = simulate(s, self.u[:, i], (0.0, s.period), n_points=int(n_points)).x[k]
+            out.append(0.5 * (x.max() - x.min()))
+        clean = tuple(replace(sp, amplitude=float("nan")) for sp in self.special_points)
+        return replace(self, amplitude=np.array(out), special_points=clean)
 
     def __repr__(self):
         sp = ", ".join(f"{p.kind} at {self.param_name}={p.lam:.6g}" for p in self.special_points)
@@ -196,9 +274,9 @@ class Branch:
                     raise ValueError(f"Unknown `component` {component!r}; states are "
                                      f"{self.state_names}.")
                 idx = self.state_names.index(component)
-            if not -self.u.shape[1] <= int(idx) < self.u.shape[1]:
+            if not -self.u.shape[0] <= int(idx) < self.u.shape[0]:
                 raise ValueError(f"`component` = {component} out of range for "
-                                 f"{self.u.shape[1]} components.")
+                                 f"{self.u.shape[0]} components.")
             label = self.state_names[idx] if self.state_names else f"u[{idx}]"
             return (lambda v: v[idx]), label
         if isinstance(norm, str):
@@ -212,14 +290,15 @@ class Branch:
             return norm, getattr(norm, "__name__", "norm(u)")
         return None, "value"
 
-    def plot(self, component=0, ax=None, norm=None, color=None, label=None,
+    def plot(self, component=None, ax=None, norm=None, color=None, label=None,
              annotate=True, **kwargs):
         """Draw the branch against the parameter: stable solid, unstable dashed.
 
         Parameters
         ----------
-        component : int or str
-            Component of ``u`` on the vertical axis (when ``norm`` is None).
+        component : int or str, optional
+            Component of ``u`` on the vertical axis (when ``norm`` is None); default the
+            branch's ``amplitude`` (which is ``u[0]`` unless set).
         ax : matplotlib Axes, optional
         norm : None, "l2", "max", callable or array_like, optional
             Vertical coordinate instead of a component: the Euclidean or max norm of
@@ -234,14 +313,19 @@ class Branch:
         """
         from .plotting import get_ax, plot_branch
         ax = get_ax(ax)
-        func, ylabel = self._values(component, norm)
-        if func is None:
-            y = check_array("norm", norm, ndim=1, finite=False)
-            if y.size != self.n_points:
-                raise ValueError(f"`norm` values must have one entry per point "
-                                 f"({self.n_points}), got {y.size}.")
+        if component is None and norm is None:
+            func, ylabel = None, ("amplitude" if self.state_names is None
+                                  else self._values(0, None)[1])
+            y = np.asarray(self.amplitude, dtype=float)
         else:
-            y = np.array([func(v) for v in self.u], dtype=float)
+            func, ylabel = self._values(0 if component is None else component, norm)
+            if func is None:
+                y = check_array("norm", norm, ndim=1, finite=False)
+                if y.size != self.n_points:
+                    raise ValueError(f"`norm` values must have one entry per point "
+                                     f"({self.n_points}), got {y.size}.")
+            else:
+                y = np.array([func(v) for v in self.u.T], dtype=float)
         artists = plot_branch(self.lam, y, self.stable, ax=ax, color=color, label=label,
                               **kwargs)
         color = artists[0].get_color() if artists else color
@@ -249,10 +333,10 @@ class Branch:
             for sp in self.special_points:
                 if func is not None:
                     ys = func(sp.u)
-                else:       # interpolate the precomputed values along the segment
+                else:       # interpolate the plotted values along the segment
                     i = min(sp.index, self.n_points - 2)
-                    a = np.append(self.u[i], self.lam[i])
-                    b = np.append(self.u[i + 1], self.lam[i + 1])
+                    a = np.append(self.u[:, i], self.lam[i])
+                    b = np.append(self.u[:, i + 1], self.lam[i + 1])
                     p = np.append(sp.u, sp.lam)
                     th = np.clip(np.linalg.norm(p - a) / max(np.linalg.norm(b - a), 1e-300), 0, 1)
                     ys = y[i] + th * (y[i + 1] - y[i])
@@ -701,12 +785,12 @@ def continuation(F, x0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
         N = len(points)
         ev = [p.ev for p in points]
         same = len({e.size for e in ev}) <= 1
-        eig = np.array(ev, dtype=complex).reshape(N, -1) if same and N else ev
-        return Branch(u=np.array([p.y[:n] for p in points]).reshape(N, n),
+        eig = np.array(ev, dtype=complex).reshape(N, -1).T if same and N else ev
+        return Branch(u=np.array([p.y[:n] for p in points]).reshape(N, n).T,
                       lam=np.array([p.y[n] for p in points], dtype=float),
                       stable=np.array([p.stable for p in points], dtype=bool),
                       eigenvalues=eig,
-                      tangents=np.array([p.t for p in points]).reshape(N, n + 1),
+                      tangents=np.array([p.t for p in points]).reshape(N, n + 1).T,
                       special_points=specials, status=status, reason=reason,
                       success=status in _SUCCESS, method=method, kind=kind, **labels)
 

@@ -21,13 +21,14 @@ Omega^2 solves a quadratic.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from ._validation import check_array, check_real
-from .continuation import branch_values_at
+from .continuation import SpecialPoint, branch_values_at
 from .models import Duffing
+from .results import ResponseCurve
 
 __all__ = ["duffing_frequency_response", "FrequencyResponse", "duffing_slow_flow_jacobian",
            "solve_harmonic_balance", "HarmonicBalanceSolution", "harmonic_balance_response",
@@ -48,20 +49,32 @@ def duffing_slow_flow_jacobian(u, v, Omega, delta, alpha, beta):
 
 
 @dataclass(frozen=True, repr=False)
-class FrequencyResponse:
-    """A frequency-response curve: amplitude and stability along the branch.
+class FrequencyResponse(ResponseCurve):
+    r"""The one-term harmonic-balance response curve of a forced Duffing oscillator.
+
+    A member of the response-curve family (:class:`nvlib.results.ResponseCurve`):
+    ``param`` (``"omega"``), ``values`` (= ``Omega``), ``amplitude``, ``stable``,
+    ``special_points`` (the two folds, refined), ``amplitudes_at``, ``stable_at``,
+    ``state_at`` (a one-harmonic :class:`HarmonicBalanceSolution` solved exactly at the
+    frequency), ``fold_window``, ``peak``, ``plot``.
 
     Attributes
     ----------
-    Omega : ndarray
-        Forcing frequency along the branch (in branch order, not sorted).
-    amplitude : ndarray
-        Response amplitude a.
-    phase : ndarray
+    Omega : ndarray, shape (n_points,)
+        Forcing frequency in rad/s along the branch (in branch order, not sorted).
+    amplitude : ndarray, shape (n_points,)
+        Response amplitude a of x = a cos(Omega t - phase).
+    phase : ndarray, shape (n_points,)
         Phase lag of x = a cos(Omega t - phase) behind the force, in [0, pi].
-    stable : ndarray of bool
-    jumps : list of (float, float)
-        Fold (jump) points (Omega, a) where stability changes.
+    stable : ndarray of bool, shape (n_points,)
+        Stability from the eigenvalues of the averaged (u, v) equations.
+    eigenvalues : ndarray, shape (2, n_points)
+        Those eigenvalues (1/s).
+    special_points : tuple of SpecialPoint
+        The folds (``kind="fold"``, where d Omega / d a is infinite and the stability
+        changes), sorted by frequency; ``u`` holds the coefficients (u, v) of
+        x = u cos(Omega t) + v sin(Omega t).
+    system : Duffing
     """
 
     Omega: np.ndarray
@@ -69,33 +82,105 @@ class FrequencyResponse:
     phase: np.ndarray
     stable: np.ndarray
     eigenvalues: np.ndarray
-    jumps: list
+    special_points: tuple
     system: Duffing
 
-    def __repr__(self):
-        j = ", ".join(f"({w:.4f}, {a:.4f})" for w, a in self.jumps)
-        return f"FrequencyResponse({self.system!r}, {self.Omega.size} points, jumps [{j}])"
+    param = "omega"
 
     @property
-    def peak(self):
-        """(Omega, a) at the largest amplitude."""
-        i = int(np.argmax(self.amplitude))
-        return float(self.Omega[i]), float(self.amplitude[i])
+    def values(self):
+        """The forcing frequencies, ``Omega``."""
+        return self.Omega
 
-    def amplitudes_at(self, Omega):
-        """All amplitudes (stable and unstable) at one forcing frequency, ascending."""
-        W, a = self.Omega, self.amplitude
-        return branch_values_at(W, a, Omega)
+    @property
+    def jumps(self):
+        """Deprecated: ``[(sp.value, sp.amplitude) for sp in special_points]``."""
+        return [(sp.value, sp.amplitude) for sp in self.special_points]
 
-    def plot(self, ax=None, color="k", label="harmonic balance", **kwargs):
-        """Draw the branch, stable solid and unstable dashed; jumps marked by arrows."""
-        from .plotting import get_ax, plot_branch
-        ax = get_ax(ax)
-        lines = plot_branch(self.Omega, self.amplitude, self.stable, ax=ax, color=color,
-                            label=label, **kwargs)
+    def __repr__(self):
+        j = ", ".join(f"({sp.value:.4f}, {sp.amplitude:.4f})" for sp in self.special_points)
+        return f"FrequencyResponse({self.system!r}, {self.Omega.size} points, folds [{j}])"
+
+    def _coefficients(self, W, a):
+        """(u, v) of x = u cos Wt + v sin Wt with amplitude a on the curve, Eq. (29.4)."""
+        p = self.system.p
+        kappa = W**2 - p.alpha - 0.75 * p.beta * a**2
+        den = kappa**2 + (p.delta * W) ** 2
+        return -p.gamma * kappa / den, p.gamma * p.delta * W / den
+
+    def _exact_amplitude(self, W, a_guess):
+        """The amplitude on the curve at W nearest to ``a_guess`` (root of the cubic in a^2)."""
+        p = self.system.p
+        k0 = W**2 - p.alpha
+        c = [0.5625 * p.beta**2, -1.5 * p.beta * k0, k0**2 + (p.delta * W) ** 2, -p.gamma**2]
+        r = np.roots(np.trim_zeros(c, "f"))
+        A = r.real[(np.abs(r.imag) <= 1e-9 * (1 + np.abs(r.real))) & (r.real > 0)]
+        if A.size == 0:
+            return float(a_guess)
+        a = np.sqrt(A)
+        return float(a[np.argmin(np.abs(a - a_guess))])
+
+    def _state(self, i, s, value):
+        a_i = self.amplitude[i] + s * (self.amplitude[i + 1] - self.amplitude[i])
+        a = self._exact_amplitude(value, a_i)
+        u, v = self._coefficients(value, a)
+        return HarmonicBalanceSolution(
+            system=self.system.with_params(omega=float(value)), Omega=float(value),
+            n_harmonics=1, subharmonic=1, coefficients=np.array([0.0, u, v]),
+            harmonic_amplitudes=np.array([0.0, a]), max_amplitude=a, success=True,
+            status="converged", message="one-term harmonic balance (closed form).",
+            residual_norm=0.0, nfev=0, n_time=0, param="omega")
+
+    def stable_at(self, value):
+        """Stability of each solution at ``value`` (order of :meth:`amplitudes_at`), from
+        the slow-flow eigenvalues at the exact one-term solution there."""
+        p = self.system.p
+        out = []
+        for sol in self.state_at(value):
+            J = duffing_slow_flow_jacobian(sol.coefficients[1], sol.coefficients[2], value,
+                                           p.delta, p.alpha, p.beta)
+            out.append(bool(np.all(np.linalg.eigvals(J).real < 0)))
+        return np.array(out, dtype=bool)
+
+    def plot(self, ax=None, color="k", label="harmonic balance", annotate=False, **kwargs):
+        """Draw the branch, stable solid and unstable dashed (folds marked when
+        ``annotate``); returns the list of artists."""
+        ax, lines = self._plot_curve(ax, self.Omega, self.amplitude, self.stable, color,
+                                     label, annotate, **kwargs)
         ax.set_xlabel("forcing frequency Ω")
         ax.set_ylabel("amplitude a")
         return lines
+
+
+def _one_term_folds(W, A, side, d, al, be, g, sign):
+    """Folds of the one-term response: G_A = 0 on the curve G(A, Omega^2) = 0 (refined)."""
+    from scipy.optimize import brentq
+
+    def x_of(a, sd):
+        K = al + 0.75 * be * a**2
+        B = 2 * K - d**2
+        root = np.sqrt(max(B**2 - 4 * (K**2 - (g / a) ** 2), 0.0))
+        return 0.5 * (B - root) if sd == 0 else 0.5 * (B + root)
+
+    def h(a, sd):
+        x = x_of(a, sd)
+        k = x - al - 0.75 * be * a**2
+        return k**2 + d**2 * x - 1.5 * be * a**2 * k
+
+    hv = np.array([h(a, sd) for a, sd in zip(A, side)])
+    out = []
+    for i in np.flatnonzero((side[:-1] == side[1:]) & (np.sign(hv[:-1]) * np.sign(hv[1:]) < 0)):
+        sd = int(side[i])
+        a_f = brentq(h, min(A[i], A[i + 1]), max(A[i], A[i + 1]), args=(sd,), xtol=1e-15,
+                     rtol=4 * np.finfo(float).eps)
+        W_f = float(np.sqrt(x_of(a_f, sd)))
+        kappa = W_f**2 - al - 0.75 * be * a_f**2
+        den = kappa**2 + (d * W_f) ** 2
+        u, v = -g * kappa / den, g * d * W_f / den
+        eig = np.linalg.eigvals(duffing_slow_flow_jacobian(u, v, W_f, d, al, be))
+        out.append(SpecialPoint(kind="fold", index=int(i), u=sign * np.array([u, v]), lam=W_f,
+                                eigenvalues=eig, refined=True, amplitude=float(a_f)))
+    return tuple(sorted(out, key=lambda sp: sp.lam))
 
 
 def duffing_frequency_response(system, Omega_range=None, n_points=2000):
@@ -113,6 +198,17 @@ def duffing_frequency_response(system, Omega_range=None, n_points=2000):
     Returns
     -------
     FrequencyResponse
+        With the folds refined to round-off: where G(A, Omega^2) = A[kappa^2 +
+        (delta Omega)^2] - gamma^2 = 0 and dG/dA = 0 (A = a^2), found by Brent's method
+        on each side of the peak.
+
+    Examples
+    --------
+    >>> import nvlib as nv
+    >>> fr = nv.duffing_frequency_response(nv.Duffing(delta=0.1, alpha=1.0, beta=0.3,
+    ...                                               gamma=0.2))
+    >>> [(sp.kind, round(sp.value, 6)) for sp in fr.special_points]
+    [('fold', 1.168525), ('fold', 1.256549)]
 
     Notes
     -----
@@ -153,6 +249,7 @@ def duffing_frequency_response(system, Omega_range=None, n_points=2000):
     right = 0.5 * (B + np.sqrt(disc))
     W = np.concatenate([np.sqrt(np.clip(left, 0, None)), np.sqrt(right)[::-1]])
     A = np.concatenate([a, a[::-1]])
+    side = np.concatenate([np.zeros(a.size, int), np.ones(a.size, int)])
     keep = W > 0
     if Omega_range is None:
         Omega_range = (0.0, 3.0 * np.sqrt(max(al + 0.75 * be * a_pk**2, al)))
@@ -160,7 +257,7 @@ def duffing_frequency_response(system, Omega_range=None, n_points=2000):
     if not hi > lo >= 0:
         raise ValueError(f"`Omega_range` must be (lo, hi) with 0 <= lo < hi, got {Omega_range!r}.")
     keep &= (W >= lo) & (W <= hi)
-    W, A = W[keep], A[keep]
+    W, A, side = W[keep], A[keep], side[keep]
     kappa = W**2 - al - 0.75 * be * A**2
     den = kappa**2 + (d * W) ** 2
     u = -g * kappa / den
@@ -171,11 +268,9 @@ def duffing_frequency_response(system, Omega_range=None, n_points=2000):
     # u, v were computed for the force |gamma| cos(Omega t); the lag behind the actual force
     # gamma cos(Omega t) is the same for either sign of gamma
     phase = np.arctan2(v, u)
-    jumps = []
-    for i in np.flatnonzero(stable[:-1] != stable[1:]):
-        jumps.append((float(0.5 * (W[i] + W[i + 1])), float(0.5 * (A[i] + A[i + 1]))))
+    folds = _one_term_folds(W, A, side, d, al, be, g, np.sign(system.p.gamma))
     return FrequencyResponse(Omega=W, amplitude=A, phase=phase, stable=stable,
-                             eigenvalues=eig, jumps=jumps, system=system)
+                             eigenvalues=eig.T, special_points=folds, system=system)
 
 
 # ---------------------------------------------------------------------------------------
@@ -682,25 +777,33 @@ def _solve(aft, Omega, z0, tol, max_iter):
 
 
 @dataclass(frozen=True, repr=False)
-class HarmonicBalanceResponse:
+class HarmonicBalanceResponse(ResponseCurve):
     r"""A frequency response traced by :func:`harmonic_balance_response`.
+
+    A member of the response-curve family (:class:`nvlib.results.ResponseCurve`):
+    ``param``, ``values`` (= ``Omega``), ``amplitude`` (= ``max_amplitude``), ``stable``,
+    ``special_points``, ``amplitudes_at``, ``stable_at``, ``state_at`` (a
+    :class:`HarmonicBalanceSolution` re-solved at the frequency from the interpolated
+    coefficients), ``fold_window``, ``peak``, ``plot``.
 
     Attributes
     ----------
-    Omega : ndarray, shape (n,)
+    Omega : ndarray, shape (n_points,)
         Forcing frequency along the branch (branch order, folds included).
-    coefficients : ndarray, shape (n, 2H + 1)
-        Fourier coefficients at each point.
-    harmonic_amplitudes : ndarray, shape (n, H + 1)
-    max_amplitude : ndarray, shape (n,)
-        :math:`\max_t\lvert u(t)\rvert` at each point.
-    stable : ndarray of bool, shape (n,)
+    coefficients : ndarray, shape (2H + 1, n_points)
+        Fourier coefficients :math:`[c_0, a_1, b_1, \dots]` of each point (one column
+        per point).
+    harmonic_amplitudes : ndarray, shape (H + 1, n_points)
+    max_amplitude : ndarray, shape (n_points,)
+        :math:`\max_t\lvert u(t)\rvert` at each point (also ``amplitude``).
+    stable : ndarray of bool, shape (n_points,)
         From the Floquet multipliers (all False when ``stability=None``: unknown).
-    multipliers : ndarray, shape (n, 2)
+    multipliers : ndarray, shape (2, n_points)
         Floquet multipliers of the reconstructed orbits (NaN when not computed).
-    special_points : list of SpecialPoint
+    special_points : tuple of SpecialPoint
         Folds (``kind="fold"``, where the balance Jacobian is singular and the branch
-        turns back) and branch points of the balance equations; ``u`` holds coefficients.
+        turns back) and branch points of the balance equations, in branch order; ``u``
+        holds coefficients, ``amplitude`` max abs(u(t)).
     n_harmonics, subharmonic, param : as passed
     success, status, message : from :func:`nvlib.continuation.continuation`
     """
@@ -711,7 +814,7 @@ class HarmonicBalanceResponse:
     max_amplitude: np.ndarray
     stable: np.ndarray
     multipliers: np.ndarray
-    special_points: list
+    special_points: tuple
     n_harmonics: int
     subharmonic: int
     param: str
@@ -721,59 +824,62 @@ class HarmonicBalanceResponse:
     system: object = None
     n_time: int = 0
 
+    def __post_init__(self):
+        H, nu = self.n_harmonics, self.subharmonic
+        object.__setattr__(self, "special_points", tuple(
+            replace(sp, amplitude=_max_abs(sp.u, H, nu, sp.lam)) for sp in self.special_points))
+
     def __repr__(self):
-        f = ", ".join(f"{w:.6g}" for w in self.fold_frequencies)
+        f = ", ".join(f"{sp.value:.6g}" for sp in self.special("fold"))
         return (f"HarmonicBalanceResponse(H={self.n_harmonics}, {self.Omega.size} points, "
                 f"folds at {self.param} = [{f}], status={self.status!r})")
 
     @property
-    def n_points(self):
-        return int(self.Omega.size)
+    def values(self):
+        """The forcing frequencies, ``Omega``."""
+        return self.Omega
 
     @property
-    def folds(self):
-        """Folds as (Omega, max amplitude) pairs, in branch order."""
-        out = []
-        for sp in self.special_points:
-            if sp.kind == "fold":
-                out.append((float(sp.lam), _max_abs(sp.u, self.n_harmonics, self.subharmonic,
-                                                     sp.lam)))
-        return out
+    def amplitude(self):
+        """max abs(u(t)) along the branch, ``max_amplitude``."""
+        return self.max_amplitude
 
-    @property
-    def fold_frequencies(self):
-        """Forcing frequencies of the folds, ascending."""
-        return sorted(w for w, _ in self.folds)
-
-    def amplitude(self, k=1):
-        """Amplitude of harmonic k along the branch (k = 0: abs(c0))."""
+    def harmonic(self, k=1):
+        """Amplitude of harmonic k along the branch (k = 0: abs(c0)), shape (n_points,)."""
         k = int(check_real("k", k, 0, self.n_harmonics))
-        return self.harmonic_amplitudes[:, k].copy()
+        return self.harmonic_amplitudes[k].copy()
 
     def solution(self, i):
         """The :class:`HarmonicBalanceSolution` at branch point i."""
         i = int(check_real("i", i, -self.n_points, self.n_points - 1))
-        z = self.coefficients[i]
+        z = self.coefficients[:, i]
         W = float(self.Omega[i])
         return HarmonicBalanceSolution(
             system=self.system.with_params(**{self.param: W}), Omega=W,
             n_harmonics=self.n_harmonics, subharmonic=self.subharmonic, coefficients=z.copy(),
-            harmonic_amplitudes=self.harmonic_amplitudes[i].copy(),
+            harmonic_amplitudes=self.harmonic_amplitudes[:, i].copy(),
             max_amplitude=float(self.max_amplitude[i]), success=True, status="converged",
             message="point of a continued branch.", residual_norm=np.nan, nfev=0,
             n_time=self.n_time, param=self.param)
+
+    def _state(self, i, s, value):
+        z = self.coefficients[:, i] + s * (self.coefficients[:, i + 1] - self.coefficients[:, i])
+        aft = _AFT(self.system, self.param, self.n_harmonics, self.subharmonic,
+                   self.n_time or max(64, 8 * (self.n_harmonics + 1)))
+        return _solve(aft, float(value), z, 1e-10, 200)
 
     def _y(self, y):
         if isinstance(y, str):
             if y != "max":
                 raise ValueError(f"`y` must be 'max' or a harmonic number, got {y!r}.")
             return self.max_amplitude, "max |u(t)|"
-        return self.amplitude(y), f"amplitude of harmonic {int(y)}"
+        return self.harmonic(y), f"amplitude of harmonic {int(y)}"
 
-    def amplitudes_at(self, Omega, y="max"):
-        """All values of ``y`` on the branch at one forcing frequency (interpolated)."""
-        W, a = self.Omega, self._y(y)[0]
-        return branch_values_at(W, a, Omega)
+    def amplitudes_at(self, value, y="max"):
+        """All values of ``y`` on the branch at one forcing frequency (interpolated),
+        ascending: ``"max"`` (max abs(u(t))) or a harmonic number k."""
+        value = self._check_value(value)
+        return branch_values_at(self.Omega, self._y(y)[0], value)
 
     def plot(self, ax=None, y="max", color=None, label=None, annotate=True, **kwargs):
         """Draw the response: stable solid, unstable dashed; folds marked.
@@ -793,12 +899,9 @@ class HarmonicBalanceResponse:
                               **kwargs)
         if annotate:
             col = artists[0].get_color() if artists else color
-            for sp in self.special_points:
-                if sp.kind != "fold":
-                    continue
-                z = sp.u
-                yy = (_max_abs(z, self.n_harmonics, self.subharmonic, sp.lam) if y == "max"
-                      else float(_harmonic_amplitudes(z)[int(y)]))
+            for sp in self.special("fold"):
+                yy = (sp.amplitude if y == "max"
+                      else float(_harmonic_amplitudes(sp.u)[int(y)]))
                 artists += ax.plot([sp.lam], [yy], "o", color=col, markerfacecolor="white",
                                    markersize=6, zorder=5)
         sym = "Ω" if self.param in ("omega", "Omega") else self.param
@@ -878,8 +981,8 @@ def harmonic_balance_response(system, Omega_range, n_harmonics=5, x0=None, *, pa
     >>> import nvlib as nv
     >>> duff = nv.Duffing(delta=0.1, alpha=1.0, beta=0.3, gamma=0.2)
     >>> fr = nv.harmonic_balance_response(duff, (0.8, 2.0), n_harmonics=3)
-    >>> [round(w, 4) for w in fr.fold_frequencies]
-    [1.1686, 1.2579]
+    >>> [round(sp.value, 4) for sp in fr.special("fold")]
+    [1.2579, 1.1686]
     >>> bool(fr.stable[0]), bool(fr.stable[-1])
     (True, True)
     """
@@ -918,7 +1021,7 @@ def harmonic_balance_response(system, Omega_range, n_harmonics=5, x0=None, *, pa
                       max_steps=max_steps, direction=direction, tol=tol * max(1.0, float(
                           np.max(np.abs(start.coefficients)))),
                       param_name=param)
-    Z, W = br.u, br.lam
+    Z, W = br.u.T, br.lam
     amps = np.array([_harmonic_amplitudes(z) for z in Z]).reshape(W.size, H + 1)
     mx = np.array([_max_abs(z, H, nu, w) for z, w in zip(Z, W)])
     mult = np.full((W.size, 2), np.nan + 0j)
@@ -933,8 +1036,9 @@ def harmonic_balance_response(system, Omega_range, n_harmonics=5, x0=None, *, pa
             mult[i] = fl.multipliers
             stable[i] = fl.stable
     specials = [sp for sp in br.special_points if sp.kind in ("fold", "branch point")]
-    return HarmonicBalanceResponse(Omega=W, coefficients=Z, harmonic_amplitudes=amps,
-                                   max_amplitude=mx, stable=stable, multipliers=mult,
+    return HarmonicBalanceResponse(Omega=W, coefficients=br.u.copy(),
+                                   harmonic_amplitudes=amps.T, max_amplitude=mx,
+                                   stable=stable, multipliers=mult.T,
                                    special_points=specials, n_harmonics=H, subharmonic=nu,
                                    param=param, success=br.success, status=br.status,
                                    message=br.reason, system=system, n_time=N)
@@ -942,9 +1046,9 @@ def harmonic_balance_response(system, Omega_range, n_harmonics=5, x0=None, *, pa
 
 def _empty_response(system, H, nu, param, N, message):
     e = np.zeros(0)
-    return HarmonicBalanceResponse(Omega=e, coefficients=np.zeros((0, 2 * H + 1)),
-                                   harmonic_amplitudes=np.zeros((0, H + 1)), max_amplitude=e,
-                                   stable=np.zeros(0, bool), multipliers=np.zeros((0, 2), complex),
+    return HarmonicBalanceResponse(Omega=e, coefficients=np.zeros((2 * H + 1, 0)),
+                                   harmonic_amplitudes=np.zeros((H + 1, 0)), max_amplitude=e,
+                                   stable=np.zeros(0, bool), multipliers=np.zeros((2, 0), complex),
                                    special_points=[], n_harmonics=H, subharmonic=nu,
                                    param=param, success=False, status="failed", message=message,
                                    system=system, n_time=N)

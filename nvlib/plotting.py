@@ -49,6 +49,9 @@ def plot_branch(x, y, stable, ax=None, color=None, label=None, **kwargs):
         Stability of each point.
     color, label : optional
         One colour and one legend entry for the whole branch.
+    **kwargs
+        Passed to ``ax.plot``; a ``linestyle`` given here replaces the stable/unstable
+        styles (e.g. ``marker="o", linestyle="none"`` for sampled points).
 
     Returns
     -------
@@ -74,7 +77,7 @@ def plot_branch(x, y, stable, ax=None, color=None, label=None, **kwargs):
         style = STABLE if stable[a] else UNSTABLE
         lab = label if (label is not None and not labelled) else None
         labelled = labelled or lab is not None
-        lines += ax.plot(x[seg], y[seg], color=color, label=lab, **style, **kwargs)
+        lines += ax.plot(x[seg], y[seg], color=color, label=lab, **{**style, **kwargs})
     return lines
 
 

@@ -13,6 +13,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import check_array, check_real
+from .continuation import SpecialPoint
+from .results import ResponseCurve
 from .ensemble import integrate_ensemble
 from .simulate import simulate
 
@@ -55,23 +57,38 @@ def map_parameters(func, values, *, executor=None, progress=False, desc=None):
 
 
 @dataclass(frozen=True, repr=False)
-class Sweep:
+class Sweep(ResponseCurve):
     """Result of :func:`frequency_sweep` in one direction.
+
+    A member of the response-curve family (:class:`nvlib.results.ResponseCurve`): every
+    recorded point is a stable (attracting) steady state, so ``stable`` is all True; the
+    jumps between branches are its ``special_points``.
 
     Attributes
     ----------
     param : str
         Swept parameter.
-    values : ndarray
+    values : ndarray, shape (n_values,)
         Parameter values in sweep order.
-    amplitude : ndarray
+    amplitude : ndarray, shape (n_values,)
         Half the peak-to-peak excursion of the observed state over the recorded periods.
-    states : ndarray, shape (n_values, n_states)
-        State at the end of each step (the next step's initial condition).
+    states : ndarray, shape (n_states, n_values)
+        State at the end of each step (the next step's initial condition), one column
+        per value.
     direction : str
         "up" or "down".
     success : bool
         False if a step escaped or failed; ``message`` says where.
+    message : str
+    status : str
+        ``"completed"`` or ``"failed"``.
+    jump_ratio : float
+        A step is a jump when the amplitude changes by more than this factor (up or down).
+    special_points : tuple of SpecialPoint
+        ``kind="jump"``: a step where the amplitude changes by more than ``jump_ratio``
+        (the sweep left a branch that ended at a fold).  ``lam`` is the
+        midpoint of the two values that bracket it, ``amplitude`` the amplitude before the
+        jump, ``index`` the step before it, ``u`` the state there; ``refined=False``.
     """
 
     param: str
@@ -81,18 +98,47 @@ class Sweep:
     direction: str
     success: bool
     message: str
+    status: str = "completed"
+    jump_ratio: float = 2.0
+    special_points: tuple = None
+
+    def __post_init__(self):
+        if self.special_points is None:
+            a = np.asarray(self.amplitude, dtype=float)
+            sps = []
+            with np.errstate(divide="ignore", invalid="ignore"):
+                ratio = np.maximum(a[1:], a[:-1]) / np.minimum(a[1:], a[:-1])
+            for i in np.flatnonzero(ratio > self.jump_ratio):
+                sps.append(SpecialPoint(kind="jump", index=int(i), u=self.states[:, i].copy(),
+                                        lam=float(0.5 * (self.values[i] + self.values[i + 1])),
+                                        refined=False, amplitude=float(a[i])))
+            object.__setattr__(self, "special_points", tuple(sps))
+
+    @property
+    def stable(self):
+        """All True: a sweep only lands on attracting steady states."""
+        return np.ones(np.size(self.values), dtype=bool)
 
     def __repr__(self):
-        return f"Sweep({self.param} {self.direction}, {self.values.size} values, success={self.success})"
+        j = ", ".join(f"{sp.value:.6g}" for sp in self.special_points)
+        return (f"Sweep({self.param} {self.direction}, {self.values.size} values, "
+                f"jumps at [{j}], success={self.success})")
 
-    def plot(self, ax=None, **kwargs):
-        from .plotting import get_ax
+    def _state(self, i, s, value):
+        return self.states[:, i + int(round(s))].copy()
+
+    def plot(self, ax=None, color=None, label=None, **kwargs):
+        """Draw the recorded amplitudes as markers (▲ up, ▼ down) through
+        :func:`nvlib.plotting.plot_branch`; returns the lines."""
+        from .plotting import get_ax, plot_branch
         ax = get_ax(ax)
-        marker = "^" if self.direction == "up" else "v"
+        kwargs.setdefault("marker", "^" if self.direction == "up" else "v")
         kwargs.setdefault("linestyle", "none")
-        kwargs.setdefault("label", f"numerical sweep {self.direction}")
         kwargs.setdefault("markersize", 4)
-        lines = ax.plot(self.values, self.amplitude, marker=marker, **kwargs)
+        if label is None:
+            label = f"numerical sweep {self.direction}"
+        lines = plot_branch(self.values, self.amplitude, self.stable, ax=ax, color=color,
+                            label=label, **kwargs)
         ax.set_xlabel(self.param)
         ax.set_ylabel("amplitude")
         return lines
@@ -100,7 +146,7 @@ class Sweep:
 
 def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n_record=10,
                     observe=0, direction="up", steps_per_period=40, rtol=1e-8,
-                    progress=False, method="adaptive"):
+                    progress=False, method="adaptive", jump_ratio=2.0):
     """Step a parameter through ``values`` and record the steady amplitude at each step.
 
     Parameters
@@ -130,10 +176,22 @@ def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n
         ``(2 pi / steps_per_period)**4``).  For a rule numba compiles (the nvlib models) a
         step then costs well under a millisecond after a one-off compilation of 1-2 s, so
         long transients and fine grids become cheap; other rules use the slower numpy path.
+    jump_ratio : float
+        A step whose amplitude changes by more than this factor (> 1) is reported as a
+        jump in ``Sweep.special_points``.
 
     Returns
     -------
     Sweep
+
+    Examples
+    --------
+    >>> import nvlib as nv
+    >>> duff = nv.Duffing(delta=0.1, alpha=1.0, beta=0.3, gamma=0.2)
+    >>> sw = nv.frequency_sweep(duff, [1.2, 1.24, 1.28, 1.5], n_transient=40, n_record=3,
+    ...                         x0=[0.3, 1.8])
+    >>> [(sp.kind, sp.value) for sp in sw.special_points]
+    [('jump', 1.26)]
     """
     values = check_array("values", values, ndim=1)
     if param not in system.params:
@@ -146,6 +204,7 @@ def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n
     steps_per_period = int(check_real("steps_per_period", steps_per_period, 4))
     if method not in ("adaptive", "rk4"):
         raise ValueError(f"`method` must be 'adaptive' or 'rk4', got {method!r}.")
+    jump_ratio = check_real("jump_ratio", jump_ratio, 1, low_open=True)
     idx = system.state_index(observe)
     x = np.zeros(system.n_states) if x0 is None else system.check_state(x0)
     amps, states = [], []
@@ -178,5 +237,6 @@ def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n
         states.append(x)
     n = len(amps)
     return Sweep(param=param, values=values[:n], amplitude=np.array(amps),
-                 states=np.array(states).reshape(n, system.n_states), direction=direction,
-                 success=success, message=message)
+                 states=np.array(states).reshape(n, system.n_states).T, direction=direction,
+                 success=success, message=message,
+                 status="completed" if success else "failed", jump_ratio=jump_ratio)

@@ -33,19 +33,19 @@ def logistic(u, r):
 def test_saddle_node_fold_by_arclength_turns_round():
     br = continuation(saddle_node, [1.0], 1.0, direction=-1, lam_range=(-1.0, 1.0))
     assert br.success and br.status == "lam_range reached"
-    np.testing.assert_allclose(br.lam, br.u[:, 0] ** 2, atol=1e-9)     # on the branch
+    np.testing.assert_allclose(br.lam, br.u[0] ** 2, atol=1e-9)     # on the branch
     assert br.lam.min() > -1e-9                                          # no solution below 0
-    assert br.u[0, 0] == pytest.approx(1.0) and br.u[-1, 0] == pytest.approx(-1.0)
+    assert br.u[0, 0] == pytest.approx(1.0) and br.u[0, -1] == pytest.approx(-1.0)
     assert br.lam[-1] == 1.0                                             # ends on the bound
     folds = br.special_points
     assert [sp.kind for sp in folds] == ["fold"]
     fold = folds[0]
     assert abs(fold.lam) < 1e-6 and abs(fold.u[0]) < 1e-3 and fold.refined
     # F_u = -2u: the upper branch is stable, the lower one unstable
-    away = np.abs(br.u[:, 0]) > 1e-8
-    np.testing.assert_array_equal(br.stable[away], br.u[away, 0] > 0)
-    assert br.tangents.shape == (br.n_points, 2)
-    np.testing.assert_allclose(np.linalg.norm(br.tangents, axis=1), 1.0, rtol=1e-12)
+    away = np.abs(br.u[0]) > 1e-8
+    np.testing.assert_array_equal(br.stable[away], br.u[0, away] > 0)
+    assert br.tangents.shape == (2, br.n_points)
+    np.testing.assert_allclose(np.linalg.norm(br.tangents, axis=0), 1.0, rtol=1e-12)
 
 
 def test_natural_continuation_stops_at_the_fold_with_a_reason():
@@ -55,8 +55,8 @@ def test_natural_continuation_stops_at_the_fold_with_a_reason():
                           method="natural")
     assert not br.success and br.status == "lost branch"
     assert "fold" in br.reason and "arclength" in br.reason and br.message == br.reason
-    assert np.all(br.u[:, 0] > 0)                    # never jumped to the lower branch
-    np.testing.assert_allclose(br.lam, br.u[:, 0] ** 2, atol=1e-9)
+    assert np.all(br.u[0] > 0)                    # never jumped to the lower branch
+    np.testing.assert_allclose(br.lam, br.u[0] ** 2, atol=1e-9)
     assert br.lam.min() < 1e-3                       # got close to the fold
     (fold,) = br.special_points
     assert fold.kind == "fold" and not fold.refined and 0 <= fold.lam < 1e-3
@@ -74,8 +74,8 @@ def test_s_shaped_branch_has_two_folds():
                                [-1 / math.sqrt(3), 1 / math.sqrt(3)], atol=1e-6)
     # the middle part (between the folds) is the unstable one
     x_f = 1 / math.sqrt(3)
-    mid = np.abs(br.u[:, 0]) < x_f - 1e-6
-    outer = np.abs(br.u[:, 0]) > x_f + 1e-6
+    mid = np.abs(br.u[0]) < x_f - 1e-6
+    outer = np.abs(br.u[0]) > x_f + 1e-6
     assert not br.stable[mid].any() and br.stable[outer].all()
 
 
@@ -99,7 +99,7 @@ def test_hopf_point_of_the_normal_form():
     assert hopf.kind == "hopf" and abs(hopf.lam) < 1e-6
     # eigenvalues lam +/- i: the emerging oscillation has frequency 1 rad/s
     np.testing.assert_allclose(np.sort(hopf.eigenvalues.imag), [-1.0, 1.0], atol=1e-6)
-    np.testing.assert_allclose(br.eigenvalues.real, np.column_stack([br.lam, br.lam]), atol=1e-8)
+    np.testing.assert_allclose(br.eigenvalues.real, np.vstack([br.lam, br.lam]), atol=1e-8)
     np.testing.assert_array_equal(br.stable, br.lam < 0)
 
 
@@ -110,8 +110,8 @@ def test_logistic_map_period_doubling_at_r_3(method, user_stability):
     br = continuation(logistic, [0.5], 2.0, lam_range=(2.0, 3.5), kind="map", method=method,
                       stability=stab)
     assert br.success and br.lam[-1] == 3.5
-    np.testing.assert_allclose(br.u[:, 0], 1 - 1 / br.lam, atol=1e-9)    # x* = 1 - 1/r
-    np.testing.assert_allclose(br.eigenvalues[:, 0].real, 2 - br.lam, atol=1e-6)
+    np.testing.assert_allclose(br.u[0], 1 - 1 / br.lam, atol=1e-9)    # x* = 1 - 1/r
+    np.testing.assert_allclose(br.eigenvalues[0].real, 2 - br.lam, atol=1e-6)
     (pd,) = br.special_points
     assert pd.kind == "period doubling" and pd.lam == pytest.approx(3.0, abs=1e-6)
     assert pd.u[0] == pytest.approx(2 / 3, abs=1e-6)
@@ -145,13 +145,13 @@ def test_trivial_multiplier_can_be_excluded():
                       stability=lambda u, r: [1.0, r * (1 - 2 * u[0])], exclude_trivial=True)
     assert [sp.kind for sp in br.special_points] == ["period doubling"]
     assert br.special_points[0].lam == pytest.approx(3.0, abs=1e-6)
-    assert br.eigenvalues.shape == (br.n_points, 1)
+    assert br.eigenvalues.shape == (1, br.n_points)
 
 
 def test_closed_branch_and_max_steps():
     circle = continuation(lambda u, lam: np.array([u[0] ** 2 + lam**2 - 1]), [0.5], 0.0)
     assert circle.success and circle.status == "completed"
-    np.testing.assert_allclose(circle.u[:, 0] ** 2 + circle.lam**2, 1.0, atol=1e-9)
+    np.testing.assert_allclose(circle.u[0] ** 2 + circle.lam**2, 1.0, atol=1e-9)
     np.testing.assert_allclose(sorted(sp.lam for sp in circle.special_points), [-1.0, 1.0],
                                atol=1e-6)                 # two folds of lam on the circle
     short = continuation(saddle_node, [1.0], 1.0, max_steps=5)
@@ -194,7 +194,7 @@ def test_duffing_response_curve_by_periodic_orbit_continuation():
     assert br.lam[0] == 0.6 and br.lam[-1] == 2.0
     folds = br.special_points
     assert [sp.kind for sp in folds] == ["cyclic fold", "cyclic fold"]
-    hb_folds = sorted(w for w, _ in hb.jumps)
+    hb_folds = [sp.value for sp in hb.special_points]
     np.testing.assert_allclose(sorted(sp.lam for sp in folds), hb_folds, rtol=0.02)
     for sp in folds:                                 # a Floquet multiplier at +1
         assert np.min(np.abs(sp.eigenvalues - 1.0)) < 1e-5
@@ -202,7 +202,7 @@ def test_duffing_response_curve_by_periodic_orbit_continuation():
     hb_uv = np.column_stack([hb.amplitude * np.cos(hb.phase), hb.amplitude * np.sin(hb.phase)])
     lo, hi = hb_folds
     checked = 0
-    for (x, v), W, stable in zip(br.u, br.lam, br.stable):
+    for (x, v), W, stable in zip(br.u.T, br.lam, br.stable):
         if min(abs(W - lo), abs(W - hi)) < 0.02:
             continue                                 # too close to a fold to pair points
         dist = ((hb.Omega - W) / 0.01) ** 2 + np.sum((hb_uv - [x, v / W]) ** 2, axis=1) / 0.05**2
@@ -216,7 +216,7 @@ def test_duffing_response_curve_by_periodic_orbit_continuation():
     # every point is a periodic orbit: shooting from it converges at once
     from nvlib.shooting import shoot
     k = folds[0].index + 2                           # an unstable point
-    orbit = shoot(duff.with_params(omega=br.lam[k]), br.u[k])
+    orbit = shoot(duff.with_params(omega=br.lam[k]), br.u[:, k])
     assert orbit.success and orbit.iterations <= 1 and not orbit.stable
 
 
@@ -229,7 +229,7 @@ def test_natural_continuation_of_the_duffing_response_stops_at_the_upper_fold():
     br = continue_periodic_orbits(duff, "omega", [-0.2 * kappa / den, 0.2 * 0.1 / den],
                                   (1.0, 1.5), method="natural", ds=0.02, ds_max=0.05)
     assert not br.success and br.status == "lost branch" and "fold" in br.reason
-    w_fold = max(w for w, _ in hb.jumps)
+    w_fold = max(sp.value for sp in hb.special_points)
     assert br.lam[-1] == pytest.approx(w_fold, rel=0.02)
     assert np.all(np.diff(br.lam) > 0) and br.stable.all()  # stayed on the upper branch
 
@@ -304,7 +304,7 @@ def test_branch_repr_and_plot():
     styles = {a.get_linestyle() for a in artists if hasattr(a, "get_linestyle")}
     assert {"-", "--"} <= styles                       # stable solid, unstable dashed
     assert any(getattr(a, "get_text", lambda: "")() == "fold" for a in artists)
-    assert br.plot(norm="l2") and br.plot(norm=np.abs(br.u[:, 0]))
+    assert br.plot(norm="l2") and br.plot(norm=np.abs(br.u[0]))
     with pytest.raises(ValueError, match="component"):
         br.plot(component=3)
 

@@ -35,14 +35,14 @@ def test_linear_limit_reproduces_the_magnification_factor():
     zeta = 0.1
     fr = nv.duffing_frequency_response(nv.Duffing(delta=2 * zeta, alpha=1.0, beta=0.0, gamma=1.0))
     np.testing.assert_allclose(fr.amplitude, nv.magnification_factor(fr.Omega, zeta), rtol=1e-9)
-    assert fr.stable.all() and fr.jumps == []
+    assert fr.stable.all() and fr.special_points == ()
     np.testing.assert_allclose(fr.phase, nv.phase_angle(fr.Omega, zeta), atol=1e-9)
 
 
 def test_stability_and_folds():
     fr = nv.duffing_frequency_response(DUFF)
-    assert len(fr.jumps) == 2
-    (w_down, _), (w_up, _) = sorted(fr.jumps, reverse=True)
+    assert [sp.kind for sp in fr.special_points] == ["fold", "fold"]
+    w_up, w_down = fr.fold_window()
     assert w_up < w_down
     mid = 0.5 * (w_up + w_down)
     amps = fr.amplitudes_at(mid)
@@ -71,7 +71,7 @@ def test_sweeps_follow_the_stable_branches_and_jump():
     up = nv.frequency_sweep(DUFF, values, direction="up", n_transient=60)
     down = nv.frequency_sweep(DUFF, values, direction="down", n_transient=60, x0=[0.0, 0.0])
     assert up.success and down.success
-    (w_down, _), (w_up, _) = sorted(fr.jumps, reverse=True)
+    w_up, w_down = fr.fold_window()
     for sweep in (up, down):
         for W, a in zip(sweep.values, sweep.amplitude):
             candidates = fr.amplitudes_at(W)

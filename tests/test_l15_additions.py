@@ -18,7 +18,7 @@ def test_rk4_sweep_of_a_linear_oscillator_matches_the_closed_form():
         exact = F / np.sqrt((k - m * sw.values**2) ** 2 + (c * sw.values) ** 2)
         # sampled extrema: relative error <= 1 - cos(pi/128) = 3e-4
         np.testing.assert_allclose(sw.amplitude, exact, rtol=5e-4)
-        assert sw.states.shape == (w.size, 2)
+        assert sw.states.shape == (2, w.size)
 
 
 def test_rk4_sweeps_jump_near_the_multiple_scales_folds():

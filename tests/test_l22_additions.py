@@ -45,10 +45,10 @@ def test_one_term_balance_is_the_closed_form_cubic():
     amplitudes at a frequency inside the fold interval are the closed form's three."""
     fr = harmonic_balance_response(DUFF, (0.8, 2.0), n_harmonics=1, stability=None)
     assert fr.success
-    a, W = fr.amplitude(1), fr.Omega
+    a, W = fr.harmonic(1), fr.Omega
     # to the corrector tolerance of the continuation
     np.testing.assert_allclose(one_term_relation(a, W) / 0.2**2, 0.0, rtol=0, atol=1e-9)
-    assert np.all(np.abs(fr.coefficients[:, 0]) < 1e-12)       # no mean for odd g
+    assert np.all(np.abs(fr.coefficients[0]) < 1e-12)       # no mean for odd g
 
     # folds of the cubic: relation and its a-derivative vanish together
     def fold(x):
@@ -58,10 +58,10 @@ def test_one_term_balance_is_the_closed_form_cubic():
                 (one_term_relation(a_ + h, W_) - one_term_relation(a_ - h, W_)) / (2 * h)]
 
     exact = sorted(fsolve(fold, guess, xtol=1e-12)[1] for guess in ((0.8, 1.17), (1.58, 1.256)))
-    np.testing.assert_allclose(fr.fold_frequencies, exact, atol=1e-8)
+    np.testing.assert_allclose(sorted(sp.value for sp in fr.special("fold")), exact, atol=1e-8)
     # and the closed form of duffing_frequency_response (jumps sampled on its grid)
     cf = nv.duffing_frequency_response(DUFF)
-    np.testing.assert_allclose(fr.fold_frequencies, sorted(w for w, _ in cf.jumps), atol=1e-5)
+    np.testing.assert_allclose(sorted(sp.value for sp in fr.special("fold")), [sp.value for sp in cf.special_points], atol=1e-5)
     three = cf.amplitudes_at(1.2)
     assert three.size == 3
     for guess in three:
@@ -102,11 +102,11 @@ def test_convergence_in_the_number_of_harmonics_is_geometric():
 
 def test_folds_and_stability_agree_with_continuation_of_periodic_orbits():
     fr = harmonic_balance_response(DUFF.with_params(omega=0.8), (0.8, 2.0), n_harmonics=7)
-    assert fr.success and len(fr.folds) == 2
+    assert fr.success and len(fr.special("fold")) == 2
     orbit = nv.shoot(DUFF.with_params(omega=0.8), [0.3, 0.0])
     br = nv.continue_periodic_orbits(DUFF.with_params(omega=0.8), "omega", orbit.x0, (0.8, 2.0))
     ref = sorted(sp.lam for sp in br.special("cyclic fold"))
-    np.testing.assert_allclose(fr.fold_frequencies, ref, atol=1e-7)
+    np.testing.assert_allclose(sorted(sp.value for sp in fr.special("fold")), ref, atol=1e-7)
     # stable solid up to the upper fold, the middle branch unstable, stable again after
     i1, i2 = sorted(sp.index for sp in fr.special_points if sp.kind == "fold")
     assert fr.stable[:i1 - 1].all() and not fr.stable[i1 + 2:i2 - 1].any()
@@ -143,8 +143,8 @@ def test_one_third_subharmonic_of_duffing_is_confirmed_by_shooting():
     # the branch turns at a fold on the low-frequency side; its lower part is unstable
     fr = harmonic_balance_response(duff, (2.8, 4.0), n_harmonics=9, x0=hb, subharmonic=3,
                                    Omega0=3.4, direction=-1)
-    assert fr.success and len(fr.folds) == 1
-    W_fold = fr.fold_frequencies[0]
+    assert fr.success and len(fr.special("fold")) == 1
+    W_fold = sorted(sp.value for sp in fr.special("fold"))[0]
     assert 3.0 < W_fold < 3.4
     assert fr.stable[0] and not fr.stable[-1]
     # the harmonic (period-T) solution also solves the period-3T balance

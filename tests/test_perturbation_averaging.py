@@ -108,7 +108,8 @@ def test_forced_averaging_gives_the_same_response_curve():
     P = dict(eps=0.02, mu=0.2, alpha=1.0, f=1.2)
     rc_a = averaging(osc, 1, "primary").slow_flow.response_curve(**P)
     rc_m = multiple_scales(osc, 1, "primary").slow_flow.response_curve(**P)
-    np.testing.assert_allclose(rc_a.jumps, rc_m.jumps, rtol=1e-10)
+    np.testing.assert_allclose([(sp.value, sp.amplitude) for sp in rc_a.special_points],
+                               [(sp.value, sp.amplitude) for sp in rc_m.special_points], rtol=1e-10)
     assert averaging(osc, 1, "primary").slow_flow.peak_amplitude == F / (2 * MU)
 
 

@@ -106,18 +106,19 @@ def test_slow_flow_stability_and_jump_points():
     sf = PRIMARY.slow_flow
     rc = sf.response_curve(**P)
     assert rc.peak[1] == pytest.approx(3.0, rel=1e-6)
-    (W_up, a_up), (W_down, a_down) = rc.jumps          # sorted by Omega
-    assert W_up < W_down
+    lo_fold, hi_fold = rc.special_points                 # sorted by Omega
+    (W_up, a_up), (W_down, a_down) = (lo_fold.value, lo_fold.amplitude), (hi_fold.value, hi_fold.amplitude)
+    assert W_up < W_down and (W_up, W_down) == rc.fold_window()
     # at a fold det J = 0 (it changes sign along the curve there) and the branch has a
     # vertical tangent d sigma/d a = 0
-    det = np.prod(rc.eigenvalues, axis=1).real
-    for Wj, aj in rc.jumps:
+    det = np.prod(rc.eigenvalues, axis=0).real
+    for Wj, aj in [(sp.value, sp.amplitude) for sp in rc.special_points]:
         i = int(np.argmin(np.hypot((rc.Omega - Wj) / P["eps"], rc.amplitude - aj)))
         assert abs(det[i]) < 0.01 * np.abs(det).max()
         assert np.sign(det[max(i - 3, 0)]) != np.sign(det[min(i + 3, det.size - 1)])
     num_sub = {W0: 1, AL: 1, MU: 0.2, F: 1.2}
     dsig = [sp.diff(b.subs(num_sub), a) for b in sf.detuning_branches]
-    for _, aj in rc.jumps:
+    for aj in [sp.amplitude for sp in rc.special_points]:
         assert min(abs(float(d.subs(a, aj))) for d in dsig) < 1e-5
     # in the hysteresis window: three states, the middle one a saddle (unstable)
     s_mid = (0.5 * (W_up + W_down) - 1.0) / P["eps"]
@@ -135,7 +136,7 @@ def test_coexisting_states_confirmed_by_simulation_of_eq_1_3_8():
     """Start nv.WeaklyForcedDuffing next to each MMS steady state (u = a cos(Omega t - gamma))."""
     sf = PRIMARY.slow_flow
     rc = sf.response_curve(**P)
-    (W_up, _), (W_down, _) = rc.jumps
+    W_up, W_down = rc.fold_window()
     W = W_up + 0.3 * (W_down - W_up)
     states = sf.fixed_points((W - 1.0) / P["eps"], **P)
     model = nv.WeaklyForcedDuffing(omega_n=1.0, eps=P["eps"], zeta=P["mu"], alpha=P["alpha"],
@@ -159,8 +160,8 @@ def test_agreement_with_harmonic_balance_at_small_eps():
                                                   gamma=e * f_), n_points=4000)
     rc = PRIMARY.slow_flow.response_curve(eps=e, mu=mu_, alpha=al_, f=f_, omega0=1.0)
     assert rc.peak[1] == pytest.approx(hb.peak[1], rel=0.01)
-    (hb_down, _), (hb_up, _) = sorted(hb.jumps, reverse=True)
-    (ms_up, a_up), (ms_down, a_down) = rc.jumps
+    hb_up, hb_down = hb.fold_window()
+    ms_up, ms_down = rc.fold_window()
     assert ms_up == pytest.approx(hb_up, abs=0.01 * e)
     assert ms_down == pytest.approx(hb_down, abs=0.1 * e)
     worst = 0.0

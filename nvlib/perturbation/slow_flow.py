@@ -34,9 +34,10 @@ from scipy.optimize import brentq
 
 from . import _symbols as S
 from ._algebra import NumericFunction, keyword_of, latex_rows, short, tidy
-from ..continuation import branch_values_at
+from ..continuation import SpecialPoint
+from ..results import ResponseCurve
 
-__all__ = ["SlowFlow", "ResponseCurve", "SteadyState", "SteadyStateSweep"]
+__all__ = ["SlowFlow", "ResponseCurve", "SlowFlowResponse", "SteadyState", "SteadyStateSweep"]
 
 
 def _is_stable(eig, tol=1e-9):
@@ -60,20 +61,27 @@ class SteadyState:
 
 
 @dataclass(frozen=True, repr=False)
-class ResponseCurve:
-    r"""A frequency-response curve computed from a slow flow.
+class SlowFlowResponse(ResponseCurve):
+    r"""A frequency-response curve computed from a slow flow (:meth:`SlowFlow.response_curve`).
+
+    A member of the response-curve family (:class:`nvlib.results.ResponseCurve`, also
+    importable as ``nvlib.perturbation.ResponseCurve``): ``param`` (``"Omega"``),
+    ``values`` (= ``Omega``), ``amplitude``, ``stable``, ``special_points`` (the folds),
+    ``amplitudes_at``, ``stable_at``, ``state_at`` (a :class:`SteadyState`, interpolated
+    along the curve), ``fold_window``, ``peak``, ``plot``.
 
     Attributes
     ----------
-    sigma, Omega : ndarray
+    sigma, Omega : ndarray, shape (n_points,)
         Detuning and forcing frequency along the curve (branch order, not sorted).
-    amplitude, phase : ndarray
+    amplitude, phase : ndarray, shape (n_points,)
         Steady amplitude a and phase (gamma) at each point.
-    eigenvalues : ndarray, shape (n, 2)
+    eigenvalues : ndarray, shape (2, n_points)
         Of the slow-flow Jacobian.
-    stable : ndarray of bool
-    jumps : tuple of (float, float)
-        Folds (Omega, a) where det J = 0: the jump points of up and down sweeps.
+    stable : ndarray of bool, shape (n_points,)
+    special_points : tuple of SpecialPoint
+        Folds (``kind="fold"``) where det J = 0, sorted by Omega: the jump points of up
+        and down sweeps; ``u`` holds (a, phase), ``amplitude`` a.
     backbone : (ndarray, ndarray) or None
         (Omega, a) of the backbone curve.
     """
@@ -84,34 +92,42 @@ class ResponseCurve:
     phase: np.ndarray
     eigenvalues: np.ndarray
     stable: np.ndarray
-    jumps: tuple
+    special_points: tuple
     backbone: object = None
     label: str = "multiple scales"
 
-    def __repr__(self):
-        j = ", ".join(f"({w:.4f}, {a:.4f})" for w, a in self.jumps)
-        return f"ResponseCurve({self.label}, {self.amplitude.size} points, jumps [{j}])"
+    param = "Omega"
 
     @property
-    def peak(self):
-        """(Omega, a) at the largest amplitude."""
-        i = int(np.argmax(self.amplitude))
-        return float(self.Omega[i]), float(self.amplitude[i])
+    def values(self):
+        """The forcing frequencies, ``Omega``."""
+        return self.Omega
 
-    def amplitudes_at(self, Omega):
-        """All amplitudes on the curve at one forcing frequency (interpolated), ascending."""
-        W, a = self.Omega, self.amplitude
-        return branch_values_at(W, a, Omega)
+    @property
+    def jumps(self):
+        """Deprecated: ``tuple((sp.value, sp.amplitude) for sp in special_points)``."""
+        return tuple((sp.value, sp.amplitude) for sp in self.special_points)
 
-    def plot(self, ax=None, x="Omega", color=None, label=None, backbone=True, **kwargs):
-        """Response curve: stable solid, unstable dashed; backbone dotted; returns lines."""
-        from ..plotting import get_ax, plot_branch
+    def __repr__(self):
+        j = ", ".join(f"({sp.value:.4f}, {sp.amplitude:.4f})" for sp in self.special_points)
+        return f"SlowFlowResponse({self.label}, {self.amplitude.size} points, folds [{j}])"
+
+    def _state(self, i, s, value):
+        def lerp(y):
+            return y[..., i] + s * (y[..., i + 1] - y[..., i])
+        eig = lerp(self.eigenvalues)
+        return SteadyState(float(lerp(self.amplitude)), float(lerp(self.phase)), eig,
+                           bool(self.stable[i + int(round(s))]))
+
+    def plot(self, ax=None, x="Omega", color=None, label=None, backbone=True, annotate=False,
+             **kwargs):
+        """Response curve: stable solid, unstable dashed; backbone dotted; folds marked
+        when ``annotate``; ``x`` = ``"Omega"`` or ``"sigma"``.  Returns the lines."""
         if x not in ("Omega", "sigma"):
             raise ValueError(f"`x` must be 'Omega' or 'sigma', got {x!r}.")
-        ax = get_ax(ax)
         xs = self.Omega if x == "Omega" else self.sigma
-        lines = plot_branch(xs, self.amplitude, self.stable, ax=ax, color=color,
-                            label=label or self.label, **kwargs)
+        ax, lines = self._plot_curve(ax, xs, self.amplitude, self.stable, color,
+                                     label or self.label, annotate and x == "Omega", **kwargs)
         if backbone and self.backbone is not None:
             bW, ba = self.backbone
             if x == "sigma":
@@ -129,8 +145,16 @@ class ResponseCurve:
 
 
 @dataclass(frozen=True, repr=False)
-class SteadyStateSweep:
+class SteadyStateSweep(ResponseCurve):
     r"""Steady states at a grid of forcing frequencies (:meth:`SlowFlow.steady_states`).
+
+    A member of the response-curve family (:class:`nvlib.results.ResponseCurve`) whose
+    points are every steady state at every grid frequency: ``values``, ``amplitude`` and
+    ``stable`` are flat arrays of them (frequency by frequency, ascending in amplitude).
+    The at-a-value queries (``amplitudes_at``, ``stable_at``, ``state_at``) answer at the
+    grid frequency nearest to the value (no interpolation across frequencies); the
+    ``special_points`` are folds (``kind="fold"``, ``refined=False``) midway between two
+    neighbouring frequencies whose number of states differs.
 
     Attributes
     ----------
@@ -148,6 +172,8 @@ class SteadyStateSweep:
     states: tuple
     label: str = "multiple scales"
 
+    param = "Omega"
+
     def __repr__(self):
         n = [len(s) for s in self.states]
         return (f"SteadyStateSweep({self.label}, {self.Omega.size} frequencies, "
@@ -158,10 +184,56 @@ class SteadyStateSweep:
         """Number of steady states at each frequency, ndarray of int."""
         return np.array([len(s) for s in self.states], dtype=int)
 
-    def amplitudes_at(self, Omega):
-        """Amplitudes at the grid frequency nearest to ``Omega`` (ascending)."""
-        i = int(np.argmin(np.abs(self.Omega - float(Omega))))
-        return np.array([s.amplitude for s in self.states[i]])
+    @property
+    def values(self):
+        """Frequency of every steady state (flat, see :meth:`points`)."""
+        return self.points()[0]
+
+    @property
+    def amplitude(self):
+        """Amplitude of every steady state (flat)."""
+        return self.points()[1]
+
+    @property
+    def stable(self):
+        """Stability of every steady state (flat)."""
+        return self.points()[2]
+
+    @property
+    def special_points(self):
+        """Folds bracketed between neighbouring frequencies with different numbers of
+        states (the pair of states closest in amplitude is the one that is born or dies)."""
+        out = []
+        for i in range(self.Omega.size - 1):
+            lo, hi = self.states[i], self.states[i + 1]
+            if len(lo) == len(hi):
+                continue
+            more = lo if len(lo) > len(hi) else hi
+            amps = np.array([s.amplitude for s in more])
+            if amps.size < 2:
+                continue
+            k = int(np.argmin(np.diff(amps)))
+            a = float(0.5 * (amps[k] + amps[k + 1]))
+            out.append(SpecialPoint(kind="fold", index=i, u=np.array([a, more[k].phase]),
+                                    lam=float(0.5 * (self.Omega[i] + self.Omega[i + 1])),
+                                    refined=False, amplitude=a))
+        return tuple(out)
+
+    def _nearest(self, value):
+        value = self._check_value(value)
+        return int(np.argmin(np.abs(self.Omega - value)))
+
+    def amplitudes_at(self, value):
+        """Amplitudes at the grid frequency nearest to ``value`` (ascending)."""
+        return np.array([s.amplitude for s in self.states[self._nearest(value)]])
+
+    def stable_at(self, value):
+        """Stability of the states at the grid frequency nearest to ``value``."""
+        return np.array([s.stable for s in self.states[self._nearest(value)]], dtype=bool)
+
+    def state_at(self, value):
+        """The :class:`SteadyState` objects at the grid frequency nearest to ``value``."""
+        return list(self.states[self._nearest(value)])
 
     def points(self):
         """(Omega, amplitude, stable) of every steady state, flat arrays."""
@@ -648,7 +720,7 @@ class SlowFlow:
 
         Returns
         -------
-        ResponseCurve
+        SlowFlowResponse
 
         Raises
         ------
@@ -678,7 +750,7 @@ class SlowFlow:
         ph, eig = self._points(A_, S_, params)
         stable = np.array([_is_stable(e) for e in eig], dtype=bool)
         W = np.asarray(self._call(self._num["Omega"], S_, **params), dtype=float)
-        jumps = self._jumps(A_, Bk, params)
+        folds = self._folds(A_, Bk, params)
         bb = None
         if self.backbone is not None:
             fb = self._numeric(self.backbone, (S.a,), "backbone")
@@ -686,8 +758,9 @@ class SlowFlow:
             ok = np.isfinite(sb)
             bb = (np.asarray(self._call(self._num["Omega"], sb[ok], **params), dtype=float),
                   amps[ok])
-        return ResponseCurve(sigma=S_, Omega=W, amplitude=A_, phase=ph, eigenvalues=eig,
-                             stable=stable, jumps=tuple(jumps), backbone=bb, label=self.label)
+        return SlowFlowResponse(sigma=S_, Omega=W, amplitude=A_, phase=ph,
+                                eigenvalues=np.asarray(eig).T, stable=stable,
+                                special_points=folds, backbone=bb, label=self.label)
 
     def _det_on_branch(self, k, a, params):
         s = self._sigma_on(k, a, params)
@@ -696,7 +769,7 @@ class SlowFlow:
         ph, eig = self._point(a, s, params)
         return float(np.real(np.prod(eig)))
 
-    def _jumps(self, A_, Bk, params, eig=None):
+    def _folds(self, A_, Bk, params):
         out = []
         for k in np.unique(Bk):
             k = int(k)
@@ -711,12 +784,12 @@ class SlowFlow:
                     ar = brentq(lambda x: self._det_on_branch(k, x, params), a0, a1,
                                 xtol=1e-14, rtol=1e-12)
                     sr = self._sigma_on(k, ar, params)
-                    out.append((float(self._call(self._num["Omega"], sr, **params)), float(ar)))
-        return sorted(out)
-
-    def jump_points(self, amplitudes=None, **params):
-        """Folds (Omega, a) of the response curve, where det J = 0 (numeric)."""
-        return self.response_curve(amplitudes=amplitudes, **params).jumps
+                    ph, eig = self._point(ar, sr, params)
+                    out.append(SpecialPoint(
+                        kind="fold", index=int(idx[m]), u=np.array([float(ar), float(ph)]),
+                        lam=float(self._call(self._num["Omega"], sr, **params)),
+                        eigenvalues=np.asarray(eig), refined=True, amplitude=float(ar)))
+        return tuple(sorted(out, key=lambda sp: (sp.lam, sp.amplitude)))
 
     def fixed_points(self, sigma, amplitudes=None, **params):
         """All steady states at one detuning, ascending in amplitude (numeric).

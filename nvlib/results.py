@@ -1,0 +1,243 @@
+r"""Shared behaviour of nvlib results, and the family of response curves.
+
+Every result is a frozen dataclass mixing in :class:`Result`: ``success``, ``status`` and
+``message`` (defaults for results that cannot fail), a short ``repr`` and
+``.plot(ax=None)`` returning the artists drawn.
+
+Six results mean "amplitude against a parameter, with stability": the one-term harmonic
+balance (:class:`~nvlib.harmonic_balance.FrequencyResponse`), the multi-harmonic balance
+(:class:`~nvlib.harmonic_balance.HarmonicBalanceResponse`), the slow-flow response curve
+(:class:`~nvlib.perturbation.slow_flow.SlowFlowResponse`) and steady-state sweep
+(:class:`~nvlib.perturbation.slow_flow.SteadyStateSweep`), the simulated sweep
+(:class:`~nvlib.sweeps.Sweep`) and the continuation branch
+(:class:`~nvlib.continuation.Branch`).  They share :class:`ResponseCurve`:
+
+* ``param`` (the parameter's name) and ``values`` (its value at each point, in branch
+  order), ``amplitude`` and ``stable`` (one entry per point);
+* ``special_points``: a tuple of :class:`~nvlib.continuation.SpecialPoint`, each with a
+  ``kind`` (``"fold"``, ``"cyclic fold"``, ``"branch point"``, ``"hopf"``,
+  ``"period doubling"``, ``"neimark-sacker"``, ``"jump"``), its parameter ``value`` and
+  ``amplitude``;
+* ``peak``, ``amplitudes_at(value)``, ``stable_at(value)``, ``state_at(value)``,
+  ``special(kind)`` and ``fold_window()``;
+* ``plot(ax=None)`` through :func:`nvlib.plotting.plot_branch` (stable solid, unstable
+  dashed).
+
+A branch traced round its folds has several points at one parameter value: the
+at-a-value queries return one entry per crossing of the polyline ``(values, amplitude)``
+with the vertical ``param = value`` (:func:`nvlib.continuation.branch_values_at`),
+ascending in amplitude, so that ``amplitudes_at(v)[k]``, ``stable_at(v)[k]`` and
+``state_at(v)[k]`` describe the same solution.
+
+:class:`ResultList` is a list of results that draws itself with one legend.
+
+Array layout (all results): the state / unknown axis first, then the point or sample
+axis, as ``scipy.integrate.solve_ivp``'s ``y`` of shape ``(n_states, n_points)``; a member
+axis, where there is one, last.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ._validation import check_real
+
+__all__ = ["Result", "ResponseCurve", "ResultList", "FOLD_KINDS"]
+
+#: Kinds of special points that are folds (turning points in the parameter).
+FOLD_KINDS = ("fold", "cyclic fold")
+_DEFAULTS = {"success": True, "status": "completed", "message": "", "param": "λ"}
+
+
+class Result:
+    """Mixin of every nvlib result: outcome fields, short repr, ``plot``.
+
+    A dataclass result that can fail declares ``success``, ``status`` and ``message`` as
+    fields; one that cannot inherits these defaults (``True``, ``"completed"``, ``""``).
+    """
+
+    def __getattr__(self, name):
+        # defaults that do not leak into dataclass fields of the same name (dataclasses
+        # read class attributes as field defaults; instance fallbacks are invisible to it)
+        if name in _DEFAULTS:
+            return _DEFAULTS[name]
+        raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+
+    def _repr_body(self):
+        return ""
+
+    def __repr__(self):
+        body = self._repr_body()
+        tail = "" if self.success else f", status={self.status!r}"
+        return f"{type(self).__name__}({body}{tail})"
+
+    def plot(self, ax=None, **kwargs):    # pragma: no cover - every result overrides it
+        """Draw the result on ``ax`` (a new figure when omitted); returns the artists."""
+        raise NotImplementedError(f"{type(self).__name__} has no plot.")
+
+
+class ResponseCurve(Result):
+    r"""Base of every "amplitude against a parameter, with stability" result.
+
+    Subclasses provide ``param`` (str), ``values``, ``amplitude`` (ndarray, shape
+    (n_points,)), ``stable`` (bool, shape (n_points,)), ``special_points`` (tuple of
+    :class:`~nvlib.continuation.SpecialPoint`) and ``_state(i, s)``, the solution at the
+    fractional branch position ``i + s`` (0 <= s <= 1).
+
+    Examples
+    --------
+    >>> import nvlib as nv
+    >>> fr = nv.duffing_frequency_response(nv.Duffing(delta=0.1, alpha=1.0, beta=0.3,
+    ...                                               gamma=0.2))
+    >>> [round(a, 4) for a in fr.amplitudes_at(1.2)], list(fr.stable_at(1.2))
+    ([0.4973, 0.9029, 1.5025], [True, False, True])
+    >>> [round(w, 4) for w in fr.fold_window()]
+    [1.1685, 1.2565]
+    """
+
+    @property
+    def n_points(self):
+        """Number of points along the curve."""
+        return int(np.size(self.values))
+
+    @property
+    def peak(self):
+        """(value, amplitude) at the largest amplitude; (nan, nan) for an empty curve."""
+        a = np.asarray(self.amplitude, dtype=float)
+        if a.size == 0 or not np.isfinite(a).any():
+            return float("nan"), float("nan")
+        i = int(np.nanargmax(a))
+        return float(np.asarray(self.values)[i]), float(a[i])
+
+    def special(self, kind=None):
+        """Special points, optionally only those of one ``kind`` (e.g. ``"fold"``)."""
+        return [sp for sp in self.special_points if kind is None or sp.kind == kind]
+
+    def fold_window(self):
+        r"""(low, high): the parameter interval between the outermost folds, or None.
+
+        For a hardening response curve this is the hysteresis band, where up and down
+        sweeps follow different branches: a slow sweep jumps near its ends.
+        """
+        w = sorted(sp.value for sp in self.special_points if sp.kind in FOLD_KINDS)
+        return (w[0], w[-1]) if w else None
+
+    def _check_value(self, value):
+        return check_real("value", value)
+
+    def _crossings(self, value):
+        """Fractional indices where the curve crosses ``param = value``, by amplitude."""
+        from .continuation import branch_values_at
+        value = self._check_value(value)
+        x = np.asarray(self.values, dtype=float)
+        if x.size < 2:
+            return np.zeros(0)
+        pos = branch_values_at(x, np.arange(x.size, dtype=float), value)
+        a = np.asarray(self.amplitude, dtype=float)
+        i = np.clip(np.floor(pos).astype(int), 0, x.size - 2)
+        amp = a[i] + (pos - i) * (a[i + 1] - a[i])
+        return pos[np.argsort(amp, kind="stable")]
+
+    def amplitudes_at(self, value):
+        """All amplitudes (stable and unstable) at one parameter value, ascending.
+
+        Each segment of the curve that spans ``value`` gives one linearly interpolated
+        amplitude; empty where the curve does not reach ``value``.
+        """
+        from .continuation import branch_values_at
+        value = self._check_value(value)
+        return branch_values_at(self.values, self.amplitude, value)
+
+    def stable_at(self, value):
+        """Stability of each solution at ``value``, in the order of :meth:`amplitudes_at`.
+
+        A segment whose ends differ in stability (it contains the stability change)
+        takes the stability of its nearer end.
+        """
+        st = np.asarray(self.stable, dtype=bool)
+        return np.array([bool(st[int(round(p))]) for p in self._crossings(value)],
+                        dtype=bool)
+
+    def state_at(self, value):
+        """The full solution at ``value`` on each branch, in the order of
+        :meth:`amplitudes_at` (a list; the type depends on the result)."""
+        out = []
+        for p in self._crossings(value):
+            i = min(int(np.floor(p)), self.n_points - 2)
+            out.append(self._state(i, float(p - i), float(value)))
+        return out
+
+    def _state(self, i, s, value):    # pragma: no cover - subclasses override
+        raise NotImplementedError
+
+    def _special_amplitude(self, sp):
+        """Amplitude on the curve at a special point (its own, else interpolated)."""
+        a = getattr(sp, "amplitude", np.nan)
+        if np.isfinite(a):
+            return float(a)
+        i = min(max(sp.index, 0), self.n_points - 2)
+        x = np.asarray(self.values, dtype=float)
+        y = np.asarray(self.amplitude, dtype=float)
+        if x[i + 1] == x[i]:
+            return float(y[i])
+        s = np.clip((sp.value - x[i]) / (x[i + 1] - x[i]), 0.0, 1.0)
+        return float(y[i] + s * (y[i + 1] - y[i]))
+
+    def _xlabel(self):
+        return {"omega": "forcing frequency Ω", "Omega": "forcing frequency Ω"}.get(
+            self.param, self.param)
+
+    def _plot_curve(self, ax, x, y, stable, color, label, annotate, marker_kinds=None,
+                    **kwargs):
+        from .plotting import get_ax, plot_branch
+        ax = get_ax(ax)
+        artists = plot_branch(x, y, stable, ax=ax, color=color, label=label, **kwargs)
+        col = artists[0].get_color() if artists else color
+        if annotate:
+            for sp in self.special_points:
+                if marker_kinds is not None and sp.kind not in marker_kinds:
+                    continue
+                artists += ax.plot([sp.value], [self._special_amplitude(sp)], "o", color=col,
+                                   markerfacecolor="white", markersize=6, zorder=5)
+        return ax, artists
+
+    def plot(self, ax=None, color=None, label=None, annotate=True, **kwargs):
+        """Draw amplitude against the parameter: stable solid, unstable dashed.
+
+        Special points are marked by open circles (``annotate``).  Returns the list of
+        artists.
+        """
+        ax, artists = self._plot_curve(ax, self.values, self.amplitude, self.stable, color,
+                                       label, annotate, **kwargs)
+        ax.set_xlabel(self._xlabel())
+        ax.set_ylabel("amplitude a")
+        return artists
+
+
+class ResultList(list):
+    """A list of results that draws itself: ``.plot(ax=None)`` draws every member on one
+    axes, each in the next colour, with one legend.
+
+    Examples
+    --------
+    >>> import nvlib as nv
+    >>> curves = nv.ResultList(nv.duffing_frequency_response(nv.Duffing(gamma=g))
+    ...                        for g in (0.1, 0.2))
+    >>> len(curves)
+    2
+    """
+
+    def __repr__(self):
+        return f"ResultList([{', '.join(repr(r) for r in self)}])"
+
+    def plot(self, ax=None, legend=True, **kwargs):
+        """Draw every member with ``member.plot(ax=ax, **kwargs)``; returns all artists."""
+        from .plotting import get_ax
+        ax = get_ax(ax)
+        artists = []
+        for r in self:
+            artists += list(r.plot(ax=ax, **kwargs))
+        if legend and artists:
+            handles, labels = ax.get_legend_handles_labels()
+            if labels:
+                artists.append(ax.legend(fontsize="small"))
+        return artists
