@@ -121,6 +121,31 @@ class ResponseCurve(Result):
         w = sorted(sp.value for sp in self.special_points if sp.kind in FOLD_KINDS)
         return (w[0], w[-1]) if w else None
 
+    def near_folds(self, values, width):
+        """True where a parameter value lies within ``width`` of a fold.
+
+        Parameters
+        ----------
+        values : array_like
+            Parameter values (e.g. the frequencies of a sweep).
+        width : float or callable
+            Half-width of the window around each fold, in the parameter's units, or
+            ``width(fold_value)`` giving it for each fold.
+
+        Returns
+        -------
+        ndarray of bool, the shape of ``values``
+        """
+        v = np.asarray(values, dtype=float)
+        out = np.zeros(v.shape, dtype=bool)
+        for sp in self.special_points:
+            if sp.kind in FOLD_KINDS:
+                w = float(width(sp.value)) if callable(width) else float(width)
+                if not w >= 0:
+                    raise ValueError(f"`width` must be >= 0, got {w!r}.")
+                out |= np.abs(v - sp.value) <= w
+        return out
+
     def _check_value(self, value):
         return check_real("value", value)
 
@@ -187,7 +212,7 @@ class ResponseCurve(Result):
             self.param, self.param)
 
     def _plot_curve(self, ax, x, y, stable, color, label, annotate, marker_kinds=None,
-                    **kwargs):
+                    xmap=None, **kwargs):
         from .plotting import get_ax, plot_branch
         ax = get_ax(ax)
         artists = plot_branch(x, y, stable, ax=ax, color=color, label=label, **kwargs)
@@ -196,7 +221,8 @@ class ResponseCurve(Result):
             for sp in self.special_points:
                 if marker_kinds is not None and sp.kind not in marker_kinds:
                     continue
-                artists += ax.plot([sp.value], [self._special_amplitude(sp)], "o", color=col,
+                xv = sp.value if xmap is None else xmap(sp.value)
+                artists += ax.plot([xv], [self._special_amplitude(sp)], "o", color=col,
                                    markerfacecolor="white", markersize=6, zorder=5)
         return ax, artists
 

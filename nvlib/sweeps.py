@@ -86,7 +86,9 @@ class Sweep(ResponseCurve):
         A step is a jump when the amplitude changes by more than this factor (up or down).
     special_points : tuple of SpecialPoint
         ``kind="jump"``: a step where the amplitude changes by more than ``jump_ratio``
-        (the sweep left a branch that ended at a fold).  ``lam`` is the
+        (the sweep left a branch that ended at a fold); neighbouring such steps in the
+        same direction (a jump whose transient outlasts one step) count once, at the
+        largest change.  ``lam`` is the
         midpoint of the two values that bracket it, ``amplitude`` the amplitude before the
         jump, ``index`` the step before it, ``u`` the state there; ``refined=False``.
     """
@@ -108,7 +110,16 @@ class Sweep(ResponseCurve):
             sps = []
             with np.errstate(divide="ignore", invalid="ignore"):
                 ratio = np.maximum(a[1:], a[:-1]) / np.minimum(a[1:], a[:-1])
-            for i in np.flatnonzero(ratio > self.jump_ratio):
+            flagged = list(np.flatnonzero(ratio > self.jump_ratio))
+            da = np.diff(a)
+            picks = []
+            for i in flagged:             # a jump spread over neighbouring steps is one jump
+                if picks and i == picks[-1][-1] + 1 and np.sign(da[i]) == np.sign(da[i - 1]):
+                    picks[-1].append(i)
+                else:
+                    picks.append([i])
+            for run in picks:
+                i = max(run, key=lambda k: abs(da[k]))
                 sps.append(SpecialPoint(kind="jump", index=int(i), u=self.states[:, i].copy(),
                                         lam=float(0.5 * (self.values[i] + self.values[i + 1])),
                                         refined=False, amplitude=float(a[i])))

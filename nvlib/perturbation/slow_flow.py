@@ -127,7 +127,8 @@ class SlowFlowResponse(ResponseCurve):
             raise ValueError(f"`x` must be 'Omega' or 'sigma', got {x!r}.")
         xs = self.Omega if x == "Omega" else self.sigma
         ax, lines = self._plot_curve(ax, xs, self.amplitude, self.stable, color,
-                                     label or self.label, annotate and x == "Omega", **kwargs)
+                                     label or self.label, annotate,
+                                     xmap=None if x == "Omega" else self._sigma_of, **kwargs)
         if backbone and self.backbone is not None:
             bW, ba = self.backbone
             if x == "sigma":
