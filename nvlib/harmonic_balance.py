@@ -830,7 +830,7 @@ class HarmonicBalanceResponse(ResponseCurve):
             replace(sp, amplitude=_max_abs(sp.u, H, nu, sp.lam)) for sp in self.special_points))
 
     def __repr__(self):
-        f = ", ".join(f"{sp.value:.6g}" for sp in self.special("fold"))
+        f = ", ".join(f"{w:.6g}" for w in sorted(sp.value for sp in self.special("fold")))
         return (f"HarmonicBalanceResponse(H={self.n_harmonics}, {self.Omega.size} points, "
                 f"folds at {self.param} = [{f}], status={self.status!r})")
 
