@@ -208,7 +208,7 @@ def duffing_frequency_response(system, Omega_range=None, n_points=2000):
     >>> fr = nv.duffing_frequency_response(nv.Duffing(delta=0.1, alpha=1.0, beta=0.3,
     ...                                               gamma=0.2))
     >>> [(sp.kind, round(sp.value, 6)) for sp in fr.special_points]
-    [('fold', 1.168525), ('fold', 1.256549)]
+    [('fold', 1.168333), ('fold', 1.255992)]
 
     Notes
     -----

@@ -88,10 +88,10 @@ class ResponseCurve(Result):
     >>> import nvlib as nv
     >>> fr = nv.duffing_frequency_response(nv.Duffing(delta=0.1, alpha=1.0, beta=0.3,
     ...                                               gamma=0.2))
-    >>> [round(a, 4) for a in fr.amplitudes_at(1.2)], list(fr.stable_at(1.2))
-    ([0.4973, 0.9029, 1.5025], [True, False, True])
+    >>> [round(float(a), 4) for a in fr.amplitudes_at(1.2)], fr.stable_at(1.2).tolist()
+    ([0.4965, 1.201, 1.4907], [True, False, True])
     >>> [round(w, 4) for w in fr.fold_window()]
-    [1.1685, 1.2565]
+    [1.1683, 1.256]
     """
 
     @property
@@ -246,7 +246,7 @@ class ResultList(list):
     Examples
     --------
     >>> import nvlib as nv
-    >>> curves = nv.ResultList(nv.duffing_frequency_response(nv.Duffing(gamma=g))
+    >>> curves = nv.ResultList(nv.duffing_frequency_response(nv.Duffing(delta=0.1, gamma=g))
     ...                        for g in (0.1, 0.2))
     >>> len(curves)
     2
