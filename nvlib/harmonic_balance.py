@@ -28,7 +28,7 @@ import numpy as np
 from ._validation import check_array, check_real
 from .continuation import SpecialPoint, branch_values_at
 from .models import Duffing
-from .results import ResponseCurve
+from .results import ResponseCurve, Result
 
 __all__ = ["duffing_frequency_response", "FrequencyResponse", "duffing_slow_flow_jacobian",
            "solve_harmonic_balance", "HarmonicBalanceSolution", "harmonic_balance_response",
@@ -467,7 +467,7 @@ def _check_hb_args(n_harmonics, subharmonic, n_time):
 
 
 @dataclass(frozen=True, repr=False)
-class HarmonicBalanceSolution:
+class HarmonicBalanceSolution(Result):
     r"""A periodic solution found by :func:`solve_harmonic_balance`.
 
     .. math::
