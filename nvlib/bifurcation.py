@@ -900,8 +900,8 @@ def eigenvalue_path(system, param, values, x0, *, follow="newton", x0_tol=1e-6, 
             raise ValueError("`values` must span a range for follow='arclength'.")
         kw.setdefault("direction", 1 if values_in[-1] >= values_in[0] else -1)
         branch = continue_equilibria(start, param, x0, (lo, hi), **kw)
-        values, X = branch.lam, branch.u.T
-        ev = np.asarray(branch.eigenvalues, dtype=complex).reshape(values.size, -1)
+        values, X = branch.lam, branch.u
+        ev = np.asarray(branch.eigenvalues, dtype=complex).reshape(-1, values.size).T
         k_ok = values.size
         status, msg = branch.status, branch.message
     eig = _track(ev)                                         # (n, N)
@@ -1267,7 +1267,7 @@ def continue_folds(system, params, x0, p2_range, *, p1_range=(-np.inf, np.inf), 
                                      param_name=p2, state_names=system.states + (p1,), **kw))
     parts, turning = [], []
     for j, br in enumerate(branches):
-        U_ = np.column_stack([br.u, br.lam]) if br.n_points else np.zeros((0, n + 2))
+        U_ = np.column_stack([br.u.T, br.lam]) if br.n_points else np.zeros((0, n + 2))
         if both and j == 0:
             U_ = U_[::-1]
         elif parts:

@@ -35,9 +35,9 @@ def test_closed_form_branches_are_equilibria_with_the_right_stability(kind):
 def test_saddle_node_continuation_reproduces_the_closed_form():
     br = nv.continue_equilibria(nv.SaddleNode(mu=1.0), "mu", [1.0], (-1.0, 1.0), direction=-1)
     assert br.success
-    np.testing.assert_allclose(br.u[:, 0] ** 2, br.lam, atol=1e-10)
-    np.testing.assert_array_equal(br.stable[np.abs(br.u[:, 0]) > 1e-6],
-                                  br.u[np.abs(br.u[:, 0]) > 1e-6, 0] > 0)
+    np.testing.assert_allclose(br.u[0] ** 2, br.lam, atol=1e-10)
+    np.testing.assert_array_equal(br.stable[np.abs(br.u[0]) > 1e-6],
+                                  br.u[0, np.abs(br.u[0]) > 1e-6] > 0)
     folds = br.special("fold")
     assert len(folds) == 1 and abs(folds[0].lam) < 1e-10 and abs(folds[0].u[0]) < 1e-5
 
@@ -45,13 +45,13 @@ def test_saddle_node_continuation_reproduces_the_closed_form():
 def test_transcritical_continuation_exchange_of_stability():
     model = nv.Transcritical(mu=-1.0)
     trivial = nv.continue_equilibria(model, "mu", [0.0], (-1.0, 1.0))
-    np.testing.assert_allclose(trivial.u[:, 0], 0.0, atol=1e-12)
+    np.testing.assert_allclose(trivial.u[0], 0.0, atol=1e-12)
     bp = trivial.special("branch point")
     assert len(bp) == 1 and abs(bp[0].lam) < 1e-10
     np.testing.assert_array_equal(trivial.stable[np.abs(trivial.lam) > 1e-9],
                                   trivial.lam[np.abs(trivial.lam) > 1e-9] < 0)
     other = nv.continue_equilibria(model, "mu", [-1.0], (-1.0, 1.0))
-    np.testing.assert_allclose(other.u[:, 0], other.lam, atol=1e-10)
+    np.testing.assert_allclose(other.u[0], other.lam, atol=1e-10)
     np.testing.assert_array_equal(other.stable[np.abs(other.lam) > 1e-9],
                                   other.lam[np.abs(other.lam) > 1e-9] > 0)
 
@@ -67,7 +67,7 @@ def test_pitchfork_continuation(c):
     rng = (0.1, 1.0) if c < 0 else (-1.0, -0.1)
     br = nv.continue_equilibria(model.with_params(mu=mu0), "mu", [1.0], rng,
                                 direction=-1 if c < 0 else 1)
-    np.testing.assert_allclose(br.u[:, 0] ** 2, -br.lam / c, atol=1e-10)
+    np.testing.assert_allclose(br.u[0] ** 2, -br.lam / c, atol=1e-10)
     assert np.all(br.stable == (c < 0))        # super: stable, sub: unstable
 
 
@@ -81,7 +81,7 @@ def test_imperfect_pitchfork_fold_from_continuation_and_closed_form():
     assert len(fold) == 1 and abs(fold[0].lam - mu_f) < 1e-9
     assert abs(fold[0].u[0] + np.sqrt(mu_f / 3)) < 1e-6
     assert model.critical_points()[0]["mu"] == pytest.approx(mu_f, rel=1e-14)
-    x = br.u[:, 0]
+    x = br.u[0]
     np.testing.assert_allclose(h + br.lam * x - x**3, 0.0, atol=1e-10)
     lam = br.lam - 3 * x**2
     np.testing.assert_array_equal(br.stable[np.abs(lam) > 1e-8], lam[np.abs(lam) > 1e-8] < 0)
