@@ -19,7 +19,6 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ._validation import check_array, check_real
 
@@ -137,6 +136,7 @@ def beam_roots(bc, n_modes=3, *, mass_ratio=0.0, include_rigid_body=False):
         vals = characteristic_equation(bc, grid, mu)
         idx = np.flatnonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) < 0)
         for i in idx[:n_flex]:
+            from scipy.optimize import brentq
             roots.append(brentq(lambda z: float(characteristic_equation(bc, z, mu)),
                                 grid[i], grid[i + 1], xtol=1e-14, rtol=1e-14))
     return np.array(roots[:n_modes])

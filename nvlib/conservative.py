@@ -11,8 +11,6 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-from scipy.integrate import quad
-from scipy.optimize import brentq
 
 from ._validation import check_array, check_real
 from .systems import System
@@ -103,6 +101,7 @@ class ConservativeSDOF(System):
         x = np.asarray(x, dtype=float)
         if self._potential is not None:
             return np.asarray(self._potential(x), dtype=float)
+        from scipy.integrate import quad
         vals = [quad(self.restoring, 0.0, xi)[0] for xi in np.atleast_1d(x).ravel()]
         return np.array(vals).reshape(x.shape)
 
@@ -136,6 +135,7 @@ class ConservativeSDOF(System):
         for i in np.flatnonzero(fs == 0):
             roots.append(xs[i])
         for i in np.flatnonzero(np.sign(fs[:-1]) * np.sign(fs[1:]) < 0):
+            from scipy.optimize import brentq
             roots.append(brentq(self.restoring, xs[i], xs[i + 1], xtol=1e-14))
         # touching zeros: local minima of |f| that are (numerically) zero
         af = np.abs(fs)
@@ -226,6 +226,7 @@ class ConservativeSDOF(System):
                 raise ValueError(f"the orbit released at `x0` = {xa:g} does not turn inside "
                                  f"`x_range` = ({lo:g}, {hi:g}): it escapes over a saddle.")
             k = up[0] + 2
+            from scipy.optimize import brentq
             x1 = brentq(lambda x: float(self.potential(x)) - h, xs[k - 1], xs[k], xtol=1e-15,
                         rtol=4 * np.finfo(float).eps)
             along = np.asarray(self.restoring(xs[:k + 1]), dtype=float)

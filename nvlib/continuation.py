@@ -27,7 +27,6 @@ from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ._validation import check_array, check_real
 from .floquet import _integrate
@@ -513,6 +512,7 @@ def _refine(tr, a, b, key, method, refine):
         try:
             if fb == 0:
                 return b.y.copy(), b.ev.copy(), True
+            from scipy.optimize import brentq
             s = brentq(psi, 0.0, S, xtol=1e-12, rtol=4 * np.finfo(float).eps, maxiter=60)
             p = found.get(s) or point(s)
             return p.y, p.ev, True

@@ -8,7 +8,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import root
 
 from ._validation import check_array
 from .systems import System
@@ -171,6 +170,7 @@ def find_fixed_point(system, x0, t=0.0, tol=1e-12):
             return system.rhs(t, x)
         jac = (lambda x: system.jacobian(t, x)) if system.has_jacobian else None
     with np.errstate(all="ignore"):
+        from scipy.optimize import root
         sol = root(residual_fn, x0, jac=jac, tol=tol)
     x = sol.x
     residual = np.abs(residual_fn(x)).max() if np.all(np.isfinite(x)) else np.inf

@@ -39,7 +39,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from ._validation import check_array, check_real
 from .systems import System, numerical_jacobian
@@ -126,6 +125,7 @@ def _integrate(system, x0, t0, T, *, rtol, atol, variational=True, dfdp=None,
     escape.terminal = True
 
     with np.errstate(all="ignore"):
+        from scipy.integrate import solve_ivp
         sol = solve_ivp(fun, (t0, t0 + T), y0, method="DOP853", rtol=rtol, atol=atol,
                         events=escape)
     y_end = sol.y[:, -1] if sol.y.size else np.full(y0.size, np.nan)

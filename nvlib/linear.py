@@ -15,7 +15,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg
 
 from ._validation import check_array, check_real
 
@@ -332,6 +331,7 @@ def modal_analysis(M, K):
     M = _square("M", M)
     K = _square("K", K, M.shape[0])
     try:
+        import scipy.linalg
         lam, vec = scipy.linalg.eigh(K, M)
     except np.linalg.LinAlgError:
         raise ValueError("`M` must be symmetric positive definite.") from None

@@ -8,7 +8,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from ._validation import check_array, check_real
 
@@ -185,6 +184,7 @@ def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
         options["jac"] = lambda t, x: system._jacobian_rule(t, x, p)
 
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        from scipy.integrate import solve_ivp
         sol = solve_ivp(fun, (t0, tf), x0, method=method, t_eval=t_eval, rtol=rtol, atol=atol,
                         max_step=max_step, events=[escape] + user_events, **options)
 

@@ -19,7 +19,6 @@ from dataclasses import dataclass
 from fractions import Fraction
 
 import numpy as np
-import scipy.fft
 
 from ._validation import check_array, check_real
 
@@ -496,6 +495,7 @@ def amplitude_spectrum(t, x, *, window=None, detrend="mean"):
     elif detrend == "linear":
         n = np.arange(N, dtype=float)
         y -= np.polyval(np.polyfit(n, y, 1), n)
+    import scipy.fft
     X = scipy.fft.rfft(w * y)
     scale = np.full(X.size, 2.0)
     scale[0] = 1.0
