@@ -93,7 +93,7 @@ def _ensemble_source(n, fields, swept):
         "            ns += 1",
         "            for i in range(X.shape[0]):",
         "                for j in range(N):",
-        "                    samples[ns, i, j] = X[i, j]",
+        "                    samples[i, ns, j] = X[i, j]",
         "    return ns",
     ]
     del x
@@ -131,8 +131,8 @@ def ensemble_kernel(system, swept=()):
         kernel(X, p, PV, t0, h, n_steps, every, samples, max_amp, escaped) -> n_samples
 
     ``X`` (n, N) is advanced in place; ``PV`` (len(swept), N) holds per-member values of
-    the swept parameters; ``samples`` (n_samples_max, n, N) receives ``X`` every ``every``
-    steps and at the end (``samples[0]`` is left to the caller).
+    the swept parameters; ``samples`` (n, n_samples_max, N) receives ``X`` every ``every``
+    steps and at the end (``samples[:, 0]`` is left to the caller).
     """
     if not numba_available():
         return None
@@ -146,7 +146,7 @@ def ensemble_kernel(system, swept=()):
         # numba would raise ZeroDivisionError for) is not mistaken for an uncompilable one
         n = system.n_states
         kern(np.zeros((n, 1)), system.p, np.zeros((max(len(swept), 1), 1)), 0.0, 1e-3, 0, 1,
-             np.zeros((2, n, 1)), 1e300, np.zeros(1, dtype=np.bool_))
+             np.zeros((n, 2, 1)), 1e300, np.zeros(1, dtype=np.bool_))
         return kern
 
     return _cached_kernel(("ensemble", system.rule, system.n_states, fields, tuple(swept)),
@@ -296,8 +296,8 @@ def _map_source(n):
     L += ["        if (it + 1) % every == 0 or it + 1 == n_iter:",
           "            ns += 1",
           "            for i in range(X.shape[0]):",
-        "                for j in range(N):",
-        "                    samples[ns, i, j] = X[i, j]",
+          "                for j in range(N):",
+          "                    samples[i, ns, j] = X[i, j]",
           "    return ns"]
     return "\n".join(L)
 
@@ -314,7 +314,7 @@ def map_kernel(mapping, swept=()):
         kern = _compile(src, "kernel", {"np": np, "rule": rule, "Params": type(mapping.p)})
         n = mapping.n_states
         kern(np.zeros((n, 1)) + 0.1, mapping.p, np.zeros((max(len(swept), 1), 1)) + 0.5, 1, 1,
-             np.zeros((2, n, 1)), 1e300, np.zeros(1, dtype=np.bool_), 0)
+             np.zeros((n, 2, 1)), 1e300, np.zeros(1, dtype=np.bool_), 0)
         return kern
 
     return _cached_kernel(("map", mapping.rule, mapping.n_states, fields, tuple(swept)),

@@ -637,7 +637,7 @@ def basin_of_forced(system, xlim, ylim, *, n=(100, 100), n_transient=100, n_reco
     if alive.size:
         res = integrate_ensemble(system, current[:, alive], (t0, t0 + (n_record - 1) * T), dt,
                                  sample_every=spp, max_amplitude=max_amplitude)
-        record[:, :, alive] = res.x
+        record[:, :, alive] = np.moveaxis(res.x, 0, 1)     # (n_record, n, members)
         escaped[alive[res.escaped]] = True
     cls = _classify_record(record, escaped, states, known, max_period, tol, merge_tol)
     att = cls.attractors

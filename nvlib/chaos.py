@@ -418,9 +418,9 @@ def orbit_diagram(system, param, values, x0=None, *, n_transient=200, n_record=1
                     for i, v in enumerate(values)]
             parts = map_parameters(_one_section, jobs, executor=executor, progress=progress,
                                    desc="orbit diagram")
-            pts = np.concatenate([p[0] for p in parts], axis=2)
+            pts = np.concatenate([p[0] for p in parts], axis=2)      # (n, n_samples, N)
             esc = np.concatenate([p[1] for p in parts])
-    points = np.transpose(pts, (2, 0, 1))[:, -n_record:, :]
+    points = np.transpose(pts, (2, 1, 0))[:, -n_record:, :]
     return OrbitDiagram(param=param, values=values, points=points, escaped=esc,
                         states=system.states)
 

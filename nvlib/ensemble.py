@@ -47,8 +47,11 @@ class EnsembleResult(MemberStatus):
     ----------
     t : ndarray, shape (n_samples,)
         Sample times (``t0`` and every ``sample_every`` steps).
-    x : ndarray, shape (n_samples, n_states, N)
-        Samples of every member.
+    x : ndarray, shape (n_states, n_samples, N)
+        Samples of every member: state axis first, then the sample (time) axis, then the
+        member axis (the layout rule of CONTRIBUTING.md), so ``x[0]`` is the first state
+        of every member at every sample and ``x[:, :, j]`` member ``j``'s trajectory in the
+        layout of :class:`~nvlib.simulate.Trajectory` ``.x``.
     escaped : ndarray of bool, shape (N,)
         Members that left ``|x_i| <= max_amplitude`` (frozen from then on, NaN after).
     final_state : ndarray, shape (n_states, N)
@@ -136,8 +139,8 @@ def integrate_ensemble(system, x0, t_span, dt, *, sample_every=None, params=None
     if not sample_steps or sample_steps[-1] != n_steps:
         sample_steps.append(n_steps)
     times = t0 + h * np.array([0] + sample_steps, dtype=float)
-    samples = np.empty((times.size, n, N))
-    samples[0] = x
+    samples = np.empty((n, times.size, N))
+    samples[:, 0] = x
     escaped = np.zeros(N, dtype=bool)
 
     kernel = None
@@ -150,7 +153,7 @@ def integrate_ensemble(system, x0, t_span, dt, *, sample_every=None, params=None
     if kernel is not None:
         PV = np.array(sweep_values) if swept else np.zeros((1, N))
         ns = kernel(x, system.p, PV, t0, h, n_steps, every, samples, max_amplitude, escaped)
-        samples = samples[: ns + 1]
+        samples = samples[:, : ns + 1]
     else:
         p = type(system.p)(**values)
         rule = system.rule
@@ -170,8 +173,9 @@ def integrate_ensemble(system, x0, t_span, dt, *, sample_every=None, params=None
                         escaped |= bad
                         x[:, bad] = np.nan
                 if step % every == 0 or step == n_steps:
-                    samples[k] = x
+                    samples[:, k] = x
                     k += 1
-        samples = samples[:k]
-    times = times[: samples.shape[0]]
-    return EnsembleResult(t=times, x=samples, escaped=escaped, final_state=samples[-1].copy())
+        samples = samples[:, :k]
+    times = times[: samples.shape[1]]
+    return EnsembleResult(t=times, x=samples, escaped=escaped,
+                          final_state=samples[:, -1].copy())

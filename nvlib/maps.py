@@ -29,8 +29,9 @@ class MapOrbit(MemberStatus):
     ----------
     k : ndarray, shape (n_samples,)
         Iteration numbers of the samples.
-    x : ndarray, shape (n_samples, n_states, N)
-        States; ``N`` members (N = 1 for a single orbit).
+    x : ndarray, shape (n_states, n_samples, N)
+        States; ``N`` members (N = 1 for a single orbit).  State axis first, then the
+        sample axis, then the member axis, as :attr:`nvlib.EnsembleResult.x`.
     escaped : ndarray of bool, shape (N,)
     """
 
@@ -41,7 +42,7 @@ class MapOrbit(MemberStatus):
 
     def __getitem__(self, name):
         i = self.states.index(name) if isinstance(name, str) else int(name)
-        return self.x[:, i, :].squeeze()
+        return self.x[i].squeeze()
 
     def __repr__(self):
         return f"MapOrbit({self.x.shape[2]} members, {self.k.size} samples, {self.message})"
@@ -54,7 +55,7 @@ class MapOrbit(MemberStatus):
         j = self.states.index(y) if isinstance(y, str) else y
         kwargs.setdefault("s", 1.0)
         kwargs.setdefault("color", "k")
-        art = ax.scatter(self.x[:, i, :].ravel(), self.x[:, j, :].ravel(), **kwargs)
+        art = ax.scatter(self.x[i].ravel(), self.x[j].ravel(), **kwargs)
         ax.set_xlabel(self.states[i])
         ax.set_ylabel(self.states[j])
         return art
@@ -116,21 +117,21 @@ def _iterate_map(mapping, x, n_iter, n_transient, every, params, max_amp, backen
         from ._fast import map_kernel
         kernel = map_kernel(mapping, tuple(swept))
     n_samples = n_iter // every + 1
-    samples = np.empty((n_samples + 1, mapping.n_states, N))
+    samples = np.empty((mapping.n_states, n_samples + 1, N))
     PVa = np.array(PV) if swept else np.zeros((1, N))
     if kernel is not None:
         if n_transient:
             kernel(x, mapping.p, PVa, n_transient, n_transient, samples, max_amp, escaped, 0)
-        samples[0] = x
+        samples[:, 0] = x
         ns = kernel(x, mapping.p, PVa, n_iter, every, samples, max_amp, escaped, n_transient)
-        samples = samples[: ns + 1]
+        samples = samples[:, : ns + 1]
     else:
         p = type(mapping.p)(**values)
         k_out = 0
         with np.errstate(all="ignore"):
             for it in range(n_transient + n_iter):
                 if it == n_transient:
-                    samples[0] = x
+                    samples[:, 0] = x
                 out = mapping.rule(it, x, p)
                 x = (out.astype(float) if isinstance(out, np.ndarray) else
                      np.stack([np.broadcast_to(np.asarray(v, float), (N,)) for v in out]))
@@ -141,9 +142,9 @@ def _iterate_map(mapping, x, n_iter, n_transient, every, params, max_amp, backen
                 done = it + 1 - n_transient
                 if done > 0 and (done % every == 0 or done == n_iter):
                     k_out += 1
-                    samples[k_out] = x
-        samples = samples[: k_out + 1]
-    ks = n_transient + np.minimum(np.arange(samples.shape[0]) * every, n_iter)
+                    samples[:, k_out] = x
+        samples = samples[:, : k_out + 1]
+    ks = n_transient + np.minimum(np.arange(samples.shape[1]) * every, n_iter)
     return MapOrbit(k=ks, x=samples, escaped=escaped, states=mapping.states)
 
 
@@ -153,7 +154,7 @@ class DiscreteMap(_MapMethods, System):
     Examples
     --------
     >>> sq = DiscreteMap(lambda k, x, p: (p.c * x[0] * (1 - x[0]),), ("x",), {"c": 2.0})
-    >>> float(sq.iterate([0.3], 50).x[-1, 0, 0])
+    >>> float(sq.iterate([0.3], 50).x[0, -1, 0])
     0.5
     """
 
@@ -272,7 +273,7 @@ class StroboscopicMap(DiscreteMap):
         res = integrate_ensemble(flow, x, (t_start, t_start + n_iter * T), dt,
                                  sample_every=self.steps_per_period * every, params=params,
                                  max_amplitude=max_amplitude, backend=backend)
-        ks = n_transient + np.arange(res.x.shape[0]) * every
+        ks = n_transient + np.arange(res.x.shape[1]) * every
         return MapOrbit(k=np.minimum(ks, n_transient + n_iter), x=res.x, escaped=res.escaped,
                         states=self.states)
 

@@ -161,7 +161,7 @@ def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n
             if not run.success:
                 success, message = False, f"stopped at {param} = {val:g}: {run.message}"
                 break
-            xs = run.x[n_transient * steps_per_period:, idx, 0]
+            xs = run.x[idx, n_transient * steps_per_period:, 0]
             final = run.final_state[:, 0]
         else:
             traj = simulate(sys_v, x, (0.0, (n_transient + n_record) * T),

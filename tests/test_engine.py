@@ -74,11 +74,11 @@ def test_compiled_escape_is_flagged_without_warnings():
 def test_logistic_map_fixed_points_and_period_two():
     r = 3.2
     orbit = LogisticMap(r=r).iterate([0.3], 4, n_transient=2000)
-    pair = np.sort(orbit.x[-2:, 0, 0])
+    pair = np.sort(orbit.x[0, -2:, 0])
     # the 2-cycle of the logistic map: roots of r^2 x^2 - r(r+1) x + (r+1) = 0
     exact = np.sort(np.roots([r * r, -r * (r + 1), r + 1]).real)
     np.testing.assert_allclose(pair, exact, atol=1e-10)
-    fixed = LogisticMap(r=2.5).iterate([0.3], 1, n_transient=500).x[-1, 0, 0]
+    fixed = LogisticMap(r=2.5).iterate([0.3], 1, n_transient=500).x[0, -1, 0]
     assert fixed == pytest.approx(1 - 1 / 2.5, abs=1e-12)
 
 
@@ -91,7 +91,7 @@ def test_map_backends_agree_and_params_sweep():
 
 def test_user_map_and_bad_input():
     sq = DiscreteMap(lambda k, x, p: (p.c * x[0] * (1 - x[0]),), ("x",), {"c": 2.0})
-    assert sq.iterate([0.3], 60).x[-1, 0, 0] == pytest.approx(0.5)
+    assert sq.iterate([0.3], 60).x[0, -1, 0] == pytest.approx(0.5)
     with pytest.raises(ValueError, match="x0"):
         HenonMap().iterate([0.1], 10)
     with pytest.raises(ValueError, match="n_iter"):
@@ -106,7 +106,7 @@ def test_stroboscopic_map_of_a_linear_oscillator_is_exact():
     orbit = smap.iterate([0.0, 0.0], 3, n_transient=150)
     ss = nv.steady_state(1.0, 0.4, 4.0, 1.0, 1.5)
     x_exact = -float(ss.amplitude) * math.sin(float(ss.phase))          # x at t = kT
-    np.testing.assert_allclose(orbit.x[:, 0, 0], x_exact, atol=1e-9)
+    np.testing.assert_allclose(orbit.x[0, :, 0], x_exact, atol=1e-9)
     one = smap.image([0.1, 0.2])
     ref = nv.simulate(sdof, [0.1, 0.2], sdof.period, rtol=1e-12, atol=1e-13).final_state
     np.testing.assert_allclose(one, ref, atol=1e-9)
@@ -122,7 +122,7 @@ def test_hyperplane_map_van_der_pol():
         x = pmap.image(x)
     assert x[0] == pytest.approx(2.00862, abs=2e-5)        # limit-cycle amplitude at eps = 1
     sec = poincare_section(vdp, [1.0, 0.0], 3, n_transient=5, normal=[0, 1], direction=-1)
-    np.testing.assert_allclose(sec.x[:, 0, 0], 2.008620, atol=2e-5)
+    np.testing.assert_allclose(sec.x[0, :, 0], 2.008620, atol=2e-5)
     with pytest.raises(ValueError, match="normal"):
         HyperplaneMap(vdp, [0.0, 0.0])
 
@@ -166,7 +166,7 @@ def test_lyapunov_reports_escape():
 
 
 def test_rosenstein_on_logistic_and_lorenz_series():
-    series = LogisticMap(r=4.0).iterate([0.3], 5000, n_transient=100).x[:, 0, 0]
+    series = LogisticMap(r=4.0).iterate([0.3], 5000, n_transient=100).x[0, :, 0]
     res = largest_lyapunov_exponent(series, 1.0, embedding_dimension=1, min_separation=0,
                                     horizon=10, fit_range=(0, 4))
     assert res.exponent == pytest.approx(math.log(2.0), rel=0.05)
@@ -190,7 +190,7 @@ def test_forced_duffing_orbit_diagram_matches_single_runs():
     od = orbit_diagram(f, "gamma", gammas, x0=[1.0, 0.0], n_transient=100, n_record=8)
     for i, g in enumerate(gammas):
         single = StroboscopicMap(f.with_params(gamma=g)).iterate([1.0, 0.0], 7, n_transient=100)
-        np.testing.assert_allclose(od.points[i], single.x[:, :, 0], atol=1e-12)
+        np.testing.assert_allclose(od.points[i], single.x[:, :, 0].T, atol=1e-12)
     assert od.n_distinct()[0] == 1                  # gamma = 0.2: period-1 in one well
 
 

@@ -31,7 +31,8 @@ def test_per_member_parameters():
 
 def test_sampling():
     ens = nv.integrate_ensemble(nv.LinearSDOF(), [1.0, 0.0], (0.0, 1.0), 0.01, sample_every=10)
-    assert ens.x.shape == (11, 2, 1)
+    assert ens.x.shape == (2, 11, 1)          # (n_states, n_samples, n_members)
+    np.testing.assert_allclose(ens.x[0, :, 0], np.cos(ens.t), atol=1e-8)   # k = m = 1
     np.testing.assert_allclose(ens.t, np.linspace(0, 1, 11))
 
 
