@@ -38,7 +38,7 @@ from .shooting import PeriodicOrbit, shoot
 from .continuation import (Branch, SpecialPoint, branch_values_at, continuation,
                            continue_equilibria, continue_periodic_orbits)
 from .attractors import (AttractorClassification, ForcedBasin, basin_of_forced,
-                         classify_attractors, stroboscopic_map)
+                         classify_attractors)
 from .cellmap import CellMapping, simple_cell_mapping
 from .galerkin import (GalerkinModes, ReducedModel, galerkin_modes, reduce_inextensible_cantilever,
                        reduce_stretched_beam, reduce_string)

@@ -10,7 +10,13 @@ from numbers import Real
 
 import numpy as np
 
-__all__ = ["check_real", "check_array", "check_state"]
+__all__ = ["check_real", "check_array", "check_state", "check_steps_per_period", "check_grid",
+           "stack_states"]
+
+#: Fewest RK4 steps per forcing period any fixed-step tool accepts (one rule for the
+#: stroboscopic map, basins, sweeps, orbit diagrams and spectra): below 4 steps the step
+#: is longer than a quarter period and RK4 is not even qualitatively right.
+MIN_STEPS_PER_PERIOD = 4
 
 
 def _fmt_range(low, high, low_open, high_open):
@@ -71,3 +77,43 @@ def check_state(name, value, n_states, state_names=None):
             f"`{name}` must have {n_states} components{names}, got {arr.shape[0]}."
         )
     return arr
+
+
+def check_steps_per_period(value, name="steps_per_period"):
+    """Return ``value`` as an int after checking it is a whole number >= 4.
+
+    The one rule of every fixed-step tool that samples a forcing period (the RK4 step is
+    dt = T / steps_per_period): see :data:`MIN_STEPS_PER_PERIOD`.
+    """
+    v = check_real(name, value, MIN_STEPS_PER_PERIOD)
+    if v != int(v):
+        raise ValueError(f"`{name}` must be a whole number of steps >= {MIN_STEPS_PER_PERIOD}, "
+                         f"got {value!r}.")
+    return int(v)
+
+
+def check_grid(xlim, ylim, n):
+    """Validate a rectangular grid: increasing finite ``xlim``/``ylim``, ``n`` points per axis.
+
+    ``n`` is an int or a pair ``(nx, ny)``, each >= 2.  Returns
+    ``(x0, x1), (y0, y1), (nx, ny)`` (floats and ints).
+    """
+    nx, ny = (n, n) if np.ndim(n) == 0 else n
+    nx, ny = int(check_real("n", nx, 2)), int(check_real("n", ny, 2))
+    x0, x1 = check_array("xlim", xlim, shape=(2,))
+    y0, y1 = check_array("ylim", ylim, shape=(2,))
+    if not (x1 > x0 and y1 > y0):
+        raise ValueError(f"`xlim` and `ylim` must be increasing ranges (a, b) with b > a, got "
+                         f"{tuple(np.ravel(xlim))} and {tuple(np.ravel(ylim))}.")
+    return (float(x0), float(x1)), (float(y0), float(y1)), (nx, ny)
+
+
+def stack_states(values, shape):
+    """A rule's output (an array, or a tuple of arrays/scalars) as a float array of ``shape``.
+
+    ``shape`` is ``(n_states, N)``: scalars in a tuple are broadcast to the N members (a
+    rule returning ``(v, 0.0)`` for an ensemble).
+    """
+    if isinstance(values, np.ndarray):
+        return np.broadcast_to(values.astype(float, copy=False), shape)
+    return np.stack([np.broadcast_to(np.asarray(v, dtype=float), shape[1:]) for v in values])

@@ -18,15 +18,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import check_array, check_grid, check_real
 from .plotting import ATTRACTOR_COLORS as _EDGE
 from .plotting import BASIN_COLORS as _COLORS
 from .plotting import PERIOD_MARKERS as _MARKERS
 from .basins import Basin
-from .ensemble import integrate_ensemble
+from .maps import StroboscopicMap
 
 __all__ = ["classify_attractors", "AttractorClassification", "Attractor", "basin_of_forced",
-           "ForcedBasin", "stroboscopic_map", "ESCAPED", "APERIODIC"]
+           "ForcedBasin", "ESCAPED", "APERIODIC"]
 
 #: Label of members with no period <= max_period (chaotic, quasi-periodic or not settled).
 APERIODIC = -1
@@ -383,7 +383,9 @@ def classify_attractors(step, X0, *, n_transient=100, n_record=32, max_period=8,
     ----------
     step : callable
         ``step(X) -> X_next`` for an array of states of shape (n, N), returning the same
-        shape (an array or a sequence of n rows), e.g. :func:`stroboscopic_map`.  It is
+        shape (an array or a sequence of n rows): any nvlib map, e.g. a
+        :class:`~nvlib.maps.StroboscopicMap` (per-member parameters:
+        ``lambda X: P.image(X, params={"gamma": values})``), or a plain function.  It is
         always called with all N members in their order (so per-member parameters stay
         aligned).  A non-finite image marks a member as escaped; from then on it is fed
         its (finite) initial state and its image is ignored.
@@ -476,80 +478,15 @@ def _image(step, X):
     return Y
 
 
-def _map_period(system, period):
-    T_sys = system.period
-    if period is None:
-        if T_sys is None:
-            raise ValueError(f"`period` must be given (> 0 s) for {system!r}, which has no "
-                             "forcing period.")
-        return float(T_sys)
-    T = check_real("period", period, 0, low_open=True)
-    if T_sys is not None:
-        ratio = T / T_sys
-        if abs(ratio - round(ratio)) > 1e-9 * max(1.0, ratio) or round(ratio) < 1:
-            raise ValueError(f"`period` = {T:g} must be a positive integer multiple of the "
-                             f"forcing period {T_sys:g} s.")
-    return T
-
-
-def stroboscopic_map(system, *, steps_per_period=100, period=None, t0=0.0, params=None,
-                     max_amplitude=1e6):
-    """The stroboscopic map x(t0) -> x(t0 + T) of a system, vectorised over an ensemble.
-
-    Parameters
-    ----------
-    system : System
-        Periodically forced (``system.period``), or any system when ``period`` is given.
-    steps_per_period : int
-        RK4 steps per period (>= 1); the step is dt = T / steps_per_period.
-    period : float, optional
-        Map period T in s (default the forcing period; if the system is forced, a multiple
-        of it).
-    t0 : float
-        Phase of the section (s).
-    params : dict of array_like, optional
-        Per-member parameter values, passed to :func:`nvlib.integrate_ensemble` (the map
-        must then be applied to exactly that many members, e.g. to classify the attractor
-        reached at each of N parameter values).
-    max_amplitude : float
-        Members leaving ``abs(x_i) <= max_amplitude`` come back as NaN (escaped).
-
-    Returns
-    -------
-    callable
-        ``step(X)`` for states of shape (n_states, N), integrating with
-        :func:`nvlib.integrate_ensemble` (escaped members come back as NaN).
-
-    Examples
-    --------
-    >>> import nvlib as nv
-    >>> P = stroboscopic_map(nv.Duffing(delta=0.25, alpha=-1.0, beta=1.0), period=2 * np.pi)
-    >>> np.round(P(np.array([[1.0], [0.0]])).ravel(), 12)
-    array([1., 0.])
-    """
-    T = _map_period(system, period)
-    spp = int(check_real("steps_per_period", steps_per_period, 1))
-    t0 = check_real("t0", t0)
-    dt = T / spp
-
-    def step(X):
-        return integrate_ensemble(system, X, (t0, t0 + T), dt, params=params,
-                                  max_amplitude=max_amplitude).final_state
-
-    step.period = T
-    return step
-
-
 def basin_of_forced(system, xlim, ylim, *, n=(100, 100), n_transient=100, n_record=32,
                     steps_per_period=100, max_period=8, tol=1e-6, merge_tol=1e-4,
                     attractors=None, base_state=None, dims=(0, 1), period=None, t0=0.0,
                     max_amplitude=1e6):
     """Basins of the periodic attractors of a forced system on a grid of initial conditions.
 
-    Every grid point is a member of an ensemble integrated with
-    :func:`nvlib.integrate_ensemble` at dt = T / ``steps_per_period``: first for
-    ``n_transient`` periods, then for ``n_record`` periods sampled once per period
-    (``sample_every=steps_per_period``) -- the stroboscopic map.  The record is classified
+    Every grid point is a member of an ensemble iterated by the stroboscopic map
+    :class:`~nvlib.maps.StroboscopicMap` (RK4 at dt = T / ``steps_per_period``): first
+    ``n_transient`` silent periods, then ``n_record`` iterates, one per period.  The record is classified
     as in :func:`classify_attractors`.
 
     Parameters
@@ -564,7 +501,7 @@ def basin_of_forced(system, xlim, ylim, *, n=(100, 100), n_transient=100, n_reco
     n_transient, n_record, max_period, tol, merge_tol, attractors
         As in :func:`classify_attractors` (iterations are forcing periods).
     steps_per_period : int
-        RK4 steps per period (>= 4).
+        RK4 steps per period (a whole number >= 4, as for :class:`~nvlib.maps.StroboscopicMap`).
     base_state : array_like, optional
         Values of the non-gridded states (systems with more than two states).
     dims : (int, int)
@@ -600,15 +537,10 @@ def basin_of_forced(system, xlim, ylim, *, n=(100, 100), n_transient=100, n_reco
     >>> b.periods.tolist(), b.fractions.tolist()
     ([1, 1], [0.5, 0.5])
     """
-    T = _map_period(system, period)
-    nx, ny = (n, n) if np.ndim(n) == 0 else n
-    nx, ny = int(check_real("n", nx, 2)), int(check_real("n", ny, 2))
-    x0, x1 = check_array("xlim", xlim, shape=(2,))
-    y0, y1 = check_array("ylim", ylim, shape=(2,))
-    if not (x1 > x0 and y1 > y0):
-        raise ValueError("`xlim` and `ylim` must be increasing ranges (a, b) with b > a.")
-    spp = int(check_real("steps_per_period", steps_per_period, 4))
-    t0 = check_real("t0", t0)
+    smap = StroboscopicMap(system, steps_per_period, t0, period=period,
+                           max_amplitude=max_amplitude)
+    T = smap.map_period
+    (x0, x1), (y0, y1), (nx, ny) = check_grid(xlim, ylim, n)
     n_transient, n_record, max_period, tol, merge_tol = _check_options(
         n_transient, n_record, max_period, tol, merge_tol)
     dims = tuple(system.state_index(d) for d in dims)
@@ -624,22 +556,12 @@ def basin_of_forced(system, xlim, ylim, *, n=(100, 100), n_transient=100, n_reco
     states[dims[0]] = X.ravel()
     states[dims[1]] = Y.ravel()
 
-    dt = T / spp
-    escaped = np.zeros(states.shape[1], dtype=bool)
-    current = states
-    if n_transient:
-        res = integrate_ensemble(system, current, (t0, t0 + n_transient * T), dt,
-                                 max_amplitude=max_amplitude)
-        current, escaped = res.final_state, res.escaped.copy()
-    # the record: one sample per period; members that escaped in the transient are NaN
-    record = np.full((n_record,) + states.shape, np.nan)
-    alive = np.flatnonzero(~escaped)
-    if alive.size:
-        res = integrate_ensemble(system, current[:, alive], (t0, t0 + (n_record - 1) * T), dt,
-                                 sample_every=spp, max_amplitude=max_amplitude)
-        record[:, :, alive] = np.moveaxis(res.x, 0, 1)     # (n_record, n, members)
-        escaped[alive[res.escaped]] = True
-    cls = _classify_record(record, escaped, states, known, max_period, tol, merge_tol)
+    # n_transient silent periods, then n_record iterates sampled once per period (one
+    # ensemble integration each); members that escape come back as NaN
+    orbit = smap.iterate(states, n_record - 1, n_transient=n_transient)
+    record = np.moveaxis(orbit.x, 0, 1)                    # (n_record, n, members)
+    cls = _classify_record(record, orbit.escaped.copy(), states, known, max_period, tol,
+                           merge_tol)
     att = cls.attractors
     first = (np.array([a.points[0] for a in att]) if att
              else np.empty((0, system.n_states)))

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import check_array, check_grid, check_real
 from .ensemble import integrate_ensemble
 
 __all__ = ["basin_of_attraction", "Basin"]
@@ -120,12 +120,7 @@ def basin_of_attraction(system, xlim, ylim, attractors, *, n=(200, 200), t_span=
     -------
     Basin
     """
-    nx, ny = (n, n) if np.ndim(n) == 0 else n
-    nx, ny = int(check_real("n", nx, 2)), int(check_real("n", ny, 2))
-    x0, x1 = check_array("xlim", xlim, shape=(2,))
-    y0, y1 = check_array("ylim", ylim, shape=(2,))
-    if not (x1 > x0 and y1 > y0):
-        raise ValueError("`xlim` and `ylim` must be increasing ranges (a, b) with b > a.")
+    (x0, x1), (y0, y1), (nx, ny) = check_grid(xlim, ylim, n)
     att = check_array("attractors", attractors, ndim=2)
     if att.shape[1] != system.n_states:
         raise ValueError(f"each attractor needs {system.n_states} components, got {att.shape[1]}.")

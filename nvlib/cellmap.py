@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import check_array, check_grid, check_real
 from .plotting import ATTRACTOR_COLORS as _EDGE
 from .plotting import BASIN_COLORS as _COLORS
 from .plotting import PERIOD_MARKERS as _MARKERS
@@ -397,7 +397,7 @@ def simple_cell_mapping(step, xlim, ylim, n=(100, 100), *, base_state=None, dims
     ----------
     step : callable
         The point map ``step(X) -> X_next`` for states of shape (n_states, N), called once
-        with all cell centres (e.g. :func:`nvlib.attractors.stroboscopic_map`).  Images
+        with all cell centres (e.g. a :class:`nvlib.StroboscopicMap`, or any nvlib map).  Images
         that are not finite go to the sink.
     xlim, ylim : (float, float)
         The region (increasing, finite ranges).
@@ -445,13 +445,7 @@ def simple_cell_mapping(step, xlim, ylim, n=(100, 100), *, base_state=None, dims
     """
     if not callable(step):
         raise ValueError(f"`step` must be callable as step(X) -> X_next, got {step!r}.")
-    nx, ny = (n, n) if np.ndim(n) == 0 else n
-    nx, ny = int(check_real("n", nx, 2)), int(check_real("n", ny, 2))
-    x0, x1 = check_array("xlim", xlim, shape=(2,))
-    y0, y1 = check_array("ylim", ylim, shape=(2,))
-    if not (x1 > x0 and y1 > y0):
-        raise ValueError(f"`xlim` and `ylim` must be increasing ranges (a, b) with b > a, got "
-                         f"{tuple(xlim)} and {tuple(ylim)}.")
+    (x0, x1), (y0, y1), (nx, ny) = check_grid(xlim, ylim, n)
     if connectivity not in (4, 8):
         raise ValueError(f"`connectivity` must be 4 or 8, got {connectivity!r}.")
     if base_state is None:

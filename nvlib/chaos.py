@@ -384,8 +384,7 @@ def orbit_diagram(system, param, values, x0=None, *, n_transient=200, n_record=1
     """
     from .maps import StroboscopicMap
     values = check_array("values", values, ndim=1)
-    if param not in system.params:
-        raise ValueError(f"Unknown parameter `param` = {param!r}; parameters are {tuple(system.params)}.")
+    system.check_param(param)
     n_transient = int(check_real("n_transient", n_transient, 0))
     n_record = int(check_real("n_record", n_record, 1))
     n = system.n_states

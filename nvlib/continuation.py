@@ -862,12 +862,10 @@ def continuation(F, x0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
 def _system_param(system, param, lam_range):
     if not isinstance(system, System):
         raise ValueError(f"`system` must be an nvlib System, got {type(system).__name__}.")
-    if param not in system.params:
-        raise ValueError(f"Unknown parameter `param` = {param!r}; parameters are "
-                         f"{tuple(system.params)}.")
+    system.check_param(param)
     lam0 = system.params[param]
     lo, hi = _check_range(lam_range, lam0)
-    spec = type(system)._specs.get(param) if hasattr(type(system), "_specs") else None
+    spec = system.param_spec(param)
     if spec is not None:          # stay where the parameter is valid
         if spec.low > lo:
             lo = spec.low + (1e-12 * max(1.0, abs(spec.low)) if spec.low_open else 0.0)

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import check_array, check_real, stack_states
 
 __all__ = ["integrate_ensemble", "EnsembleResult"]
 
@@ -65,13 +65,6 @@ class EnsembleResult(MemberStatus):
     def __repr__(self):
         return (f"EnsembleResult({self.final_state.shape[1]} members, {self.t.size} samples, "
                 f"{self.message})")
-
-
-def _stack(values, shape):
-    """A rule's output (array or tuple of arrays/scalars) as an array of ``shape``."""
-    if isinstance(values, np.ndarray):
-        return np.broadcast_to(values, shape)
-    return np.stack([np.broadcast_to(np.asarray(v, dtype=float), shape[1:]) for v in values])
 
 
 def integrate_ensemble(system, x0, t_span, dt, *, sample_every=None, params=None,
@@ -125,10 +118,8 @@ def integrate_ensemble(system, x0, t_span, dt, *, sample_every=None, params=None
     swept, sweep_values = [], []
     values = system.params
     if params:
-        unknown = set(params) - set(system.params)
-        if unknown:
-            raise ValueError(f"Unknown parameter(s) {sorted(unknown)} in `params`.")
         for key, val in params.items():
+            system.check_param(key, "params")
             arr = check_array(f"params[{key!r}]", val, ndim=(0, 1))
             if arr.ndim == 1 and arr.size != N:
                 raise ValueError(f"`params[{key!r}]` must have {N} values, got {arr.size}.")
@@ -162,10 +153,10 @@ def integrate_ensemble(system, x0, t_span, dt, *, sample_every=None, params=None
         with np.errstate(all="ignore"):
             for step in range(1, n_steps + 1):
                 t = t0 + (step - 1) * h
-                k1 = _stack(rule(t, x, p), shape)
-                k2 = _stack(rule(t + h / 2, x + h / 2 * k1, p), shape)
-                k3 = _stack(rule(t + h / 2, x + h / 2 * k2, p), shape)
-                k4 = _stack(rule(t + h, x + h * k3, p), shape)
+                k1 = stack_states(rule(t, x, p), shape)
+                k2 = stack_states(rule(t + h / 2, x + h / 2 * k1, p), shape)
+                k3 = stack_states(rule(t + h / 2, x + h / 2 * k2, p), shape)
+                k4 = stack_states(rule(t + h, x + h * k3, p), shape)
                 x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
                 if step % 16 == 0 or step == n_steps:
                     bad = ~np.all(np.abs(x) <= max_amplitude, axis=0)

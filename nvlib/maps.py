@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import check_array, check_real, check_steps_per_period, stack_states
 from .ensemble import MemberStatus
 from .systems import Model, Param, System
 
@@ -73,10 +73,13 @@ class _MapMethods:
     def image(self, x, k=0):
         """g(k, x): one application of the map (x of shape (n,) or (n, N))."""
         x = np.asarray(x, dtype=float)
-        out = self.rule(k, x, self.p)
-        if isinstance(out, np.ndarray):
-            return out.astype(float)
-        return np.stack([np.broadcast_to(np.asarray(v, dtype=float), x.shape[1:]) for v in out])
+        return np.array(stack_states(self.rule(k, x, self.p), x.shape), dtype=float)
+
+    def __call__(self, X):
+        """``P(X)``, the image of states of shape (n,) or (n, N): a map is its own step
+        function, so it can be passed wherever a callable ``step(X)`` is expected
+        (:func:`nvlib.classify_attractors`, :func:`nvlib.simple_cell_mapping`)."""
+        return self.image(X)
 
     def iterate(self, x0, n_iter, *, n_transient=0, sample_every=1, params=None,
                 max_amplitude=1e6, backend="auto"):
@@ -132,9 +135,7 @@ def _iterate_map(mapping, x, n_iter, n_transient, every, params, max_amp, backen
             for it in range(n_transient + n_iter):
                 if it == n_transient:
                     samples[:, 0] = x
-                out = mapping.rule(it, x, p)
-                x = (out.astype(float) if isinstance(out, np.ndarray) else
-                     np.stack([np.broadcast_to(np.asarray(v, float), (N,)) for v in out]))
+                x = np.array(stack_states(mapping.rule(it, x, p), x.shape), dtype=float)
                 bad = ~np.all(np.abs(x) <= max_amp, axis=0)
                 if bad.any():
                     escaped |= bad
@@ -200,38 +201,81 @@ class LogisticMap(MapModel):
 
 
 class StroboscopicMap(DiscreteMap):
-    """Stroboscopic (period-T) map of a periodically forced system.
+    r"""Stroboscopic (period-T) map of a periodically forced system: nvlib's only one.
 
-    x_{k+1} is the state one forcing period after x_k, integrated by fixed-step RK4 with
-    ``steps_per_period`` steps (:func:`nvlib.integrate_ensemble`, vectorised and compiled),
-    starting at phase ``t0``.  Its parameters are those of the flow.
+    .. math:: \mathbf x_{k+1} = \mathbf P(\mathbf x_k) = \boldsymbol\varphi_{t_0 + T}
+              \big(\mathbf x_k;\, t_0\big),
+
+    the state one map period T (s) after ``x_k`` at phase ``t0``, integrated by fixed-step
+    classical RK4 with dt = T / ``steps_per_period`` (:func:`nvlib.integrate_ensemble`,
+    vectorised over members and compiled).  It is a map like any other (named states, the
+    flow's validated parameters, ``with_params``) and a callable ``P(X)`` on states of
+    shape (n,) or (n, N), so the attractor classification, cell mapping, orbit diagram,
+    fixed-point and Lyapunov tools all take it.
 
     Parameters
     ----------
     system : System
-        Periodically forced (``system.period`` not None).
+        Periodically forced (``system.period`` not None), or any system when ``period``
+        is given.
     steps_per_period : int
-        RK4 steps per period (dt = T / steps_per_period).
+        RK4 steps per map period, a whole number >= 4 (the one rule of nvlib's fixed-step
+        tools); dt = T / steps_per_period.
     t0 : float
         Phase of the section (time of the first sample), s.
+    period : float, optional
+        Map period T in s: default the forcing period; for a forced system a whole multiple
+        m of it (the m-th iterate, whose fixed points include the period-m responses);
+        required for an autonomous system (e.g. 2 pi to sample an unforced oscillator).
+    max_amplitude : float
+        Members leaving ``abs(x_i) <= max_amplitude`` come back as NaN and are reported as
+        escaped.
+
+    Attributes
+    ----------
+    flow : System
+        The system integrated.
+    map_period : float
+        T in s.
+
+    Raises
+    ------
+    ValueError
+        For a system with no forcing period and no ``period``, a ``period`` that is not a
+        whole multiple of the forcing period, or ``steps_per_period`` not a whole number >= 4.
+
+    Examples
+    --------
+    The undamped linear oscillator sampled once per natural period returns to its start:
+
+    >>> import numpy as np, nvlib as nv
+    >>> P = nv.StroboscopicMap(nv.LinearSDOF(), period=2 * np.pi, steps_per_period=400)
+    >>> np.round(P([1.0, 0.0]), 6)
+    array([ 1., -0.])
     """
 
     _python_only = True
 
-    def __init__(self, system, steps_per_period=100, t0=0.0):
-        if system.period is None:
-            raise ValueError(f"{system.name} is not periodically forced: a stroboscopic map "
-                             "needs `system.period`; use HyperplaneMap for autonomous systems.")
-        steps = int(check_real("steps_per_period", steps_per_period, 4))
+    def __init__(self, system, steps_per_period=100, t0=0.0, *, period=None, max_amplitude=1e6):
+        if not isinstance(system, System):
+            raise ValueError(f"`system` must be an nvlib System, got {type(system).__name__}.")
+        T = _map_period(system, period)
+        steps = check_steps_per_period(steps_per_period)
         t0 = check_real("t0", t0)
+        max_amplitude = check_real("max_amplitude", max_amplitude, 0, low_open=True)
 
         def rule(k, x, p):
             return self._advance(np.asarray(x, dtype=float), 1, p)
 
         super().__init__(rule, system.states, system.params, name=f"Stroboscopic({system.name})")
-        object.__setattr__(self, "flow", system)
-        object.__setattr__(self, "steps_per_period", steps)
-        object.__setattr__(self, "t0", t0)
+        for key, val in dict(flow=system, steps_per_period=steps, t0=t0, max_amplitude=max_amplitude,
+                             _period_arg=period).items():
+            object.__setattr__(self, key, val)
+
+    @property
+    def map_period(self):
+        """Period T of the map in s (follows the forcing period under ``with_params``)."""
+        return _map_period(self.flow, self._period_arg)
 
     def _flow_with(self, p):
         flow = self.flow
@@ -240,42 +284,87 @@ class StroboscopicMap(DiscreteMap):
     def _advance(self, x, n_periods, p, params=None):
         from .ensemble import integrate_ensemble
         flow = self._flow_with(p)
-        T = flow.period
+        T = _map_period(flow, self._period_arg)
         X = x[:, None] if x.ndim == 1 else x
         res = integrate_ensemble(flow, X, (self.t0, self.t0 + n_periods * T), T / self.steps_per_period,
-                                 params=params)
+                                 params=params, max_amplitude=self.max_amplitude)
         return res.final_state if x.ndim == 2 else res.final_state[:, 0]
 
+    def image(self, x, k=0, *, params=None):
+        """P(x) for x of shape (n,) or (n, N); NaN for members that escaped.
+
+        ``params`` gives per-member parameter values of the flow (arrays of shape (N,)),
+        e.g. to classify the attractor reached at N forcing amplitudes in one ensemble.
+        """
+        x = check_array("x", x, ndim=(1, 2), finite=False)
+        return self._advance(x, 1, self.p, params=params)
+
     def with_params(self, **changes):
-        return StroboscopicMap(self.flow.with_params(**changes), self.steps_per_period, self.t0)
+        return StroboscopicMap(self.flow.with_params(**changes), self.steps_per_period, self.t0,
+                               period=self._period_arg, max_amplitude=self.max_amplitude)
 
     def iterate(self, x0, n_iter, *, n_transient=0, sample_every=1, params=None,
-                max_amplitude=1e6, backend="auto"):
-        """Poincare section: one ensemble integration sampled once per period (fast)."""
+                max_amplitude=None, backend="auto"):
+        """Poincare section: one ensemble integration sampled once per period (fast).
+
+        ``max_amplitude`` defaults to the map's own.
+        """
         from .ensemble import integrate_ensemble
         x = check_array("x0", x0, ndim=(1, 2))
         x = x[:, None] if x.ndim == 1 else x
         n_iter = int(check_real("n_iter", n_iter, 1))
         n_transient = int(check_real("n_transient", n_transient, 0))
         every = int(check_real("sample_every", sample_every, 1))
+        max_amplitude = self.max_amplitude if max_amplitude is None else max_amplitude
         flow = self.flow
-        if params and any(flow.with_params(**{k: float(np.min(v))}).period !=
-                          flow.with_params(**{k: float(np.max(v))}).period for k, v in params.items()):
+        if params and any(_map_period(flow.with_params(**{k: float(np.min(v))}), self._period_arg) !=
+                          _map_period(flow.with_params(**{k: float(np.max(v))}), self._period_arg)
+                          for k, v in params.items()):
             raise ValueError("per-member `params` must not change the forcing period "
                              "(members would need different time steps).")
-        T = flow.period
+        T = self.map_period
         dt = T / self.steps_per_period
+        N = x.shape[1]
+        escaped = np.zeros(N, dtype=bool)
         if n_transient:
-            x = integrate_ensemble(flow, x, (self.t0, self.t0 + n_transient * T), dt,
-                                   params=params, max_amplitude=max_amplitude,
-                                   backend=backend).final_state
-        t_start = self.t0 + n_transient * T
-        res = integrate_ensemble(flow, x, (t_start, t_start + n_iter * T), dt,
-                                 sample_every=self.steps_per_period * every, params=params,
-                                 max_amplitude=max_amplitude, backend=backend)
-        ks = n_transient + np.arange(res.x.shape[1]) * every
-        return MapOrbit(k=np.minimum(ks, n_transient + n_iter), x=res.x, escaped=res.escaped,
+            run = integrate_ensemble(flow, x, (self.t0, self.t0 + n_transient * T), dt,
+                                     params=params, max_amplitude=max_amplitude, backend=backend)
+            x, escaped = run.final_state, run.escaped.copy()
+        # the record, for the members still bounded (escaped ones stay NaN)
+        alive = np.flatnonzero(~escaped)
+        n_samples = n_iter // every + 1 + (n_iter % every != 0)
+        samples = np.full((self.n_states, n_samples, N), np.nan)
+        if alive.size:
+            sub = params and {k: (np.asarray(v, float)[alive] if np.ndim(v) else v)
+                              for k, v in params.items()}
+            t_start = self.t0 + n_transient * T
+            res = integrate_ensemble(flow, x[:, alive], (t_start, t_start + n_iter * T), dt,
+                                     sample_every=self.steps_per_period * every, params=sub or None,
+                                     max_amplitude=max_amplitude, backend=backend)
+            samples = samples[:, : res.x.shape[1]]
+            samples[:, :, alive] = res.x
+            escaped[alive[res.escaped]] = True
+        ks = n_transient + np.arange(samples.shape[1]) * every
+        return MapOrbit(k=np.minimum(ks, n_transient + n_iter), x=samples, escaped=escaped,
                         states=self.states)
+
+
+def _map_period(system, period):
+    """Map period T in s: the forcing period, or ``period`` (a whole multiple of it)."""
+    T_sys = system.period
+    if period is None:
+        if T_sys is None:
+            raise ValueError(f"{system!r} is not periodically forced (no forcing period): "
+                             "give the map `period` (> 0 s), or use HyperplaneMap for a "
+                             "section of an autonomous flow.")
+        return float(T_sys)
+    T = check_real("period", period, 0, low_open=True)
+    if T_sys is not None:
+        ratio = T / T_sys
+        if abs(ratio - round(ratio)) > 1e-9 * max(1.0, ratio) or round(ratio) < 1:
+            raise ValueError(f"`period` = {T:g} must be a positive integer multiple of the "
+                             f"forcing period {T_sys:g} s.")
+    return T
 
 
 class HyperplaneMap(DiscreteMap):

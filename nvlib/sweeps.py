@@ -136,8 +136,7 @@ def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n
     Sweep
     """
     values = check_array("values", values, ndim=1)
-    if param not in system.params:
-        raise ValueError(f"Unknown parameter `param` = {param!r}; parameters are {tuple(system.params)}.")
+    system.check_param(param)
     if direction not in ("up", "down"):
         raise ValueError(f"`direction` must be 'up' or 'down', got {direction!r}.")
     values = np.sort(values) if direction == "up" else np.sort(values)[::-1]

@@ -103,6 +103,11 @@ class System:
         :meth:`jacobian` uses central differences.
     name : str, optional
         Label used in ``repr`` and plot titles.
+    specs : sequence of Param, optional
+        Allowed ranges (and units, meanings) of some or all parameters: values outside are
+        rejected by the constructor and by :meth:`with_params` with a ``ValueError``, and
+        continuation stays inside them.  A spec for a parameter not in ``params`` adds it
+        at its default.
     period : float or callable, optional
         Period in s of the explicit time dependence (forcing), or ``None`` if autonomous.
         A callable ``period(p)`` of the parameter tuple makes the period follow the
@@ -124,7 +129,8 @@ class System:
 
     _specs: dict = {}
 
-    def __init__(self, rule, states, params=None, *, jacobian=None, name=None, period=None):
+    def __init__(self, rule, states, params=None, *, jacobian=None, name=None, period=None,
+                 specs=None):
         if not callable(rule):
             raise ValueError(f"`rule` must be callable as rule(t, x, p), got {rule!r}.")
         states = tuple(states)
@@ -135,6 +141,13 @@ class System:
         if jacobian is not None and not callable(jacobian):
             raise ValueError("`jacobian` must be callable as jacobian(t, x, p) or None.")
         params = dict(params or {})
+        if specs is not None:
+            specs = tuple(specs)
+            if not all(isinstance(s, Param) for s in specs):
+                raise ValueError("`specs` must be a sequence of nvlib Param objects.")
+            object.__setattr__(self, "_specs", {**self._specs, **{s.name: s for s in specs}})
+            for s in specs:
+                params.setdefault(s.name, s.default)
         values = {key: self._validate_param(key, val) for key, val in params.items()}
         if period is None or callable(period):
             fixed_period = period
@@ -205,6 +218,33 @@ class System:
     def has_jacobian(self):
         """True when an analytic Jacobian was supplied."""
         return self._jacobian_rule is not None
+
+    def jacobian_function(self):
+        """The analytic Jacobian ``jacobian(t, x, p)`` given on construction, or ``None``.
+
+        The raw rule (same signature as ``rule``), for code that builds its own integrators
+        or compiled kernels; :meth:`jacobian` evaluates it (or central differences).
+        """
+        return self._jacobian_rule
+
+    def param_spec(self, name):
+        """The :class:`Param` (default, allowed range, unit) of parameter ``name``, or None
+        when the parameter has no declared range (any finite real is accepted)."""
+        self.check_param(name, "name")
+        return self._specs.get(name)
+
+    def check_param(self, param, name="param"):
+        """Return ``param`` after checking it names one of the parameters.
+
+        Raises
+        ------
+        ValueError
+            Naming the argument ``name`` and listing the parameters.
+        """
+        if not isinstance(param, str) or param not in self._values:
+            raise ValueError(f"Unknown parameter `{name}` = {param!r}; parameters are "
+                             f"{tuple(self._values)}.")
+        return param
 
     def state_index(self, name):
         """Index of state ``name`` (an ``int`` is returned unchanged after a range check)."""

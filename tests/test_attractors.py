@@ -8,8 +8,9 @@ import pytest
 import nvlib as nv
 from nvlib import attractors as attr_mod
 from nvlib.attractors import (APERIODIC, ESCAPED, Attractor, basin_of_forced,
-                              classify_attractors, stroboscopic_map)
+                              classify_attractors)
 from nvlib.basins import Basin
+from nvlib.maps import StroboscopicMap
 
 TWO_WELL = dict(alpha=-1.0, beta=1.0)
 
@@ -38,7 +39,7 @@ def test_unforced_two_well_time_2pi_map():
     assert mismatch <= 8            # 0.5 % of the grid: boundary points at most (found: 0)
     # the generic map interface gives the same labels as the ensemble shortcut
     X, Y = np.meshgrid(b.x, b.y)
-    step = stroboscopic_map(duff, period=2 * math.pi)
+    step = StroboscopicMap(duff, period=2 * math.pi)
     cls = classify_attractors(step, np.array([X.ravel(), Y.ravel()]), n_transient=60,
                               n_record=16)
     np.testing.assert_array_equal(cls.labels.reshape(40, 40), b.labels)
@@ -47,7 +48,7 @@ def test_unforced_two_well_time_2pi_map():
 
 def test_known_attractors_keep_their_labels_and_order():
     duff = nv.Duffing(delta=0.25, **TWO_WELL)
-    step = stroboscopic_map(duff, period=2 * math.pi, steps_per_period=60)
+    step = StroboscopicMap(duff, 60, period=2 * math.pi)
     X0 = np.array([[-1.5, 1.5, 0.3, -0.3], [0.0, 0.0, 0.1, -0.1]])
     res = classify_attractors(step, X0, n_transient=40, n_record=10, max_period=3,
                               attractors=[[1.0, 0.0], Attractor(1, np.array([[-1.0, 0.0]]))])
@@ -140,7 +141,7 @@ def test_two_well_chaotic_regime_is_aperiodic():
     assert orbit["x"].min() < -1.5 and orbit["x"].max() > 1.5     # crosses both wells
     # aperiodic members are not just slow: 200 more periods and still no period <= 8
     chaotic = cls.final_state[:, cls.labels == APERIODIC][:, :24]
-    later = classify_attractors(stroboscopic_map(duff), chaotic, n_transient=200)
+    later = classify_attractors(StroboscopicMap(duff), chaotic, n_transient=200)
     assert (later.labels == APERIODIC).mean() > 0.9
     # the classic Holmes case delta = 0.25, gamma = 0.3: nothing periodic in this window
     holmes = basin_of_forced(duff.with_params(delta=0.25), (-2, 2), (-2, 2), n=12)
@@ -195,7 +196,8 @@ def test_per_member_parameters_stay_aligned():
     # the stroboscopic map with a per-member forcing amplitude: period 1 at gamma = 0.05,
     # period 2 at gamma = 0.2 (two-well, delta = 0.15, omega = 1.2), from the same start
     duff = nv.Duffing(delta=0.15, gamma=0.1, omega=1.2, **TWO_WELL)
-    step = stroboscopic_map(duff, steps_per_period=80, params={"gamma": [0.05, 0.2]})
+    smap = StroboscopicMap(duff, steps_per_period=80)
+    step = lambda X: smap.image(X, params={"gamma": [0.05, 0.2]})   # noqa: E731
     res = classify_attractors(step, [[1.0, 1.0], [0.0, 0.0]], n_transient=200, n_record=12,
                               max_period=4)
     assert res.periods.tolist() == [1, 2]
@@ -268,7 +270,11 @@ def test_bad_input():
     with pytest.raises(ValueError, match="steps_per_period"):
         basin_of_forced(forced, (-1, 1), (-1, 1), steps_per_period=2)
     with pytest.raises(ValueError, match="period"):
-        stroboscopic_map(duff)
+        StroboscopicMap(duff)
+    for bad in (3, 10.5, 0):        # one rule: a whole number of RK4 steps >= 4
+        with pytest.raises(ValueError, match="steps_per_period"):
+            StroboscopicMap(forced, steps_per_period=bad)
+    StroboscopicMap(forced, steps_per_period=4)
 
 
 def test_docstring_examples():

@@ -8,7 +8,8 @@ import pytest
 
 import nvlib as nv
 from nvlib import cellmap as cm_mod
-from nvlib.attractors import basin_of_forced, stroboscopic_map
+from nvlib.attractors import basin_of_forced
+from nvlib.maps import StroboscopicMap
 from nvlib.cellmap import SINK, _unravel, simple_cell_mapping
 
 
@@ -91,7 +92,7 @@ def test_expelling_map_sends_everything_to_the_sink():
 # -- the two-well Duffing oscillator: cell mapping against point mapping --------------
 def test_two_well_domains_match_point_mapping():
     duff = nv.Duffing(delta=0.25, alpha=-1.0, beta=1.0)
-    step = stroboscopic_map(duff, period=2 * math.pi)
+    step = StroboscopicMap(duff, period=2 * math.pi)
     # 82 cells in x put +/-1 at cell centres; 81 in y puts v = 0 at a centre row; the
     # saddle (0, 0) lies on a cell edge
     n = (82, 81)
@@ -115,7 +116,7 @@ def test_two_well_domains_match_point_mapping():
 
 def test_two_well_on_other_grids():
     duff = nv.Duffing(delta=0.25, alpha=-1.0, beta=1.0)
-    step = stroboscopic_map(duff, period=2 * math.pi, steps_per_period=60)
+    step = StroboscopicMap(duff, 60, period=2 * math.pi)
     # odd x odd: the saddle is a cell centre and shows up as an (unstable) P-1 group whose
     # domain is essentially itself; compare() leaves it unmatched
     cm = simple_cell_mapping(step, (-2, 2), (-2, 2), n=41)
