@@ -33,7 +33,8 @@ from .maps import (DiscreteMap, HenonMap, HyperplaneMap, LogisticMap, MapModel, 
 from .chaos import (LargestLyapunov, LyapunovSpectrum, OrbitDiagram, largest_lyapunov_exponent,
                     lyapunov_spectrum, orbit_diagram)
 from .spectra import HarmonicContent, Spectrum, amplitude_spectrum, steady_state_spectrum
-from .floquet import FloquetResult, classify_multipliers, monodromy
+from .floquet import (FloquetResult, VariationalSolution, classify_multipliers, monodromy,
+                      simulate_variational)
 from .shooting import PeriodicOrbit, shoot
 from .continuation import (Branch, SpecialPoint, branch_values_at, continuation,
                            continue_equilibria, continue_periodic_orbits)

@@ -88,16 +88,23 @@ def _ensemble_source(n, fields, swept):
         "                    escaped[j] = True",
     ]
     lines += [f"                    X[{i}, j] = np.nan" for i in range(n)]
-    lines += [
-        "        if (step + 1) % every == 0 or step + 1 == n_steps:",
+    lines += _store_sample_lines("(step + 1) % every == 0 or step + 1 == n_steps")
+    del x
+    return "\n".join(lines)
+
+
+def _store_sample_lines(condition):
+    """Source lines ending a step of the ensemble and map kernels: when ``condition``
+    holds, copy X into the next sample, ``samples[:, ns, :]`` (layout (n, n_samples, N));
+    then return the count of samples written."""
+    return [
+        f"        if {condition}:",
         "            ns += 1",
         "            for i in range(X.shape[0]):",
         "                for j in range(N):",
         "                    samples[i, ns, j] = X[i, j]",
         "    return ns",
     ]
-    del x
-    return "\n".join(lines)
 
 
 def _compile(source, name, namespace):
@@ -244,33 +251,45 @@ def tangent_kernel(system, k=None, *, compiled=True):
     """
     n = system.n_states
     k = n if k is None else int(k)
-    has_jac = system.has_jacobian
     use_numba = compiled and numba_available() and system.rule not in _UNSUPPORTED
-    key = ("tangent", system.rule, system._jacobian_rule, n, k, use_numba)
+    key = ("tangent", system.rule, system.jacobian_function(), n, k, use_numba)
+
+    def trial(kern):
+        kern(np.zeros(n) + 0.1, np.eye(n)[:, :k].copy(), system.p, 0.0, 1e-4, 1, 1,
+             np.zeros(k), 1e300)
+
+    return _generated_kernel(key, system, _tangent_source(n, k, system.has_jacobian),
+                             ("stage", "mgs"), trial, use_numba, "tangent")
+
+
+def _generated_kernel(key, system, source, helpers, trial, use_numba, label):
+    """The function ``kernel`` of generated ``source`` (with ``rule`` and, if the system has
+    one, ``jac`` in its namespace), cached under ``key``: compiled by numba, ``helpers``
+    inlined, when ``use_numba`` and a ``trial(kernel)`` call succeeds; else the same source
+    as plain Python (shared by the flow and map tangent kernels)."""
+    jac = system.jacobian_function()
     with _LOCK:
         if key in _CACHE:
             return _CACHE[key]
-        source = _tangent_source(n, k, has_jac)
         if use_numba:
             try:
                 import numba
                 ns = {"np": np, "rule": _jit_inline(system.rule)}
-                if has_jac:
-                    ns["jac"] = _jit_inline(system._jacobian_rule)
-                exec(compile(source, "<nvlib generated tangent>", "exec"), ns)
-                for name in ("stage", "mgs"):
+                if jac is not None:
+                    ns["jac"] = _jit_inline(jac)
+                exec(compile(source, f"<nvlib generated {label}>", "exec"), ns)
+                for name in helpers:
                     ns[name] = numba.njit(inline="always", error_model="numpy")(ns[name])
                 kern = numba.njit(ns["kernel"], error_model="numpy")
-                x = np.zeros(n) + 0.1
-                kern(x, np.eye(n)[:, :k].copy(), system.p, 0.0, 1e-4, 1, 1, np.zeros(k), 1e300)
+                trial(kern)
                 _CACHE[key] = kern
                 return kern
             except Exception:
                 pass
         ns = {"np": np, "rule": system.rule}
-        if has_jac:
-            ns["jac"] = system._jacobian_rule
-        exec(compile(source, "<nvlib generated tangent>", "exec"), ns)
+        if jac is not None:
+            ns["jac"] = jac
+        exec(compile(source, f"<nvlib generated {label}>", "exec"), ns)
         _CACHE[key] = ns["kernel"]
         return ns["kernel"]
 
@@ -293,12 +312,7 @@ def _map_source(n):
     L += [f"                X[{i}, j] = y[{i}]" for i in range(n)]
     L += ["            else:", "                escaped[j] = True"]
     L += [f"                X[{i}, j] = np.nan" for i in range(n)]
-    L += ["        if (it + 1) % every == 0 or it + 1 == n_iter:",
-          "            ns += 1",
-          "            for i in range(X.shape[0]):",
-          "                for j in range(N):",
-          "                    samples[i, ns, j] = X[i, j]",
-          "    return ns"]
+    L += _store_sample_lines("(it + 1) % every == 0 or it + 1 == n_iter")
     return "\n".join(L)
 
 
@@ -369,31 +383,12 @@ def map_tangent_kernel(mapping, k=None):
     """
     n = mapping.n_states
     k = n if k is None else int(k)
-    has_jac = mapping.has_jacobian
     use_numba = numba_available() and mapping.rule not in _UNSUPPORTED and \
         not getattr(mapping, "_python_only", False)
-    key = ("map-tangent", mapping.rule, mapping._jacobian_rule, n, k, use_numba)
-    with _LOCK:
-        if key in _CACHE:
-            return _CACHE[key]
-        source = _map_tangent_source(n, has_jac)
-        if use_numba:
-            try:
-                import numba
-                ns = {"np": np, "rule": _jit_inline(mapping.rule)}
-                if has_jac:
-                    ns["jac"] = _jit_inline(mapping._jacobian_rule)
-                exec(compile(source, "<nvlib generated map tangent>", "exec"), ns)
-                ns["mgs"] = numba.njit(inline="always", error_model="numpy")(ns["mgs"])
-                kern = numba.njit(ns["kernel"], error_model="numpy")
-                kern(np.zeros(n) + 0.1, np.eye(n)[:, :k].copy(), mapping.p, 1, np.zeros(k), 0, 1e300)
-                _CACHE[key] = kern
-                return kern
-            except Exception:
-                pass
-        ns = {"np": np, "rule": mapping.rule}
-        if has_jac:
-            ns["jac"] = mapping._jacobian_rule
-        exec(compile(source, "<nvlib generated map tangent>", "exec"), ns)
-        _CACHE[key] = ns["kernel"]
-        return ns["kernel"]
+    key = ("map-tangent", mapping.rule, mapping.jacobian_function(), n, k, use_numba)
+
+    def trial(kern):
+        kern(np.zeros(n) + 0.1, np.eye(n)[:, :k].copy(), mapping.p, 1, np.zeros(k), 0, 1e300)
+
+    return _generated_kernel(key, mapping, _map_tangent_source(n, mapping.has_jacobian),
+                             ("mgs",), trial, use_numba, "map tangent")

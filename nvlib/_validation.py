@@ -11,7 +11,7 @@ from numbers import Real
 import numpy as np
 
 __all__ = ["check_real", "check_array", "check_state", "check_steps_per_period", "check_grid",
-           "stack_states"]
+           "stack_states", "check_t_span", "check_tolerances", "progress_bar"]
 
 #: Fewest RK4 steps per forcing period any fixed-step tool accepts (one rule for the
 #: stroboscopic map, basins, sweeps, orbit diagrams and spectra): below 4 steps the step
@@ -117,3 +117,34 @@ def stack_states(values, shape):
     if isinstance(values, np.ndarray):
         return np.broadcast_to(values.astype(float, copy=False), shape)
     return np.stack([np.broadcast_to(np.asarray(v, dtype=float), shape[1:]) for v in values])
+
+
+def check_t_span(t_span):
+    """``(t0, tf)`` from a time horizon: a duration ``T > 0`` (from t = 0) or a pair
+    ``(t0, tf)`` with ``tf != t0`` (the ``t_span`` of the argument vocabulary)."""
+    if np.ndim(t_span) == 0:
+        return 0.0, check_real("t_span", t_span, 0, low_open=True)
+    span = check_array("t_span", t_span, ndim=1)
+    if span.size != 2:
+        raise ValueError(f"`t_span` must be (t0, tf) or a positive duration, got {t_span!r}.")
+    t0, tf = float(span[0]), float(span[1])
+    if tf == t0:
+        raise ValueError("`t_span` must have tf != t0.")
+    return t0, tf
+
+
+def check_tolerances(rtol, atol, tol=None):
+    """``rtol`` in (0, 1), ``atol`` > 0 and, when given, ``tol`` in (0, 1), as floats."""
+    out = (check_real("rtol", rtol, 0, 1, low_open=True, high_open=True),
+           check_real("atol", atol, 0, low_open=True))
+    if tol is None:
+        return out
+    return out + (check_real("tol", tol, 0, 1, low_open=True, high_open=True),)
+
+
+def progress_bar(iterable, enabled, total=None, desc=None):
+    """``iterable`` wrapped in a tqdm progress bar when ``enabled`` (tqdm imported then)."""
+    if not enabled:
+        return iterable
+    from tqdm.auto import tqdm
+    return tqdm(iterable, total=total, desc=desc, leave=False)

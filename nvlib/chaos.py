@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import check_array, check_real, progress_bar
 
 __all__ = ["lyapunov_spectrum", "LyapunovSpectrum", "largest_lyapunov_exponent",
            "LargestLyapunov", "orbit_diagram", "OrbitDiagram"]
@@ -156,8 +156,7 @@ def lyapunov_spectrum(system, x0, t_span, *, dt=0.01, t_transient=0.0, n_exponen
     chunks = np.diff(np.linspace(0, n_total, min(n_history, n_total) + 1).astype(int))
     times, hist = [], []
     done_total = 0
-    from .sweeps import _progress
-    for m in _progress(chunks, progress, len(chunks), "Lyapunov"):
+    for m in progress_bar(chunks, progress, len(chunks), "Lyapunov"):
         if m == 0:
             continue
         done = advance(int(m), t_start + done_total * step_unit)

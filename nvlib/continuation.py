@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import check_array, check_real
-from .floquet import _integrate
+from .floquet import simulate_variational
 from .systems import System
 
 __all__ = ["continuation", "continue_equilibria", "continue_periodic_orbits", "branch_values_at", "Branch",
@@ -1084,12 +1084,15 @@ def continue_periodic_orbits(system, param, x0, lam_range, *, t0=0.0, rtol=1e-10
         if s is not None and s.period is not None and a is not None \
                 and a.period is not None and b.period is not None and np.all(np.isfinite(u)):
             T = s.period
-            flow = _integrate(s, u, t0, T, rtol=rtol, atol=atol, variational=True,
-                              dfdp=(a.p, b.p, h), max_amplitude=max_amplitude)
-            if flow.ok:
+            def dfdp(t, x, a=a, b=b, h=h):       # df/dlam, central difference
+                return (b.rhs(t, x) - a.rhs(t, x)) / h
+            flow = simulate_variational(s, u, (t0, t0 + T), dfdp=dfdp, rtol=rtol, atol=atol,
+                                        max_amplitude=max_amplitude)
+            if flow.success:
                 dT = (b.period - a.period) / h
-                Fl = flow.S + s.rhs(t0 + T, flow.final_state) * dT
-                out = (flow.final_state - u, np.column_stack([flow.M - np.eye(n), Fl]))
+                Fl = flow.sensitivity + s.rhs(t0 + T, flow.final_state) * dT
+                out = (flow.final_state - u,
+                       np.column_stack([flow.fundamental_matrix - np.eye(n), Fl]))
         cache[key] = out
         if len(cache) > 8:
             cache.popitem(last=False)

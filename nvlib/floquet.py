@@ -40,62 +40,169 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import check_array, check_real, check_t_span, check_tolerances
 from .systems import System, numerical_jacobian
 
-__all__ = ["monodromy", "FloquetResult", "classify_multipliers", "CROSSINGS"]
+__all__ = ["monodromy", "FloquetResult", "classify_multipliers", "CROSSINGS",
+           "simulate_variational", "VariationalSolution"]
 
 #: The values :func:`classify_multipliers` returns.
 CROSSINGS = ("stable", "+1", "-1", "complex pair", "unstable")
 
 
 # ---------------------------------------------------------------------------------------
-# The augmented integration shared by floquet, shooting and continuation
+# The variational integrator shared by floquet, shooting and continuation
 # ---------------------------------------------------------------------------------------
-@dataclass(frozen=True)
-class _Flow:
-    """Result of one integration over ``[t0, t0 + T]`` (internal)."""
+@dataclass(frozen=True, repr=False)
+class VariationalSolution:
+    r"""Result of :func:`simulate_variational`: the state and its linearisation at ``tf``.
 
-    status: str                  # "completed", "escaped" or "failed"
+    Attributes
+    ----------
+    system : System
+    x0 : ndarray, shape (n,)
+        Initial state at ``t_span[0]``.
+    t_span : (float, float)
+        ``(t0, tf)`` in s.
+    final_state : ndarray, shape (n,)
+        :math:`\mathbf x(t_f)`; NaN when the integration did not reach ``tf``.
+    fundamental_matrix : ndarray, shape (n, n), or None
+        :math:`\boldsymbol\Phi(t_f) = \partial\mathbf x(t_f)/\partial\mathbf x_0`
+        (:math:`\boldsymbol\Phi(t_0) = \mathbf I`); over one forcing period it is the
+        monodromy matrix.  None without ``fundamental`` or when the integration failed.
+    sensitivity : ndarray, shape (n,), or None
+        :math:`\mathbf s(t_f) = \partial\mathbf x(t_f)/\partial\lambda` at fixed time, when
+        ``dfdp`` was given (else None).
+    status : str
+        ``"completed"``, ``"escaped"`` (a state left ``abs(x_i) <= max_amplitude``, or the
+        start lies beyond it) or ``"failed"`` (solver error or non-finite values).
+    message : str
+    nfev : int
+        Evaluations of the augmented right-hand side.
+    """
+
+    system: System
+    x0: np.ndarray
+    t_span: tuple
+    final_state: np.ndarray
+    fundamental_matrix: np.ndarray | None
+    sensitivity: np.ndarray | None
+    status: str
     message: str
-    final_state: np.ndarray      # NaN when the integration did not reach t0 + T
-    M: np.ndarray | None         # monodromy (state transition) matrix
-    S: np.ndarray | None         # parameter sensitivity d x(t0 + T) / d lam at fixed T
     nfev: int
 
     @property
-    def ok(self):
+    def success(self):
+        """True when the integration reached ``tf``."""
         return self.status == "completed"
 
+    def __repr__(self):
+        return (f"VariationalSolution({self.system.name}, t_span={self.t_span}, "
+                f"status={self.status!r})")
 
-def _integrate(system, x0, t0, T, *, rtol, atol, variational=True, dfdp=None,
-               max_amplitude=1e6):
-    """Integrate the state, and optionally the variational and sensitivity equations.
 
-    The augmented state is ``[x, vec(Phi), s]`` with
+def simulate_variational(system, x0, t_span, *, fundamental=True, dfdp=None, rtol=1e-10,
+                         atol=1e-12, max_amplitude=1e6):
+    r"""Integrate a state together with its variational (and sensitivity) equations.
 
-        x' = f(t, x),   Phi' = J(t, x) Phi,   s' = J(t, x) s + df/dlam,
+    Solves, with :func:`scipy.integrate.solve_ivp` (DOP853), the augmented system
 
-    ``Phi(t0) = I`` and ``s(t0) = 0``.  ``dfdp = (p_a, p_b, denom)`` gives df/dlam as
-    ``(rule(t, x, p_b) - rule(t, x, p_a)) / denom`` (a finite difference of the vector
-    field in the parameter).  Escapes (a state beyond ``max_amplitude``) and non-finite
-    values are reported in ``status``, never raised.
+    .. math::
+
+        \dot{\mathbf x} = \mathbf f(t, \mathbf x), \qquad
+        \dot{\boldsymbol\Phi} = \mathbf J(t, \mathbf x)\,\boldsymbol\Phi, \qquad
+        \dot{\mathbf s} = \mathbf J(t, \mathbf x)\,\mathbf s
+                          + \frac{\partial\mathbf f}{\partial\lambda}(t, \mathbf x),
+
+    :math:`\mathbf x(t_0) = \mathbf x_0`, :math:`\boldsymbol\Phi(t_0) = \mathbf I`,
+    :math:`\mathbf s(t_0) = \mathbf 0`, with :math:`\mathbf J = \partial\mathbf f/\partial
+    \mathbf x` the system's analytic Jacobian (:meth:`~nvlib.systems.System.jacobian_function`)
+    or central differences.  :math:`\boldsymbol\Phi(t_f)` is the fundamental matrix
+    (state-transition matrix; over one period the monodromy matrix used by
+    :func:`monodromy`, :func:`~nvlib.shooting.shoot` and
+    :func:`~nvlib.continuation.continue_periodic_orbits`).
+
+    Parameters
+    ----------
+    system : System
+    x0 : array_like, shape (n_states,)
+        Initial state at ``t0``.
+    t_span : float or (float, float)
+        A duration T in s (from t = 0) or ``(t0, tf)``.
+    fundamental : bool
+        Integrate :math:`\boldsymbol\Phi` (n^2 extra equations); False integrates the state
+        alone (and the sensitivity, when ``dfdp`` is given).
+    dfdp : callable, optional
+        ``dfdp(t, x) -> (n,)``: :math:`\partial\mathbf f/\partial\lambda` for a parameter
+        :math:`\lambda`; adds the sensitivity :math:`\mathbf s` (needs ``fundamental``).
+    rtol, atol : float
+        Tolerances of the integration (rtol in (0, 1), atol > 0).
+    max_amplitude : float
+        The integration stops, reported as ``status="escaped"``, when a state leaves
+        ``abs(x_i) <= max_amplitude``.
+
+    Returns
+    -------
+    VariationalSolution
+        An escape or a failed integration is reported on the result (``success=False``,
+        NaN ``final_state``), never raised.
+
+    Raises
+    ------
+    ValueError
+        For a malformed ``x0`` or ``t_span``, tolerances out of range, or ``dfdp`` that is
+        not callable.
+
+    Notes
+    -----
+    For a constant Jacobian :math:`\mathbf A` (a linear system),
+    :math:`\boldsymbol\Phi(t) = e^{\mathbf A (t - t_0)}`; in general Liouville's formula
+    :math:`\det\boldsymbol\Phi(t) = \exp\int_{t_0}^{t}\operatorname{tr}\mathbf J\,d\tau`
+    holds.  Nayfeh & Balachandran (1995), *Applied Nonlinear Dynamics*, sec. 3.4;
+    Seydel (2010), *Practical Bifurcation and Stability Analysis*, sec. 7.1.
+
+    Examples
+    --------
+    The undamped unit oscillator x'' + x = 0 rotates the phase plane:
+
+    >>> import numpy as np, nvlib as nv
+    >>> sol = nv.simulate_variational(nv.LinearSDOF(), [1.0, 0.0], np.pi / 2)
+    >>> np.round(sol.fundamental_matrix, 8)
+    array([[ 0.,  1.],
+           [-1.,  0.]])
     """
+    if not isinstance(system, System):
+        raise ValueError(f"`system` must be an nvlib System, got {type(system).__name__}.")
+    x0 = check_array("x0", x0, ndim=1, finite=False)
+    if x0.size != system.n_states:
+        raise ValueError(f"`x0` must have {system.n_states} components ({', '.join(system.states)}), "
+                         f"got {x0.size}.")
+    t0, tf = check_t_span(t_span)
+    rtol, atol = check_tolerances(rtol, atol)
+    max_amplitude = check_real("max_amplitude", max_amplitude, 0, low_open=True)
+    if dfdp is not None and not callable(dfdp):
+        raise ValueError(f"`dfdp` must be callable as dfdp(t, x) -> (n,), got {dfdp!r}.")
+    if dfdp is not None and not fundamental:
+        raise ValueError("`dfdp` needs `fundamental=True` (the sensitivity uses the Jacobian).")
     n = system.n_states
-    x0 = np.asarray(x0, dtype=float)
     nan_state = np.full(n, np.nan)
+
+    def result(status, message, xT=nan_state, M=None, S=None, nfev=0):
+        return VariationalSolution(system=system, x0=x0.copy(), t_span=(t0, tf),
+                                   final_state=xT, fundamental_matrix=M, sensitivity=S,
+                                   status=status, message=message, nfev=int(nfev))
+
     if not np.all(np.isfinite(x0)) or np.max(np.abs(x0)) > max_amplitude:
-        return _Flow("escaped", f"the initial state {x0} lies beyond |x_i| <= {max_amplitude:g}.",
-                     nan_state, None, None, 0)
+        return result("escaped", f"the initial state {x0} lies beyond |x_i| <= {max_amplitude:g}.")
     rule, p = system.rule, system.p
-    jac_rule = system._jacobian_rule
+    jac_rule = system.jacobian_function()
 
     def jac(t, x):
         if jac_rule is not None:
             return np.asarray(jac_rule(t, x, p), dtype=float)
         return numerical_jacobian(rule, t, x, p)
 
-    if not variational:
+    if not fundamental:
         def fun(t, y):
             return np.asarray(rule(t, y, p), dtype=float)
         y0 = x0
@@ -107,40 +214,35 @@ def _integrate(system, x0, t0, T, *, rtol, atol, variational=True, dfdp=None,
             return np.concatenate([f, (jac(t, x) @ phi).ravel()])
         y0 = np.concatenate([x0, np.eye(n).ravel()])
     else:
-        p_a, p_b, denom = dfdp
-
         def fun(t, y):
             x = y[:n]
             phi = y[n:n + n * n].reshape(n, n)
             s = y[n + n * n:]
             f = np.asarray(rule(t, x, p), dtype=float)
             J = jac(t, x)
-            f_lam = (np.asarray(rule(t, x, p_b), dtype=float)
-                     - np.asarray(rule(t, x, p_a), dtype=float)) / denom
-            return np.concatenate([f, (J @ phi).ravel(), J @ s + f_lam])
+            return np.concatenate([f, (J @ phi).ravel(),
+                                   J @ s + np.asarray(dfdp(t, x), dtype=float)])
         y0 = np.concatenate([x0, np.eye(n).ravel(), np.zeros(n)])
 
     def escape(t, y):
         return max_amplitude - np.max(np.abs(y[:n]))
     escape.terminal = True
 
+    from scipy.integrate import solve_ivp
     with np.errstate(all="ignore"):
-        from scipy.integrate import solve_ivp
-        sol = solve_ivp(fun, (t0, t0 + T), y0, method="DOP853", rtol=rtol, atol=atol,
+        sol = solve_ivp(fun, (t0, tf), y0, method="DOP853", rtol=rtol, atol=atol,
                         events=escape)
     y_end = sol.y[:, -1] if sol.y.size else np.full(y0.size, np.nan)
     if sol.status == 1:
         t_esc = float(sol.t_events[0][0])
-        return _Flow("escaped", f"the solution escaped |x_i| <= {max_amplitude:g} at "
-                     f"t = {t_esc:.6g} before completing the period.", nan_state, None, None,
-                     sol.nfev)
+        return result("escaped", f"the solution escaped |x_i| <= {max_amplitude:g} at "
+                      f"t = {t_esc:.6g} before reaching t = {tf:.6g}.", nfev=sol.nfev)
     if sol.status != 0 or not np.all(np.isfinite(y_end)):
-        return _Flow("failed", f"the integration failed: {sol.message}", nan_state, None, None,
-                     sol.nfev)
+        return result("failed", f"the integration failed: {sol.message}", nfev=sol.nfev)
     xT = y_end[:n].copy()
-    M = y_end[n:n + n * n].reshape(n, n).copy() if variational else None
-    S = y_end[n + n * n:].copy() if (variational and dfdp is not None) else None
-    return _Flow("completed", "completed one period.", xT, M, S, sol.nfev)
+    M = y_end[n:n + n * n].reshape(n, n).copy() if fundamental else None
+    S = y_end[n + n * n:].copy() if dfdp is not None else None
+    return result("completed", f"reached t = {tf:.6g}.", xT, M, S, sol.nfev)
 
 
 # ---------------------------------------------------------------------------------------
@@ -301,6 +403,18 @@ class FloquetResult:
         return (f"FloquetResult(T={self.period:.6g}, multipliers=[{mu}], "
                 f"crossing={self.crossing!r}, status={self.status!r})")
 
+    @classmethod
+    def from_solution(cls, solution, autonomous, tol=1e-6):
+        """The Floquet result of a :class:`VariationalSolution` over one period.
+
+        ``solution`` comes from :func:`simulate_variational` over ``(t0, t0 + T)``;
+        ``autonomous`` excludes the trivial multiplier +1 from the stability test;
+        ``tol`` as in :func:`classify_multipliers`.  A failed integration gives a result
+        with NaN multipliers and ``success=False``.
+        """
+        return _floquet_result(solution, bool(autonomous), tol)
+
+
     def plot(self, ax=None, color="tab:red", **kwargs):
         """Draw the multipliers in the complex plane with the unit circle.
 
@@ -330,11 +444,12 @@ class FloquetResult:
         return artists
 
 
-def _floquet_result(system, x0, T, t0, flow, autonomous, tol):
-    """Build a :class:`FloquetResult` from a completed or failed :class:`_Flow`."""
+def _floquet_result(flow, autonomous, tol):
+    system, x0 = flow.system, flow.x0
+    t0, T = flow.t_span[0], flow.t_span[1] - flow.t_span[0]
     n = system.n_states
-    if flow.ok:
-        M = flow.M
+    if flow.success:
+        M = flow.fundamental_matrix
         with np.errstate(all="ignore"):
             mu = _sort_multipliers(np.linalg.eigvals(M))
             expo = np.log(mu) / T
@@ -357,14 +472,6 @@ def _floquet_result(system, x0, T, t0, flow, autonomous, tol):
                          multipliers=mu, exponents=expo, autonomous=bool(autonomous),
                          trivial_index=trivial, stable=stable, crossing=crossing, tol=tol,
                          success=success, status=status, message=message, nfev=flow.nfev)
-
-
-def _check_common(system, rtol, atol, tol):
-    if not isinstance(system, System):
-        raise ValueError(f"`system` must be an nvlib System, got {type(system).__name__}.")
-    return (check_real("rtol", rtol, 0, 1, low_open=True, high_open=True),
-            check_real("atol", atol, 0, low_open=True),
-            check_real("tol", tol, 0, 1, low_open=True, high_open=True))
 
 
 def monodromy(system, x0, period=None, *, t0=0.0, rtol=1e-10, atol=1e-12, autonomous=None,
@@ -442,7 +549,9 @@ def monodromy(system, x0, period=None, *, t0=0.0, rtol=1e-10, atol=1e-12, autono
     >>> fl.crossing, bool(fl.multipliers[0].real < -1)
     ('-1', True)
     """
-    rtol, atol, tol = _check_common(system, rtol, atol, tol)
+    if not isinstance(system, System):
+        raise ValueError(f"`system` must be an nvlib System, got {type(system).__name__}.")
+    rtol, atol, tol = check_tolerances(rtol, atol, tol)
     x0 = system.check_state(x0, "x0")
     if period is None:
         period = system.period
@@ -454,6 +563,6 @@ def monodromy(system, x0, period=None, *, t0=0.0, rtol=1e-10, atol=1e-12, autono
     max_amplitude = check_real("max_amplitude", max_amplitude, 0, low_open=True)
     if autonomous is None:
         autonomous = system.period is None
-    flow = _integrate(system, x0, t0, period, rtol=rtol, atol=atol,
-                      max_amplitude=max_amplitude)
-    return _floquet_result(system, x0, period, t0, flow, bool(autonomous), tol)
+    flow = simulate_variational(system, x0, (t0, t0 + period), rtol=rtol, atol=atol,
+                                max_amplitude=max_amplitude)
+    return FloquetResult.from_solution(flow, bool(autonomous), tol)

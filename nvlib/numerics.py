@@ -25,8 +25,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_real
-from .simulate import Trajectory, _time_span
+from ._validation import check_array, check_real, check_t_span
+from .simulate import Trajectory
 from .systems import numerical_jacobian
 
 __all__ = ["RootResult", "bisection", "newton", "FIXED_STEP_METHODS", "METHOD_ORDERS",
@@ -524,7 +524,7 @@ def fixed_step(system, x0, t_span, dt, method="rk4", *, sample_every=1, max_ampl
     if method not in FIXED_STEP_METHODS:
         raise ValueError(f"`method` must be one of {FIXED_STEP_METHODS}, got {method!r}.")
     x0 = system.check_state(x0)
-    t0, tf = _time_span(t_span)
+    t0, tf = check_t_span(t_span)
     if tf <= t0:
         raise ValueError(f"`t_span` must be increasing (t0, tf) with tf > t0, got {t_span!r}.")
     dt = check_real("dt", dt, 0, low_open=True)

@@ -19,8 +19,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import check_real
-from .floquet import FloquetResult, _check_common, _floquet_result, _integrate
+from ._validation import check_real, check_tolerances
+from .floquet import FloquetResult, simulate_variational
+from .systems import System
 
 __all__ = ["shoot", "PeriodicOrbit"]
 
@@ -137,7 +138,7 @@ def _extremum(y, sign):
 
 
 def _failed(system, x, T, t0, flow, autonomous, tol, status, message, it, res, rtol, atol):
-    fl = _floquet_result(system, x, T, t0, flow, autonomous, tol)
+    fl = FloquetResult.from_solution(flow, autonomous, tol)
     return PeriodicOrbit(system=system, x0=np.array(x, dtype=float), period=float(T),
                          t0=float(t0), floquet=fl, stable=False, autonomous=autonomous,
                          success=False, status=status, message=message, iterations=it,
@@ -241,7 +242,9 @@ def shoot(system, x0, *, period=None, period_guess=None, phase_index=0, tol=1e-1
     >>> orbit.status, round(orbit.period, 5), round(orbit.amplitude(), 4)
     ('converged', 6.66329, 2.0086)
     """
-    rtol, atol, tol = _check_common(system, rtol, atol, tol)
+    if not isinstance(system, System):
+        raise ValueError(f"`system` must be an nvlib System, got {type(system).__name__}.")
+    rtol, atol, tol = check_tolerances(rtol, atol, tol)
     stability_tol = check_real("stability_tol", stability_tol, 0, 1, low_open=True,
                                high_open=True)
     x = system.check_state(x0, "x0")
@@ -268,13 +271,14 @@ def shoot(system, x0, *, period=None, period_guess=None, phase_index=0, tol=1e-1
     eye = np.eye(n)
 
     def integrate(x_, T_):
-        return _integrate(system, x_, t0, T_, rtol=rtol, atol=atol, max_amplitude=max_amplitude)
+        return simulate_variational(system, x_, (t0, t0 + T_), rtol=rtol, atol=atol,
+                                    max_amplitude=max_amplitude)
 
     def scale(x_):
         return max(1.0, float(np.max(np.abs(x_))))
 
     flow = integrate(x, T)
-    if not flow.ok:
+    if not flow.success:
         return _failed(system, x, T, t0, flow, autonomous, stability_tol, "escaped",
                        f"the initial guess is not usable: {flow.message}", 0, np.inf, rtol, atol)
     r = flow.final_state - x
@@ -291,7 +295,7 @@ def shoot(system, x0, *, period=None, period_guess=None, phase_index=0, tol=1e-1
         if autonomous:
             fT = system.rhs(t0 + T, flow.final_state)
             A = np.zeros((n + 1, n + 1))
-            A[:n, :n] = flow.M - eye
+            A[:n, :n] = flow.fundamental_matrix - eye
             A[:n, n] = fT
             A[n, k] = 1.0
             rhs = -np.concatenate([r, [x[k] - c]])
@@ -300,10 +304,10 @@ def shoot(system, x0, *, period=None, period_guess=None, phase_index=0, tol=1e-1
                    "(nearly) tangent to the flow, or the iterate sits at an equilibrium; "
                    "choose another `phase_index` or guess.").format(k=k, c=c)
         else:
-            A = flow.M - eye
+            A = flow.fundamental_matrix - eye
             rhs = -r
             sv = np.linalg.svd(A, compute_uv=False)
-            size = max(1.0, float(np.abs(flow.M).max()))
+            size = max(1.0, float(np.abs(flow.fundamental_matrix).max()))
             ill = not np.all(np.isfinite(sv)) or sv[-1] <= 1e-8 * size
             why = ("M - I is singular (a Floquet multiplier at +1): no isolated periodic orbit "
                    "here, e.g. undamped resonance, a continuum of orbits or a bifurcation "
@@ -322,7 +326,7 @@ def shoot(system, x0, *, period=None, period_guess=None, phase_index=0, tol=1e-1
                 lam *= 0.5
                 continue
             flow_try = integrate(x_try, T_try)
-            if flow_try.ok:
+            if flow_try.success:
                 r_try = flow_try.final_state - x_try
                 if float(np.linalg.norm(r_try)) <= (1 - 1e-4 * lam) * res2:
                     accepted = True
@@ -341,7 +345,7 @@ def shoot(system, x0, *, period=None, period_guess=None, phase_index=0, tol=1e-1
         x, T, flow, r = x_try, T_try, flow_try, r_try
         it += 1
 
-    fl = _floquet_result(system, x, T, t0, flow, autonomous, stability_tol)
+    fl = FloquetResult.from_solution(flow, autonomous, stability_tol)
     status, success = "converged", True
     message = f"converged in {it} Newton step(s), residual {res:.3g}."
     if autonomous:
