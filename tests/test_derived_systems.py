@@ -176,3 +176,60 @@ def test_public_accessors_replace_the_private_reads():
     assert duff.param_spec("delta").low == 0.0
     with pytest.raises(ValueError, match="param"):
         duff.check_param("nope")
+
+
+# ---------------------------------------------------------------------------------------
+# the slow flow is a System: continue its equilibria in the detuning
+# ---------------------------------------------------------------------------------------
+def _duffing_primary_slow_flow():
+    sp = pytest.importorskip("sympy")
+    P = nv.perturbation
+    osc = P.Oscillator.duffing(mu=sp.Symbol("mu", positive=True), f=sp.Symbol("f", positive=True))
+    return P.multiple_scales(osc, resonance="primary").slow_flow
+
+
+def test_slow_flow_system_keeps_validated_parameters():
+    sf = _duffing_primary_slow_flow()
+    s = sf.to_system(mu=0.05, f=0.2, alpha=1.0, omega0=1.0, eps=0.1, sigma=-0.5)
+    assert s.period is None and s.states == ("a", "gamma")
+    assert s.params == {"sigma": -0.5, "alpha": 1.0, "eps": 0.1, "f": 0.2, "mu": 0.05,
+                        "omega0": 1.0}
+    assert s.with_params(sigma=0.7).params["sigma"] == 0.7
+    for bad in (dict(mu=-0.1), dict(eps=0.0), dict(omega0=-1.0), dict(sigma=float("nan"))):
+        with pytest.raises(ValueError, match=next(iter(bad))):
+            s.with_params(**bad)
+    with pytest.raises(ValueError, match="nope"):
+        s.with_params(nope=1.0)
+    # the analytic Jacobian: a' = eps(-mu a + f sin(g)/(2 w0)), g' = eps(sigma - 3 alpha a^2/(8 w0)
+    # + f cos(g)/(2 a w0)) at w0 = alpha = 1
+    a, g, eps, mu, f = 0.3, 1.0, 0.1, 0.05, 0.2
+    J = [[-eps * mu, eps * f * math.cos(g) / 2],
+         [eps * (-0.75 * a - f * math.cos(g) / (2 * a * a)), -eps * f * math.sin(g) / (2 * a)]]
+    np.testing.assert_allclose(s.jacobian(0.0, [a, g]), J, atol=1e-14)
+
+
+def test_continuing_the_slow_flow_in_the_detuning_finds_both_folds():
+    # fixed points: a^2 [(sigma - k a^2)^2 + mu^2] = F^2, k = 3 alpha/(8 w0), F = f/(2 w0).
+    # d sigma/d a = 0 with u = sigma - k a^2: u^2 - 2 k a^2 u + mu^2 = 0 and a^2 (u^2 + mu^2)
+    # = F^2, so u = F^2/(2 k a^4) and A = a^2 solves mu^2 A^4 - F^2 A^3 + F^4/(4 k^2) = 0.
+    mu, f, alpha, w0 = 0.05, 0.2, 1.0, 1.0
+    k, F = 3 * alpha / (8 * w0), f / (2 * w0)
+    A = np.roots([mu**2, -F**2, 0.0, 0.0, F**4 / (4 * k * k)])
+    A = np.sort(A[(np.abs(A.imag) < 1e-12) & (A.real > 0)].real)
+    a_fold = np.sqrt(A)
+    sigma_fold = k * A + F**2 / (2 * k * A**2)
+    assert a_fold.size == 2
+
+    sf = _duffing_primary_slow_flow()
+    s = sf.to_system(mu=mu, f=f, alpha=alpha, omega0=w0, eps=0.1, sigma=-0.5)
+    start = nv.find_fixed_point(s, [0.2, 0.0])
+    br = nv.continue_equilibria(s, "sigma", start.x, (-0.5, 2.5), max_steps=2000)
+    folds = sorted((p for p in br.special_points if p.kind == "fold"), key=lambda p: p.u[0])
+    assert len(folds) == 2, br.special_points
+    for p, a_exact, s_exact in zip(folds, a_fold, sigma_fold):
+        assert abs(p.lam - s_exact) < 1e-8, (p.lam, s_exact)
+        assert abs(p.u[0] - a_exact) < 1e-6, (p.u[0], a_exact)   # a is flat in sigma there
+    # every point of the branch satisfies the frequency-response relation
+    a_br, sig_br = br.u[:, 0], br.lam
+    resid = a_br**2 * ((sig_br - k * a_br**2) ** 2 + mu**2) - F**2
+    assert np.max(np.abs(resid)) < 1e-9

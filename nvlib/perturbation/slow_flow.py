@@ -871,24 +871,81 @@ class SlowFlow:
         return SteadyStateSweep(Omega=W, sigma=sig, states=tuple(states), label=self.label)
 
     def to_system(self, **params):
-        """The slow flow as a runnable nvlib System with states ``(a, phase)``."""
-        from ..systems import System
+        r"""The slow flow as a runnable nvlib System with states ``(a, phase)``.
+
+        .. math:: \dot a = \varepsilon\,A(a, \gamma; \sigma, \ldots), \qquad
+                  \dot\gamma = \varepsilon\,\Gamma(a, \gamma; \sigma, \ldots)
+
+        (time in the original, unscaled units).  Its parameters are the slow flow's own
+        -- the detuning (``sigma``), forcing, damping, nonlinearity, ``omega0``, ``eps``
+        ... -- as named System parameters: ``with_params`` validates them (finite reals;
+        positive or non-negative where the symbol is declared so, e.g. ``omega0`` and
+        ``eps`` > 0), so the slow flow can be handed to
+        :func:`nvlib.continue_equilibria` (``param="sigma"``), :func:`nvlib.simulate`,
+        :func:`nvlib.find_fixed_points` ...  The Jacobian is the analytic one of the slow
+        flow.
+
+        Parameters
+        ----------
+        **params
+            A value for every parameter of the slow flow (``epsilon`` may be spelled
+            ``eps``), and for the detuning of a forced one.
+
+        Returns
+        -------
+        System
+            Autonomous (``period`` None), states ``("a", <phase>)``.
+
+        Raises
+        ------
+        ValueError
+            For a missing or unknown parameter, or a value outside its allowed range.
+
+        Examples
+        --------
+        >>> import nvlib as nv
+        >>> sf = nv.perturbation.multiple_scales(
+        ...     nv.perturbation.Oscillator.duffing(mu=0.1, f=0.5), resonance="primary").slow_flow
+        >>> s = sf.to_system(alpha=1.0, omega0=1.0, eps=0.1, sigma=0.0)
+        >>> s.with_params(sigma=0.3).params["sigma"]
+        0.3
+        """
+        from ..systems import Param, System
         params = self._check_params(params)
-        sig = (self.sigma,) if self.sigma is not None else ()
         fa, fp = self._num["a_dot"], self._num["phase_dot"]
-        vals = dict(params)
-        if self.sigma is not None:
-            if keyword_of(self.sigma) not in vals:
-                raise ValueError(f"to_system needs a value for `{keyword_of(self.sigma)}`.")
-        pa = {k: vals[k] for k in fa.params}
-        pp = {k: vals[k] for k in fp.params}
-        sval = (vals[keyword_of(self.sigma)],) if sig else ()
+        J = self._num["J"]
+        sig_kw = keyword_of(self.sigma) if self.sigma is not None else None
+        if sig_kw is not None and sig_kw not in params:
+            raise ValueError(f"to_system needs a value for `{sig_kw}`.")
+        symbols = {keyword_of(sym): sym for sym in self.parameters}
+        used = {k for fn in (fa, fp, *J[0], *J[1]) for k in fn.params}
+        names = sorted(used | ({sig_kw} if sig_kw else set()), key=lambda k: (k != sig_kw, k))
+        specs = []
+        for k in names:
+            sym = symbols.get(k)
+            doc = "detuning" if k == sig_kw else f"slow-flow parameter {k}"
+            if sym is not None and sym.is_positive:
+                specs.append(Param(k, float(params[k]), low=0.0, low_open=True, doc=doc))
+            elif sym is not None and sym.is_nonnegative:
+                specs.append(Param(k, float(params[k]), low=0.0, doc=doc))
+            else:
+                specs.append(Param(k, float(params[k]), doc=doc))
+        keys = {id(fn): fn.params for fn in (fa, fp, *J[0], *J[1])}
+
+        def call(fn, x, d):
+            sval = (d[sig_kw],) if sig_kw else ()
+            return fn(x[0], x[1], *sval, **{k: d[k] for k in keys[id(fn)]})
 
         def rule(t, x, p):
-            a_, ph = x
-            return (fa(a_, ph, *sval, **pa), fp(a_, ph, *sval, **pp))
+            d = p._asdict()
+            return (call(fa, x, d), call(fp, x, d))
 
-        return System(rule, states=("a", self.phase.name), name=self.label)
+        def jacobian(t, x, p):
+            d = p._asdict()
+            return np.array([[float(call(fn, x, d)) for fn in row] for row in J])
+
+        return System(rule, states=("a", self.phase.name), params={k: params[k] for k in names},
+                      specs=specs, jacobian=jacobian, name=self.label)
 
     def plot(self, ax=None, amplitudes=None, x="Omega", **params):
         """Forced: the response curve (:meth:`response_curve`); free: the backbone
