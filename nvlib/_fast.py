@@ -42,8 +42,14 @@ def _jit_inline(func):
     return numba.njit(inline="always", cache=False, error_model="numpy")(func)
 
 
+def _tuple_of(template, n):
+    """Source of the tuple ``(template(0), ..., template(n-1))`` (a 1-tuple for n = 1), with
+    ``template`` a format string in ``i``, e.g. ``"x[{i}]"``."""
+    return "(" + ", ".join(template.format(i=i) for i in range(n)) + ("," if n == 1 else "") + ")"
+
+
 def _tuple(name, n):
-    return "(" + ", ".join(f"{name}{i}" for i in range(n)) + ("," if n == 1 else "") + ")"
+    return _tuple_of(name + "{i}", n)
 
 
 def _vars(name, n):
@@ -75,9 +81,9 @@ def _ensemble_source(n, fields, swept):
     ]
     lines += [f"            x{i} = X[{i}, j]" for i in range(n)]
     lines += [f"            {_vars('a', n)} = rule(t, {_tuple('x', n)}, pj)"]
-    lines += [f"            {_vars('b', n)} = rule(th, (" + ", ".join(f"x{i} + h2 * a{i}" for i in range(n)) + ("," if n == 1 else "") + "), pj)"]
-    lines += [f"            {_vars('c', n)} = rule(th, (" + ", ".join(f"x{i} + h2 * b{i}" for i in range(n)) + ("," if n == 1 else "") + "), pj)"]
-    lines += [f"            {_vars('d', n)} = rule(t1, (" + ", ".join(f"x{i} + h * c{i}" for i in range(n)) + ("," if n == 1 else "") + "), pj)"]
+    lines += [f"            {_vars('b', n)} = rule(th, " + _tuple_of("x{i} + h2 * a{i}", n) + ", pj)"]
+    lines += [f"            {_vars('c', n)} = rule(th, " + _tuple_of("x{i} + h2 * b{i}", n) + ", pj)"]
+    lines += [f"            {_vars('d', n)} = rule(t1, " + _tuple_of("x{i} + h * c{i}", n) + ", pj)"]
     lines += [f"            X[{i}, j] = x{i} + h6 * (a{i} + 2.0 * b{i} + 2.0 * c{i} + d{i})" for i in range(n)]
     # escape check in a separate pass every 16 steps: a branch in the member loop costs 4x
     ok = " and ".join(f"abs(X[{i}, j]) <= max_amp" for i in range(n))      # False for NaN too
@@ -184,8 +190,7 @@ _MGS_SOURCE = (
 
 def _tangent_source(n, k, has_jac):
     """Source of an RK4 step of (x, Q): x' = f(x), Q' = J(x) Q, with MGS renormalisation."""
-    xt = "(" + ", ".join(f"x[{i}]" for i in range(n)) + ("," if n == 1 else "") + ")"
-    st = "(" + ", ".join(f"xs[{i}]" for i in range(n)) + ("," if n == 1 else "") + ")"
+    xt, st = _tuple_of("x[{i}]", n), _tuple_of("xs[{i}]", n)
     L = [
         "def stage(t, x, Q, p, fx, fQ, eps):",
         f"    f = rule(t, {xt}, p)",
@@ -204,7 +209,7 @@ def _tangent_source(n, k, has_jac):
               "            xs[i] = x[i] + eps * Q[i, c]",
               "            xm[i] = x[i] - eps * Q[i, c]"]
         L += [f"        fp = rule(t, {st}, p)"]
-        L += [f"        fm = rule(t, " + "(" + ", ".join(f"xm[{i}]" for i in range(n)) + ("," if n == 1 else "") + "), p)"]
+        L += ["        fm = rule(t, " + _tuple_of("xm[{i}]", n) + ", p)"]
         L += [f"        fQ[{i}, c] = (fp[{i}] - fm[{i}]) / (2.0 * eps)" for i in range(n)]
     L += [
         "",
@@ -295,7 +300,7 @@ def _generated_kernel(key, system, source, helpers, trial, use_numba, label):
 
 
 def _map_source(n):
-    xt = "(" + ", ".join(f"X[{i}, j]" for i in range(n)) + ("," if n == 1 else "") + ")"
+    xt = _tuple_of("X[{i}, j]", n)
     L = [
         "def kernel(X, p, PV, n_iter, every, samples, max_amp, escaped, k0):",
         "    N = X.shape[1]",
@@ -336,7 +341,7 @@ def map_kernel(mapping, swept=()):
 
 
 def _map_tangent_source(n, has_jac):
-    xt = "(" + ", ".join(f"x[{i}]" for i in range(n)) + ("," if n == 1 else "") + ")"
+    xt = _tuple_of("x[{i}]", n)
     L = [
         *_MGS_SOURCE,
         "",
@@ -359,8 +364,8 @@ def _map_tangent_source(n, has_jac):
               "            for i in range(n):",
               "                xp[i] = x[i] + eps * Q[i, c]",
               "                xm[i] = x[i] - eps * Q[i, c]",
-              "            fp = rule(k0 + it, " + "(" + ", ".join(f"xp[{i}]" for i in range(n)) + ("," if n == 1 else "") + "), p)",
-              "            fm = rule(k0 + it, " + "(" + ", ".join(f"xm[{i}]" for i in range(n)) + ("," if n == 1 else "") + "), p)"]
+              "            fp = rule(k0 + it, " + _tuple_of("xp[{i}]", n) + ", p)",
+              "            fm = rule(k0 + it, " + _tuple_of("xm[{i}]", n) + ", p)"]
         L += [f"            T[{i}, c] = (fp[{i}] - fm[{i}]) / (2.0 * eps)" for i in range(n)]
     L += ["        y = rule(k0 + it, xt, p)"]
     L += [f"        x[{i}] = y[{i}]" for i in range(n)]
