@@ -147,23 +147,36 @@ def ensemble_kernel(system, swept=()):
     the swept parameters; ``samples`` (n, n_samples_max, N) receives ``X`` every ``every``
     steps and at the end (``samples[:, 0]`` is left to the caller).
     """
+    def trial(kern, n, n_swept):
+        # zero steps: the rule is not evaluated, so a rule singular at x = 0 (e.g. 1/r of a
+        # spring pendulum, which numba would raise ZeroDivisionError for) is not mistaken
+        # for an uncompilable one
+        kern(np.zeros((n, 1)), system.p, np.zeros((n_swept, 1)), 0.0, 1e-3, 0, 1,
+             np.zeros((n, 2, 1)), 1e300, np.zeros(1, dtype=np.bool_))
+
+    return _member_kernel("ensemble", system, swept, trial, lambda fields, swept_:
+                          _ensemble_source(system.n_states, fields, swept_))
+
+
+def _member_kernel(kind, system, swept, trial, source):
+    """A compiled kernel looping over members (ensemble RK4, map iteration), or None.
+
+    ``source(fields, swept)`` generates its code; it is compiled once per (kind, rule,
+    n_states, parameter fields, swept) and checked by one ``trial(kernel, n, n_swept)``
+    call, so that typing errors surface here (and the rule is remembered as unsupported)
+    rather than in the caller.  None when numba is missing or cannot compile the rule.
+    """
     if not numba_available():
         return None
-    fields = tuple(system.p._fields)
+    fields, swept = tuple(system.p._fields), tuple(swept)
 
     def build(rule):
         ns = {"np": np, "rule": rule, "Params": type(system.p)}
-        kern = _compile(_ensemble_source(system.n_states, fields, tuple(swept)), "kernel", ns)
-        # compile now, so that typing errors surface here; zero steps: the rule is not
-        # evaluated, so a rule singular at x = 0 (e.g. 1/r of a spring pendulum, which
-        # numba would raise ZeroDivisionError for) is not mistaken for an uncompilable one
-        n = system.n_states
-        kern(np.zeros((n, 1)), system.p, np.zeros((max(len(swept), 1), 1)), 0.0, 1e-3, 0, 1,
-             np.zeros((n, 2, 1)), 1e300, np.zeros(1, dtype=np.bool_))
+        kern = _compile(source(fields, swept), "kernel", ns)
+        trial(kern, system.n_states, max(len(swept), 1))
         return kern
 
-    return _cached_kernel(("ensemble", system.rule, system.n_states, fields, tuple(swept)),
-                          system.rule, build)
+    return _cached_kernel((kind, system.rule, system.n_states, fields, swept), system.rule, build)
 
 
 #: Modified Gram-Schmidt on the columns of Q, adding the log-norms to ``logs`` (source lines,
@@ -323,21 +336,15 @@ def _map_source(n):
 
 def map_kernel(mapping, swept=()):
     """Compiled iteration kernel for a discrete map (or None), like :func:`ensemble_kernel`."""
-    if not numba_available():
-        return None
-    fields = tuple(mapping.p._fields)
-
-    def build(rule):
-        src = _map_source(mapping.n_states).replace(
-            "PARAMS", _params_expr(fields, tuple(swept)) if swept else "p")
-        kern = _compile(src, "kernel", {"np": np, "rule": rule, "Params": type(mapping.p)})
-        n = mapping.n_states
-        kern(np.zeros((n, 1)) + 0.1, mapping.p, np.zeros((max(len(swept), 1), 1)) + 0.5, 1, 1,
+    def trial(kern, n, n_swept):
+        kern(np.zeros((n, 1)) + 0.1, mapping.p, np.zeros((n_swept, 1)) + 0.5, 1, 1,
              np.zeros((n, 2, 1)), 1e300, np.zeros(1, dtype=np.bool_), 0)
-        return kern
 
-    return _cached_kernel(("map", mapping.rule, mapping.n_states, fields, tuple(swept)),
-                          mapping.rule, build)
+    def source(fields, swept_):
+        return _map_source(mapping.n_states).replace(
+            "PARAMS", _params_expr(fields, swept_) if swept_ else "p")
+
+    return _member_kernel("map", mapping, swept, trial, source)
 
 
 def _map_tangent_source(n, has_jac):
