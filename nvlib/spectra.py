@@ -20,7 +20,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import check_array, check_real, check_steps_per_period
 
 __all__ = ["amplitude_spectrum", "steady_state_spectrum", "Spectrum", "HarmonicComponent",
            "HarmonicContent"]
@@ -575,7 +575,7 @@ def steady_state_spectrum(system, x0, *, n_transient=100, n_periods=64, steps_pe
     x0 = system.check_state(x0)
     n_transient = int(check_real("n_transient", n_transient, 0))
     n_periods = int(check_real("n_periods", n_periods, 1))
-    spp = int(check_real("steps_per_period", steps_per_period, 4))
+    spp = check_steps_per_period(steps_per_period)
     k = system.state_index(state)
     N = n_periods * spp
     t_start = n_transient * T
