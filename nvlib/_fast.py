@@ -42,8 +42,14 @@ def _jit_inline(func):
     return numba.njit(inline="always", cache=False, error_model="numpy")(func)
 
 
+def _tuple_of(template, n):
+    """Source of the tuple ``(template(0), ..., template(n-1))`` (a 1-tuple for n = 1), with
+    ``template`` a format string in ``i``, e.g. ``"x[{i}]"``."""
+    return "(" + ", ".join(template.format(i=i) for i in range(n)) + ("," if n == 1 else "") + ")"
+
+
 def _tuple(name, n):
-    return "(" + ", ".join(f"{name}{i}" for i in range(n)) + ("," if n == 1 else "") + ")"
+    return _tuple_of(name + "{i}", n)
 
 
 def _vars(name, n):
@@ -75,9 +81,9 @@ def _ensemble_source(n, fields, swept):
     ]
     lines += [f"            x{i} = X[{i}, j]" for i in range(n)]
     lines += [f"            {_vars('a', n)} = rule(t, {_tuple('x', n)}, pj)"]
-    lines += [f"            {_vars('b', n)} = rule(th, (" + ", ".join(f"x{i} + h2 * a{i}" for i in range(n)) + ("," if n == 1 else "") + "), pj)"]
-    lines += [f"            {_vars('c', n)} = rule(th, (" + ", ".join(f"x{i} + h2 * b{i}" for i in range(n)) + ("," if n == 1 else "") + "), pj)"]
-    lines += [f"            {_vars('d', n)} = rule(t1, (" + ", ".join(f"x{i} + h * c{i}" for i in range(n)) + ("," if n == 1 else "") + "), pj)"]
+    lines += [f"            {_vars('b', n)} = rule(th, " + _tuple_of("x{i} + h2 * a{i}", n) + ", pj)"]
+    lines += [f"            {_vars('c', n)} = rule(th, " + _tuple_of("x{i} + h2 * b{i}", n) + ", pj)"]
+    lines += [f"            {_vars('d', n)} = rule(t1, " + _tuple_of("x{i} + h * c{i}", n) + ", pj)"]
     lines += [f"            X[{i}, j] = x{i} + h6 * (a{i} + 2.0 * b{i} + 2.0 * c{i} + d{i})" for i in range(n)]
     # escape check in a separate pass every 16 steps: a branch in the member loop costs 4x
     ok = " and ".join(f"abs(X[{i}, j]) <= max_amp" for i in range(n))      # False for NaN too
@@ -88,16 +94,23 @@ def _ensemble_source(n, fields, swept):
         "                    escaped[j] = True",
     ]
     lines += [f"                    X[{i}, j] = np.nan" for i in range(n)]
-    lines += [
-        "        if (step + 1) % every == 0 or step + 1 == n_steps:",
+    lines += _store_sample_lines("(step + 1) % every == 0 or step + 1 == n_steps")
+    del x
+    return "\n".join(lines)
+
+
+def _store_sample_lines(condition):
+    """Source lines ending a step of the ensemble and map kernels: when ``condition``
+    holds, copy X into the next sample, ``samples[:, ns, :]`` (layout (n, n_samples, N));
+    then return the count of samples written."""
+    return [
+        f"        if {condition}:",
         "            ns += 1",
         "            for i in range(X.shape[0]):",
         "                for j in range(N):",
-        "                    samples[ns, i, j] = X[i, j]",
+        "                    samples[i, ns, j] = X[i, j]",
         "    return ns",
     ]
-    del x
-    return "\n".join(lines)
 
 
 def _compile(source, name, namespace):
@@ -131,26 +144,39 @@ def ensemble_kernel(system, swept=()):
         kernel(X, p, PV, t0, h, n_steps, every, samples, max_amp, escaped) -> n_samples
 
     ``X`` (n, N) is advanced in place; ``PV`` (len(swept), N) holds per-member values of
-    the swept parameters; ``samples`` (n_samples_max, n, N) receives ``X`` every ``every``
-    steps and at the end (``samples[0]`` is left to the caller).
+    the swept parameters; ``samples`` (n, n_samples_max, N) receives ``X`` every ``every``
+    steps and at the end (``samples[:, 0]`` is left to the caller).
+    """
+    def trial(kern, n, n_swept):
+        # zero steps: the rule is not evaluated, so a rule singular at x = 0 (e.g. 1/r of a
+        # spring pendulum, which numba would raise ZeroDivisionError for) is not mistaken
+        # for an uncompilable one
+        kern(np.zeros((n, 1)), system.p, np.zeros((n_swept, 1)), 0.0, 1e-3, 0, 1,
+             np.zeros((n, 2, 1)), 1e300, np.zeros(1, dtype=np.bool_))
+
+    return _member_kernel("ensemble", system, swept, trial, lambda fields, swept_:
+                          _ensemble_source(system.n_states, fields, swept_))
+
+
+def _member_kernel(kind, system, swept, trial, source):
+    """A compiled kernel looping over members (ensemble RK4, map iteration), or None.
+
+    ``source(fields, swept)`` generates its code; it is compiled once per (kind, rule,
+    n_states, parameter fields, swept) and checked by one ``trial(kernel, n, n_swept)``
+    call, so that typing errors surface here (and the rule is remembered as unsupported)
+    rather than in the caller.  None when numba is missing or cannot compile the rule.
     """
     if not numba_available():
         return None
-    fields = tuple(system.p._fields)
+    fields, swept = tuple(system.p._fields), tuple(swept)
 
     def build(rule):
         ns = {"np": np, "rule": rule, "Params": type(system.p)}
-        kern = _compile(_ensemble_source(system.n_states, fields, tuple(swept)), "kernel", ns)
-        # compile now, so that typing errors surface here; zero steps: the rule is not
-        # evaluated, so a rule singular at x = 0 (e.g. 1/r of a spring pendulum, which
-        # numba would raise ZeroDivisionError for) is not mistaken for an uncompilable one
-        n = system.n_states
-        kern(np.zeros((n, 1)), system.p, np.zeros((max(len(swept), 1), 1)), 0.0, 1e-3, 0, 1,
-             np.zeros((2, n, 1)), 1e300, np.zeros(1, dtype=np.bool_))
+        kern = _compile(source(fields, swept), "kernel", ns)
+        trial(kern, system.n_states, max(len(swept), 1))
         return kern
 
-    return _cached_kernel(("ensemble", system.rule, system.n_states, fields, tuple(swept)),
-                          system.rule, build)
+    return _cached_kernel((kind, system.rule, system.n_states, fields, swept), system.rule, build)
 
 
 #: Modified Gram-Schmidt on the columns of Q, adding the log-norms to ``logs`` (source lines,
@@ -177,8 +203,7 @@ _MGS_SOURCE = (
 
 def _tangent_source(n, k, has_jac):
     """Source of an RK4 step of (x, Q): x' = f(x), Q' = J(x) Q, with MGS renormalisation."""
-    xt = "(" + ", ".join(f"x[{i}]" for i in range(n)) + ("," if n == 1 else "") + ")"
-    st = "(" + ", ".join(f"xs[{i}]" for i in range(n)) + ("," if n == 1 else "") + ")"
+    xt, st = _tuple_of("x[{i}]", n), _tuple_of("xs[{i}]", n)
     L = [
         "def stage(t, x, Q, p, fx, fQ, eps):",
         f"    f = rule(t, {xt}, p)",
@@ -197,7 +222,7 @@ def _tangent_source(n, k, has_jac):
               "            xs[i] = x[i] + eps * Q[i, c]",
               "            xm[i] = x[i] - eps * Q[i, c]"]
         L += [f"        fp = rule(t, {st}, p)"]
-        L += [f"        fm = rule(t, " + "(" + ", ".join(f"xm[{i}]" for i in range(n)) + ("," if n == 1 else "") + "), p)"]
+        L += ["        fm = rule(t, " + _tuple_of("xm[{i}]", n) + ", p)"]
         L += [f"        fQ[{i}, c] = (fp[{i}] - fm[{i}]) / (2.0 * eps)" for i in range(n)]
     L += [
         "",
@@ -244,39 +269,51 @@ def tangent_kernel(system, k=None, *, compiled=True):
     """
     n = system.n_states
     k = n if k is None else int(k)
-    has_jac = system.has_jacobian
     use_numba = compiled and numba_available() and system.rule not in _UNSUPPORTED
-    key = ("tangent", system.rule, system._jacobian_rule, n, k, use_numba)
+    key = ("tangent", system.rule, system.jacobian_function(), n, k, use_numba)
+
+    def trial(kern):
+        kern(np.zeros(n) + 0.1, np.eye(n)[:, :k].copy(), system.p, 0.0, 1e-4, 1, 1,
+             np.zeros(k), 1e300)
+
+    return _generated_kernel(key, system, _tangent_source(n, k, system.has_jacobian),
+                             ("stage", "mgs"), trial, use_numba, "tangent")
+
+
+def _generated_kernel(key, system, source, helpers, trial, use_numba, label):
+    """The function ``kernel`` of generated ``source`` (with ``rule`` and, if the system has
+    one, ``jac`` in its namespace), cached under ``key``: compiled by numba, ``helpers``
+    inlined, when ``use_numba`` and a ``trial(kernel)`` call succeeds; else the same source
+    as plain Python (shared by the flow and map tangent kernels)."""
+    jac = system.jacobian_function()
     with _LOCK:
         if key in _CACHE:
             return _CACHE[key]
-        source = _tangent_source(n, k, has_jac)
         if use_numba:
             try:
                 import numba
                 ns = {"np": np, "rule": _jit_inline(system.rule)}
-                if has_jac:
-                    ns["jac"] = _jit_inline(system._jacobian_rule)
-                exec(compile(source, "<nvlib generated tangent>", "exec"), ns)
-                for name in ("stage", "mgs"):
+                if jac is not None:
+                    ns["jac"] = _jit_inline(jac)
+                exec(compile(source, f"<nvlib generated {label}>", "exec"), ns)
+                for name in helpers:
                     ns[name] = numba.njit(inline="always", error_model="numpy")(ns[name])
                 kern = numba.njit(ns["kernel"], error_model="numpy")
-                x = np.zeros(n) + 0.1
-                kern(x, np.eye(n)[:, :k].copy(), system.p, 0.0, 1e-4, 1, 1, np.zeros(k), 1e300)
+                trial(kern)
                 _CACHE[key] = kern
                 return kern
             except Exception:
                 pass
         ns = {"np": np, "rule": system.rule}
-        if has_jac:
-            ns["jac"] = system._jacobian_rule
-        exec(compile(source, "<nvlib generated tangent>", "exec"), ns)
+        if jac is not None:
+            ns["jac"] = jac
+        exec(compile(source, f"<nvlib generated {label}>", "exec"), ns)
         _CACHE[key] = ns["kernel"]
         return ns["kernel"]
 
 
 def _map_source(n):
-    xt = "(" + ", ".join(f"X[{i}, j]" for i in range(n)) + ("," if n == 1 else "") + ")"
+    xt = _tuple_of("X[{i}, j]", n)
     L = [
         "def kernel(X, p, PV, n_iter, every, samples, max_amp, escaped, k0):",
         "    N = X.shape[1]",
@@ -293,36 +330,25 @@ def _map_source(n):
     L += [f"                X[{i}, j] = y[{i}]" for i in range(n)]
     L += ["            else:", "                escaped[j] = True"]
     L += [f"                X[{i}, j] = np.nan" for i in range(n)]
-    L += ["        if (it + 1) % every == 0 or it + 1 == n_iter:",
-          "            ns += 1",
-          "            for i in range(X.shape[0]):",
-        "                for j in range(N):",
-        "                    samples[ns, i, j] = X[i, j]",
-          "    return ns"]
+    L += _store_sample_lines("(it + 1) % every == 0 or it + 1 == n_iter")
     return "\n".join(L)
 
 
 def map_kernel(mapping, swept=()):
     """Compiled iteration kernel for a discrete map (or None), like :func:`ensemble_kernel`."""
-    if not numba_available():
-        return None
-    fields = tuple(mapping.p._fields)
+    def trial(kern, n, n_swept):
+        kern(np.zeros((n, 1)) + 0.1, mapping.p, np.zeros((n_swept, 1)) + 0.5, 1, 1,
+             np.zeros((n, 2, 1)), 1e300, np.zeros(1, dtype=np.bool_), 0)
 
-    def build(rule):
-        src = _map_source(mapping.n_states).replace(
-            "PARAMS", _params_expr(fields, tuple(swept)) if swept else "p")
-        kern = _compile(src, "kernel", {"np": np, "rule": rule, "Params": type(mapping.p)})
-        n = mapping.n_states
-        kern(np.zeros((n, 1)) + 0.1, mapping.p, np.zeros((max(len(swept), 1), 1)) + 0.5, 1, 1,
-             np.zeros((2, n, 1)), 1e300, np.zeros(1, dtype=np.bool_), 0)
-        return kern
+    def source(fields, swept_):
+        return _map_source(mapping.n_states).replace(
+            "PARAMS", _params_expr(fields, swept_) if swept_ else "p")
 
-    return _cached_kernel(("map", mapping.rule, mapping.n_states, fields, tuple(swept)),
-                          mapping.rule, build)
+    return _member_kernel("map", mapping, swept, trial, source)
 
 
 def _map_tangent_source(n, has_jac):
-    xt = "(" + ", ".join(f"x[{i}]" for i in range(n)) + ("," if n == 1 else "") + ")"
+    xt = _tuple_of("x[{i}]", n)
     L = [
         *_MGS_SOURCE,
         "",
@@ -345,8 +371,8 @@ def _map_tangent_source(n, has_jac):
               "            for i in range(n):",
               "                xp[i] = x[i] + eps * Q[i, c]",
               "                xm[i] = x[i] - eps * Q[i, c]",
-              "            fp = rule(k0 + it, " + "(" + ", ".join(f"xp[{i}]" for i in range(n)) + ("," if n == 1 else "") + "), p)",
-              "            fm = rule(k0 + it, " + "(" + ", ".join(f"xm[{i}]" for i in range(n)) + ("," if n == 1 else "") + "), p)"]
+              "            fp = rule(k0 + it, " + _tuple_of("xp[{i}]", n) + ", p)",
+              "            fm = rule(k0 + it, " + _tuple_of("xm[{i}]", n) + ", p)"]
         L += [f"            T[{i}, c] = (fp[{i}] - fm[{i}]) / (2.0 * eps)" for i in range(n)]
     L += ["        y = rule(k0 + it, xt, p)"]
     L += [f"        x[{i}] = y[{i}]" for i in range(n)]
@@ -369,31 +395,12 @@ def map_tangent_kernel(mapping, k=None):
     """
     n = mapping.n_states
     k = n if k is None else int(k)
-    has_jac = mapping.has_jacobian
     use_numba = numba_available() and mapping.rule not in _UNSUPPORTED and \
         not getattr(mapping, "_python_only", False)
-    key = ("map-tangent", mapping.rule, mapping._jacobian_rule, n, k, use_numba)
-    with _LOCK:
-        if key in _CACHE:
-            return _CACHE[key]
-        source = _map_tangent_source(n, has_jac)
-        if use_numba:
-            try:
-                import numba
-                ns = {"np": np, "rule": _jit_inline(mapping.rule)}
-                if has_jac:
-                    ns["jac"] = _jit_inline(mapping._jacobian_rule)
-                exec(compile(source, "<nvlib generated map tangent>", "exec"), ns)
-                ns["mgs"] = numba.njit(inline="always", error_model="numpy")(ns["mgs"])
-                kern = numba.njit(ns["kernel"], error_model="numpy")
-                kern(np.zeros(n) + 0.1, np.eye(n)[:, :k].copy(), mapping.p, 1, np.zeros(k), 0, 1e300)
-                _CACHE[key] = kern
-                return kern
-            except Exception:
-                pass
-        ns = {"np": np, "rule": mapping.rule}
-        if has_jac:
-            ns["jac"] = mapping._jacobian_rule
-        exec(compile(source, "<nvlib generated map tangent>", "exec"), ns)
-        _CACHE[key] = ns["kernel"]
-        return ns["kernel"]
+    key = ("map-tangent", mapping.rule, mapping.jacobian_function(), n, k, use_numba)
+
+    def trial(kern):
+        kern(np.zeros(n) + 0.1, np.eye(n)[:, :k].copy(), mapping.p, 1, np.zeros(k), 0, 1e300)
+
+    return _generated_kernel(key, mapping, _map_tangent_source(n, mapping.has_jacobian),
+                             ("mgs",), trial, use_numba, "map tangent")

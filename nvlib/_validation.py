@@ -10,7 +10,13 @@ from numbers import Real
 
 import numpy as np
 
-__all__ = ["check_real", "check_array", "check_state"]
+__all__ = ["check_real", "check_array", "check_state", "check_steps_per_period", "check_grid",
+           "stack_states", "check_t_span", "check_tolerances", "progress_bar"]
+
+#: Fewest RK4 steps per forcing period any fixed-step tool accepts (one rule for the
+#: stroboscopic map, basins, sweeps, orbit diagrams and spectra): below 4 steps the step
+#: is longer than a quarter period and RK4 is not even qualitatively right.
+MIN_STEPS_PER_PERIOD = 4
 
 
 def _fmt_range(low, high, low_open, high_open):
@@ -71,3 +77,74 @@ def check_state(name, value, n_states, state_names=None):
             f"`{name}` must have {n_states} components{names}, got {arr.shape[0]}."
         )
     return arr
+
+
+def check_steps_per_period(value, name="steps_per_period"):
+    """Return ``value`` as an int after checking it is a whole number >= 4.
+
+    The one rule of every fixed-step tool that samples a forcing period (the RK4 step is
+    dt = T / steps_per_period): see :data:`MIN_STEPS_PER_PERIOD`.
+    """
+    v = check_real(name, value, MIN_STEPS_PER_PERIOD)
+    if v != int(v):
+        raise ValueError(f"`{name}` must be a whole number of steps >= {MIN_STEPS_PER_PERIOD}, "
+                         f"got {value!r}.")
+    return int(v)
+
+
+def check_grid(xlim, ylim, n):
+    """Validate a rectangular grid: increasing finite ``xlim``/``ylim``, ``n`` points per axis.
+
+    ``n`` is an int or a pair ``(nx, ny)``, each >= 2.  Returns
+    ``(x0, x1), (y0, y1), (nx, ny)`` (floats and ints).
+    """
+    nx, ny = (n, n) if np.ndim(n) == 0 else n
+    nx, ny = int(check_real("n", nx, 2)), int(check_real("n", ny, 2))
+    x0, x1 = check_array("xlim", xlim, shape=(2,))
+    y0, y1 = check_array("ylim", ylim, shape=(2,))
+    if not (x1 > x0 and y1 > y0):
+        raise ValueError(f"`xlim` and `ylim` must be increasing ranges (a, b) with b > a, got "
+                         f"{tuple(np.ravel(xlim))} and {tuple(np.ravel(ylim))}.")
+    return (float(x0), float(x1)), (float(y0), float(y1)), (nx, ny)
+
+
+def stack_states(values, shape):
+    """A rule's output (an array, or a tuple of arrays/scalars) as a float array of ``shape``.
+
+    ``shape`` is ``(n_states, N)``: scalars in a tuple are broadcast to the N members (a
+    rule returning ``(v, 0.0)`` for an ensemble).
+    """
+    if isinstance(values, np.ndarray):
+        return np.broadcast_to(values.astype(float, copy=False), shape)
+    return np.stack([np.broadcast_to(np.asarray(v, dtype=float), shape[1:]) for v in values])
+
+
+def check_t_span(t_span):
+    """``(t0, tf)`` from a time horizon: a duration ``T > 0`` (from t = 0) or a pair
+    ``(t0, tf)`` with ``tf != t0`` (the ``t_span`` of the argument vocabulary)."""
+    if np.ndim(t_span) == 0:
+        return 0.0, check_real("t_span", t_span, 0, low_open=True)
+    span = check_array("t_span", t_span, ndim=1)
+    if span.size != 2:
+        raise ValueError(f"`t_span` must be (t0, tf) or a positive duration, got {t_span!r}.")
+    t0, tf = float(span[0]), float(span[1])
+    if tf == t0:
+        raise ValueError("`t_span` must have tf != t0.")
+    return t0, tf
+
+
+def check_tolerances(rtol, atol, tol=None):
+    """``rtol`` in (0, 1), ``atol`` > 0 and, when given, ``tol`` in (0, 1), as floats."""
+    out = (check_real("rtol", rtol, 0, 1, low_open=True, high_open=True),
+           check_real("atol", atol, 0, low_open=True))
+    if tol is None:
+        return out
+    return out + (check_real("tol", tol, 0, 1, low_open=True, high_open=True),)
+
+
+def progress_bar(iterable, enabled, total=None, desc=None):
+    """``iterable`` wrapped in a tqdm progress bar when ``enabled`` (tqdm imported then)."""
+    if not enabled:
+        return iterable
+    from tqdm.auto import tqdm
+    return tqdm(iterable, total=total, desc=desc, leave=False)

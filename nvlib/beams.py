@@ -19,7 +19,6 @@ from dataclasses import dataclass
 from functools import lru_cache
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ._validation import check_array, check_real
 
@@ -49,7 +48,11 @@ _ALIASES = {
 _RIGID_BODY = {"free-free": 2, "hinged-free": 1}
 
 
-def _end_condition(bc):
+def end_condition(bc):
+    """The validated name of an end condition (one of :data:`END_CONDITIONS`, any case).
+
+    Raises ``ValueError`` naming ``bc`` for anything else.
+    """
     if not isinstance(bc, str):
         raise ValueError(f"`bc` must be a string, one of {END_CONDITIONS}, got {bc!r}.")
     key = bc.strip().lower().replace("_", "-").replace(" ", "-")
@@ -84,7 +87,7 @@ def characteristic_equation(bc, lam, mass_ratio=0.0):
     With a tip mass ``mass_ratio`` = M / (rho A L) on a cantilever:
     1 + cos cosh + mu lam (cos sinh - sin cosh) = 0, evaluated divided by cosh.
     """
-    bc = _end_condition(bc)
+    bc = end_condition(bc)
     mu = _mass_ratio(bc, mass_ratio)
     lam = np.asarray(lam, dtype=float)
     with np.errstate(over="ignore"):        # cosh overflows beyond lam ~ 710: sech = 0 exactly
@@ -124,7 +127,7 @@ def beam_roots(bc, n_modes=3, *, mass_ratio=0.0, include_rigid_body=False):
     >>> beam_roots("cantilever", 2).round(4)
     array([1.8751, 4.6941])
     """
-    bc = _end_condition(bc)
+    bc = end_condition(bc)
     mu = _mass_ratio(bc, mass_ratio)
     n_modes = int(check_real("n_modes", n_modes, 1))
     n_rigid = _RIGID_BODY.get(bc, 0) if include_rigid_body else 0
@@ -137,6 +140,7 @@ def beam_roots(bc, n_modes=3, *, mass_ratio=0.0, include_rigid_body=False):
         vals = characteristic_equation(bc, grid, mu)
         idx = np.flatnonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) < 0)
         for i in idx[:n_flex]:
+            from scipy.optimize import brentq
             roots.append(brentq(lambda z: float(characteristic_equation(bc, z, mu)),
                                 grid[i], grid[i + 1], xtol=1e-14, rtol=1e-14))
     return np.array(roots[:n_modes])
@@ -299,7 +303,7 @@ def beam_modes(bc, n_modes=4, *, mass_ratio=0.0, include_rigid_body=False, norma
     """
     if normalize not in ("max", "mass"):
         raise ValueError(f"`normalize` must be 'max' or 'mass', got {normalize!r}.")
-    bc = _end_condition(bc)
+    bc = end_condition(bc)
     mu = _mass_ratio(bc, mass_ratio)
     lam = beam_roots(bc, n_modes, mass_ratio=mu, include_rigid_body=include_rigid_body)
     residuals = np.array([0.0 if l == 0 else _shape_coefficients(bc, l, mu)[1] for l in lam])

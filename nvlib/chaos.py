@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import check_array, check_real, progress_bar
 
 __all__ = ["lyapunov_spectrum", "LyapunovSpectrum", "largest_lyapunov_exponent",
            "LargestLyapunov", "orbit_diagram", "OrbitDiagram"]
@@ -156,8 +156,7 @@ def lyapunov_spectrum(system, x0, t_span, *, dt=0.01, t_transient=0.0, n_exponen
     chunks = np.diff(np.linspace(0, n_total, min(n_history, n_total) + 1).astype(int))
     times, hist = [], []
     done_total = 0
-    from .sweeps import _progress
-    for m in _progress(chunks, progress, len(chunks), "Lyapunov"):
+    for m in progress_bar(chunks, progress, len(chunks), "Lyapunov"):
         if m == 0:
             continue
         done = advance(int(m), t_start + done_total * step_unit)
@@ -384,8 +383,7 @@ def orbit_diagram(system, param, values, x0=None, *, n_transient=200, n_record=1
     """
     from .maps import StroboscopicMap
     values = check_array("values", values, ndim=1)
-    if param not in system.params:
-        raise ValueError(f"Unknown parameter `param` = {param!r}; parameters are {tuple(system.params)}.")
+    system.check_param(param)
     n_transient = int(check_real("n_transient", n_transient, 0))
     n_record = int(check_real("n_record", n_record, 1))
     n = system.n_states
@@ -418,9 +416,9 @@ def orbit_diagram(system, param, values, x0=None, *, n_transient=200, n_record=1
                     for i, v in enumerate(values)]
             parts = map_parameters(_one_section, jobs, executor=executor, progress=progress,
                                    desc="orbit diagram")
-            pts = np.concatenate([p[0] for p in parts], axis=2)
+            pts = np.concatenate([p[0] for p in parts], axis=2)      # (n, n_samples, N)
             esc = np.concatenate([p[1] for p in parts])
-    points = np.transpose(pts, (2, 0, 1))[:, -n_record:, :]
+    points = np.transpose(pts, (2, 1, 0))[:, -n_record:, :]
     return OrbitDiagram(param=param, values=values, points=points, escaped=esc,
                         states=system.states)
 

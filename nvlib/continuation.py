@@ -27,10 +27,9 @@ from collections import OrderedDict
 from dataclasses import dataclass, replace
 
 import numpy as np
-from scipy.optimize import brentq
 
 from ._validation import check_array, check_real
-from .floquet import _integrate
+from .floquet import simulate_variational
 from .results import ResponseCurve
 from .systems import System
 
@@ -597,6 +596,7 @@ def _refine(tr, a, b, key, method, refine):
         try:
             if fb == 0:
                 return b.y.copy(), b.ev.copy(), True
+            from scipy.optimize import brentq
             s = brentq(psi, 0.0, S, xtol=1e-12, rtol=4 * np.finfo(float).eps, maxiter=60)
             p = found.get(s) or point(s)
             return p.y, p.ev, True
@@ -946,12 +946,10 @@ def continuation(F, x0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
 def _system_param(system, param, lam_range):
     if not isinstance(system, System):
         raise ValueError(f"`system` must be an nvlib System, got {type(system).__name__}.")
-    if param not in system.params:
-        raise ValueError(f"Unknown parameter `param` = {param!r}; parameters are "
-                         f"{tuple(system.params)}.")
+    system.check_param(param)
     lam0 = system.params[param]
     lo, hi = _check_range(lam_range, lam0)
-    spec = type(system)._specs.get(param) if hasattr(type(system), "_specs") else None
+    spec = system.param_spec(param)
     if spec is not None:          # stay where the parameter is valid
         if spec.low > lo:
             lo = spec.low + (1e-12 * max(1.0, abs(spec.low)) if spec.low_open else 0.0)
@@ -1170,12 +1168,15 @@ def continue_periodic_orbits(system, param, x0, lam_range, *, t0=0.0, rtol=1e-10
         if s is not None and s.period is not None and a is not None \
                 and a.period is not None and b.period is not None and np.all(np.isfinite(u)):
             T = s.period
-            flow = _integrate(s, u, t0, T, rtol=rtol, atol=atol, variational=True,
-                              dfdp=(a.p, b.p, h), max_amplitude=max_amplitude)
-            if flow.ok:
+            def dfdp(t, x, a=a, b=b, h=h):       # df/dlam, central difference
+                return (b.rhs(t, x) - a.rhs(t, x)) / h
+            flow = simulate_variational(s, u, (t0, t0 + T), dfdp=dfdp, rtol=rtol, atol=atol,
+                                        max_amplitude=max_amplitude)
+            if flow.success:
                 dT = (b.period - a.period) / h
-                Fl = flow.S + s.rhs(t0 + T, flow.final_state) * dT
-                out = (flow.final_state - u, np.column_stack([flow.M - np.eye(n), Fl]))
+                Fl = flow.sensitivity + s.rhs(t0 + T, flow.final_state) * dT
+                out = (flow.final_state - u,
+                       np.column_stack([flow.fundamental_matrix - np.eye(n), Fl]))
         cache[key] = out
         if len(cache) > 8:
             cache.popitem(last=False)

@@ -40,7 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import check_array, check_real
-from .beams import _end_condition, beam_modes
+from .beams import end_condition, beam_modes
 from .systems import System
 
 __all__ = ["GalerkinModes", "ReducedModel", "ReducedSystem", "galerkin_modes",
@@ -228,7 +228,7 @@ def galerkin_modes(bc, n_modes, *, mass_ratio=0.0, n_quad=2001):
     >>> np.allclose(modes.mass_gram, np.eye(2))
     True
     """
-    bc = _end_condition(bc)
+    bc = end_condition(bc)
     n_modes = _modes_count(n_modes)
     mu = check_real("mass_ratio", mass_ratio, 0.0)
     n_quad = _quad_count(n_quad)
@@ -298,7 +298,7 @@ class ReducedSystem(System):
     """
 
     def __init__(self, model, rule, params, name):
-        super().__init__(rule, model._state_names(), params, name=name)
+        super().__init__(rule, model.state_names, params, name=name)
         object.__setattr__(self, "model", model)
 
     @property
@@ -400,7 +400,9 @@ class ReducedModel:
         L = check_real("L", L, 0, low_open=True)
         return self.frequencies * math.sqrt(E * I / (rho_A * L**4))
 
-    def _state_names(self):
+    @property
+    def state_names(self):
+        """Names of the reduced states: q1..qn, then q1_dot..qn_dot."""
         q = [f"q{i + 1}" for i in range(self.n_modes)]
         return tuple(q + [s + "_dot" for s in q])
 
@@ -555,7 +557,7 @@ def reduce_stretched_beam(bc, n_modes, *, stretching=0.5, axial_load=0.0, n_quad
     >>> round(float(beam.effective_nonlinearity()[0] / beam.frequencies[0]), 10)   # 3/16
     0.1875
     """
-    bc = _end_condition(bc)
+    bc = end_condition(bc)
     if bc not in _IMMOVABLE:
         raise ValueError(f"`bc` = {bc!r}: mid-plane stretching needs both ends fixed "
                          f"(w = 0, immovable); use one of {_IMMOVABLE}.")

@@ -388,7 +388,7 @@ class _AFT:
 
     def partials(self, sys_, t, u, v):
         """(dg/du, dg/dv) at the samples: analytic Jacobian if any, else differences."""
-        jr = sys_._jacobian_rule
+        jr = sys_.jacobian_function()
         if jr is not None:
             try:
                 with np.errstate(all="ignore"):

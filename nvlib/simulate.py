@@ -8,7 +8,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from ._validation import check_array, check_real
 
@@ -182,9 +181,11 @@ def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
     user_events = [] if events is None else (list(events) if isinstance(events, (list, tuple)) else [events])
     options = {}
     if system.has_jacobian and method in ("Radau", "BDF", "LSODA"):
-        options["jac"] = lambda t, x: system._jacobian_rule(t, x, p)
+        jac_rule = system.jacobian_function()
+        options["jac"] = lambda t, x: jac_rule(t, x, p)
 
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        from scipy.integrate import solve_ivp
         sol = solve_ivp(fun, (t0, tf), x0, method=method, t_eval=t_eval, rtol=rtol, atol=atol,
                         max_step=max_step, events=[escape] + user_events, **options)
 

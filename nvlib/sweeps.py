@@ -205,8 +205,7 @@ def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n
     [('jump', 1.26)]
     """
     values = check_array("values", values, ndim=1)
-    if param not in system.params:
-        raise ValueError(f"Unknown parameter `param` = {param!r}; parameters are {tuple(system.params)}.")
+    system.check_param(param)
     if direction not in ("up", "down"):
         raise ValueError(f"`direction` must be 'up' or 'down', got {direction!r}.")
     values = np.sort(values) if direction == "up" else np.sort(values)[::-1]
@@ -231,7 +230,7 @@ def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n
             if not run.success:
                 success, message = False, f"stopped at {param} = {val:g}: {run.message}"
                 break
-            xs = run.x[n_transient * steps_per_period:, idx, 0]
+            xs = run.x[idx, n_transient * steps_per_period:, 0]
             final = run.final_state[:, 0]
         else:
             traj = simulate(sys_v, x, (0.0, (n_transient + n_record) * T),
