@@ -23,6 +23,7 @@ __all__ = [
     "LinearSDOF", "TunedAbsorber", "DoublePendulum", "SpringPendulum", "Pendulum",
     "Duffing", "QuadraticCubicOscillator", "WeaklyForcedDuffing", "StronglyForcedDuffing",
     "MultiFrequencyDuffing", "Rayleigh", "VanDerPol", "Hill", "Mathieu", "DuffingMathieu", "Lorenz",
+    "HopfLienard", "WeakFreeOscillator", "DecayLawOscillator",
     "COMMON_EQUATIONS",
 ]
 
@@ -656,3 +657,128 @@ COMMON_EQUATIONS = {
         (DuffingMathieu(omega_n=1.0, eps=0.1, f1=1.0, Omega1=2.0, alpha=1.0, f2=0.5, Omega2=1.0),
          (0.1, 0.0), 100.0),
 }
+
+
+# ---------------------------------------------------------------------------------------
+# Free oscillators of the perturbation lectures (Module 3)
+# ---------------------------------------------------------------------------------------
+class HopfLienard(Model):
+    """Liénard oscillator with a Hopf bifurcation at mu = 0: x'' - (mu + c x^2 - x^4) x' + x = 0.
+
+    Lecture 19 (3.9).  States ``x`` and ``y = x'``.  The origin has the eigenvalues
+    mu/2 +/- i sqrt(1 - mu^2/4): it loses stability at mu = 0 with omega = 1.  First-order
+    averaging gives r' = r (mu/2 + c r^2/8 - r^4/16), so the limit cycles have the
+    amplitudes r^2 = c +/- sqrt(c^2 + 8 mu) (the + root stable); for c < 0 and small mu > 0
+    the cycle radius is 2 sqrt(mu/(-c)) to leading order (supercritical, first Lyapunov
+    coefficient c/8), for c > 0 the bifurcation is subcritical and the quintic term -x^4 x'
+    keeps the motion bounded.
+
+    Examples
+    --------
+    >>> sys = HopfLienard(mu=0.05, c=-1.0)
+    >>> sys.rhs(0.0, [1.0, 0.5])
+    array([ 0.5  , -1.975])
+    """
+
+    states = ("x", "y")
+    parameters = (
+        Param("mu", 0.05, low=-1.0, high=1.0, doc="linear (negative) damping: bifurcation parameter"),
+        Param("c", -1.0, low=-10.0, high=10.0, doc="cubic damping coefficient (c < 0 supercritical)"),
+    )
+
+    @staticmethod
+    def rule(t, x, p):
+        x_, y_ = x
+        return (y_, -x_ + (p.mu + p.c * x_ * x_ - x_ * x_ * x_ * x_) * y_)
+
+    @staticmethod
+    def jacobian_rule(t, x, p):
+        x_, y_ = x
+        return ((0.0, 1.0), (-1.0 + (2 * p.c * x_ - 4 * x_ * x_ * x_) * y_,
+                             p.mu + p.c * x_ * x_ - x_ * x_ * x_ * x_))
+
+    def cycle_amplitudes(self):
+        """Limit-cycle amplitudes of first-order averaging, r^2 = c +/- sqrt(c^2 + 8 mu).
+
+        Returns ``(stable, unstable)``: each an amplitude or NaN when that cycle does not
+        exist.
+        """
+        mu, c = self.p.mu, self.p.c
+        disc = c * c + 8 * mu
+        if disc < 0:
+            return float("nan"), float("nan")
+        hi, lo = c + math.sqrt(disc), c - math.sqrt(disc)
+        return (math.sqrt(hi) if hi > 0 else float("nan"),
+                math.sqrt(lo) if lo > 0 else float("nan"))
+
+
+class WeakFreeOscillator(Model):
+    """Free weakly nonlinear oscillators of lecture 14 (3.4), one rule with switches.
+
+    u'' + u = eps (-2 mu u' - k3 u^3 + cv (1 - u^2) u' + cr (u' - u'^3)):
+    ``k3 = 1`` the damped Duffing, ``cv = 1`` van der Pol, ``cr = 1`` Rayleigh (Eq. 1.3.11),
+    each with the added viscous damping 2 eps mu u' (omega0 = 1).  States ``u``, ``v = u'``.
+    With k3 = cv = cr = 0 it is the damped linear oscillator, zeta = eps mu:
+    u = a0 exp(-zeta t) (cos(omega_d t) + zeta/omega_d sin(omega_d t)) from (a0, 0),
+    omega_d = sqrt(1 - zeta^2).
+
+    Examples
+    --------
+    >>> WeakFreeOscillator(eps=0.1, mu=0.5, k3=1.0).rhs(0.0, [1.0, 0.0])
+    array([ 0. , -1.1])
+    """
+
+    states = ("u", "v")
+    parameters = (
+        Param("eps", 0.1, **_NONNEG, doc="small parameter"),
+        Param("mu", 0.0, **_NONNEG, doc="added viscous damping (2 eps mu u')"),
+        Param("k3", 1.0, doc="cubic stiffness switch (Duffing)"),
+        Param("cv", 0.0, doc="van der Pol switch"),
+        Param("cr", 0.0, doc="Rayleigh switch"),
+    )
+
+    @staticmethod
+    def rule(t, x, p):
+        u_, v_ = x
+        return (v_, -u_ + p.eps * (-2.0 * p.mu * v_ - p.k3 * u_ * u_ * u_
+                                   + p.cv * (1.0 - u_ * u_) * v_ + p.cr * (v_ - v_ * v_ * v_)))
+
+    @staticmethod
+    def jacobian_rule(t, x, p):
+        u_, v_ = x
+        return ((0.0, 1.0),
+                (-1.0 + p.eps * (-3.0 * p.k3 * u_ * u_ - 2.0 * p.cv * u_ * v_),
+                 p.eps * (-2.0 * p.mu + p.cv * (1.0 - u_ * u_) + p.cr * (1.0 - 3.0 * v_ * v_))))
+
+
+class DecayLawOscillator(Model):
+    """Free oscillators of lecture 17 (3.7): the damping laws of averaging, one rule.
+
+    u'' + u = eps (-2 kv u' - kq u' abs(u') - kc sign(u') + kp (1 - u^2) u') (omega0 = 1):
+    viscous (kv), quadratic (kq), Coulomb friction (kc) and van der Pol (kp).  States
+    ``u``, ``v = u'``.  First-order averaging gives the amplitude laws a0 exp(-eps kv t),
+    a0 / (1 + 4 eps kq a0 t / (3 pi)), a0 - 2 eps kc t / pi and, for kp = 1,
+    2 / sqrt(1 + (4/a0^2 - 1) exp(-eps t)).  Coulomb friction alone is solvable exactly:
+    each half-cycle lasts pi and lowers the turning-point amplitude by 2 eps kc (4F/k per
+    cycle); the motion sticks at the first turning point with abs(u) <= eps kc (F/k).
+
+    Examples
+    --------
+    >>> DecayLawOscillator(eps=0.1, kv=0.0, kc=1.0).rhs(0.0, [1.0, 0.5])
+    array([ 0.5, -1.1])
+    """
+
+    states = ("u", "v")
+    parameters = (
+        Param("eps", 0.1, **_NONNEG, doc="small parameter"),
+        Param("kv", 1.0, **_NONNEG, doc="viscous damping coefficient (2 eps kv u')"),
+        Param("kq", 0.0, **_NONNEG, doc="quadratic damping coefficient"),
+        Param("kc", 0.0, **_NONNEG, doc="Coulomb friction force (per unit mass, / eps)"),
+        Param("kp", 0.0, doc="van der Pol self-excitation"),
+    )
+
+    @staticmethod
+    def rule(t, x, p):
+        u_, v_ = x
+        return (v_, -u_ + p.eps * (-2.0 * p.kv * v_ - p.kq * v_ * np.abs(v_)
+                                   - p.kc * np.sign(v_) + p.kp * (1.0 - u_ * u_) * v_))
