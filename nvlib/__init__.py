@@ -9,8 +9,9 @@ from .systems import Model, Param, System, numerical_jacobian
 from .models import (COMMON_EQUATIONS, DoublePendulum, Duffing, DuffingMathieu, Hill,
                      LinearSDOF, Mathieu, MultiFrequencyDuffing, Pendulum,
                      QuadraticCubicOscillator, Rayleigh, StronglyForcedDuffing, TunedAbsorber,
-                     VanDerPol, WeaklyForcedDuffing, Lorenz, SpringPendulum)
-from .simulate import Oscillation, Trajectory, measure_oscillation, simulate
+                     VanDerPol, WeaklyForcedDuffing, Lorenz, SpringPendulum,
+                     HopfLienard, WeakFreeOscillator, DecayLawOscillator)
+from .simulate import Oscillation, Trajectory, measure_oscillation, sampled_maxima, simulate
 from .ensemble import EnsembleResult, integrate_ensemble
 from .linear import (ModalAnalysis, ModalResponse, damping_ratio, damping_regime,
                      forced_response, free_response, harmonic_response,

@@ -12,7 +12,7 @@ from scipy.integrate import solve_ivp
 
 from ._validation import check_array, check_real
 
-__all__ = ["simulate", "Trajectory", "measure_oscillation", "Oscillation"]
+__all__ = ["simulate", "Trajectory", "measure_oscillation", "Oscillation", "sampled_maxima"]
 
 
 @dataclass(frozen=True, repr=False)
@@ -232,23 +232,37 @@ class Oscillation:
         Values at the minima.
     period : float
         Mean spacing of the maxima, (t_max[-1] - t_max[0]) / (len(t_max) - 1), in s;
-        NaN unless ``success``.
+        NaN with fewer than two maxima or a failed simulation.
     frequency : float
-        2 pi / period in rad/s (NaN unless ``success``).
+        2 pi / period in rad/s (NaN with the period).
     amplitude : float
         Half the peak-to-peak excursion, (mean(x_max) - mean(x_min)) / 2, in the unit of
         the observed state (NaN without a maximum and a minimum).
     observe : str
         Name of the observed state.
     trajectory : Trajectory
-        The simulation the extrema were located on.
+        The simulation the extrema were located on (it ends at ``t_stop`` when the
+        oscillation stopped).
     success : bool
-        True when at least two maxima were found on a successful simulation.
+        True when at least two maxima were found on a successful simulation, or when the
+        oscillation stopped (``status="stopped"``).
     status : str
-        ``"measured"``, ``"too_few_maxima"`` or the status of a failed simulation
-        (``"escaped"``, ``"failed"``).
+        ``"measured"``, ``"stopped"``, ``"too_few_maxima"`` or the status of a failed
+        simulation (``"escaped"``, ``"failed"``).
     message : str
         Human-readable reason.
+    t_turn : ndarray
+        Times of all turning points (maxima and minima merged, in time order) in s.
+    x_turn : ndarray
+        The observed state at the turning points; ``a_turn = abs(x_turn)`` are the
+        amplitudes about x = 0.
+    t_stop : float
+        Time of the turning point at which the oscillation stopped (the first with
+        ``abs(x) <= stop_amplitude``), in s; NaN when it did not stop.
+    x_stop : ndarray or None
+        The full state at ``t_stop`` (None when it did not stop).
+    stop_amplitude : float
+        The threshold used (NaN when none was given).
     """
 
     t_max: np.ndarray
@@ -263,11 +277,27 @@ class Oscillation:
     success: bool
     status: str
     message: str
+    t_turn: np.ndarray = field(default_factory=lambda: np.empty(0))
+    x_turn: np.ndarray = field(default_factory=lambda: np.empty(0))
+    t_stop: float = float("nan")
+    x_stop: np.ndarray | None = None
+    stop_amplitude: float = float("nan")
 
     def __repr__(self):
+        stop = f", stopped at t={self.t_stop:.6g}" if self.stopped else ""
         return (f"Oscillation({self.observe!r}: {self.t_max.size} maxima, "
-                f"frequency={self.frequency:.8g}, amplitude={self.amplitude:.6g}, "
+                f"frequency={self.frequency:.8g}, amplitude={self.amplitude:.6g}{stop}, "
                 f"status={self.status!r})")
+
+    @property
+    def a_turn(self):
+        """Amplitudes at the turning points, ``abs(x_turn)`` (about x = 0)."""
+        return np.abs(self.x_turn)
+
+    @property
+    def stopped(self):
+        """True when the oscillation stopped at ``t_stop``."""
+        return bool(np.isfinite(self.t_stop))
 
     def plot(self, ax=None, **kwargs):
         """Plot the observed state against time with its maxima and minima marked.
@@ -285,20 +315,189 @@ class Oscillation:
         return artists
 
 
-def measure_oscillation(system, x0, t_span, *, observe=0, rtol=1e-11, atol=1e-12, t_transient=0.0,
-                        n_points=2001, method="DOP853"):
-    r"""Maxima, minima, period and frequency of one state of a simulated oscillation.
+def sampled_maxima(t, x):
+    """Local maxima of a uniformly sampled signal, refined by a parabola through three samples.
 
-    The system is integrated once with :func:`simulate` from ``x0`` over (0, t_span).  An
-    extremum of the observed state x_i is a zero of its rate of change, the i-th component
+    For a maximum at sample k (x[k-1] < x[k] >= x[k+1]) the parabola through the three
+    samples peaks at s = (x[k-1] - x[k+1]) / (2 (x[k-1] - 2 x[k] + x[k+1])) steps from
+    t[k], with the value x[k] - (x[k-1] - x[k+1]) s / 4; exact for a parabola, error
+    O(h^3) for a smooth signal sampled at step h.
+
+    Parameters
+    ----------
+    t : array_like, shape (n,)
+        Uniform sample times (n >= 3).
+    x : array_like, shape (n,)
+        Samples.
+
+    Returns
+    -------
+    (t_peak, x_peak) : ndarrays
+        Times and values of the refined maxima (empty when there is none).
+
+    Examples
+    --------
+    >>> import numpy as np, nvlib as nv
+    >>> t = np.linspace(0, 10, 1001)
+    >>> tp, xp = nv.sampled_maxima(t, np.cos(t))
+    >>> round(float(tp[0]), 6), round(float(xp[0]), 6)
+    (6.283185, 1.0)
+    """
+    t = check_array("t", t, ndim=1)
+    x = check_array("x", x, ndim=1)
+    if x.shape != t.shape or t.size < 3:
+        raise ValueError(f"`t` and `x` must have the same shape (n,), n >= 3; got {t.shape}, "
+                         f"{x.shape}.")
+    i = np.flatnonzero((x[1:-1] > x[:-2]) & (x[1:-1] >= x[2:])) + 1
+    if i.size == 0:
+        return np.empty(0), np.empty(0)
+    xm, x0, xp = x[i - 1], x[i], x[i + 1]
+    den = xm - 2 * x0 + xp
+    s = np.where(den < 0, 0.5 * (xm - xp) / np.where(den < 0, den, -1.0), 0.0)
+    h = t[1] - t[0]
+    return t[i] + s * h, x0 - 0.25 * (xm - xp) * s
+
+
+def _rates(system, t, X, i):
+    """d x_i / dt = f_i(t, x) on the samples X (n_states, n): vectorised, else one by one."""
+    rule, p = system.rule, system.p
+    try:
+        r = np.asarray(rule(t, X, p)[i], dtype=float)
+        if r.shape == t.shape:
+            return r
+    except Exception:                                          # noqa: BLE001 - fallback
+        pass
+    return np.array([float(rule(tk, X[:, k], p)[i]) for k, tk in enumerate(t)])
+
+
+def _ensemble_member(run, n_states):
+    """Samples (n_states, n_samples) of the single member of an ensemble run."""
+    x = np.asarray(run.x)[..., 0]
+    if x.shape == (run.t.size, n_states):                       # (samples, states)
+        return x.T
+    return x                                                     # (states, samples)
+
+
+def _fixed_step_turns(system, x0, t_span, dt, i, t_start, stop):
+    """RK4 at step ``dt`` (compiled when possible); turning points by linear interpolation."""
+    from .ensemble import integrate_ensemble
+    x0 = system.check_state(x0)
+    run = integrate_ensemble(system, x0, (0.0, t_span), dt, sample_every=1, max_amplitude=1e6)
+    t = np.asarray(run.t, dtype=float)
+    X = _ensemble_member(run, system.n_states)
+    r = _rates(system, t, X, i)
+    k = np.flatnonzero(r[:-1] * r[1:] < 0)
+    s = r[k] / (r[k] - r[k + 1])
+    tt = t[k] + s * (t[k + 1] - t[k])
+    xt = X[i, k] + s * (X[i, k + 1] - X[i, k])
+    is_max = r[k] > 0
+    keep = tt > t_start
+    tt, xt, is_max, k, s = tt[keep], xt[keep], is_max[keep], k[keep], s[keep]
+    t_stop, x_stop = float("nan"), None
+    if stop is not None:
+        hit = np.flatnonzero(np.abs(xt) <= stop)
+        if hit.size:
+            j = hit[0]
+            t_stop = float(tt[j])
+            x_stop = X[:, k[j]] + s[j] * (X[:, k[j] + 1] - X[:, k[j]])
+            tt, xt, is_max = tt[: j + 1], xt[: j + 1], is_max[: j + 1]
+            before = t < t_stop
+            t, X = np.append(t[before], t_stop), np.column_stack([X[:, before], x_stop])
+    ok = bool(run.success) and np.all(np.isfinite(X))
+    traj = Trajectory(t=t, x=X, states=system.states, system=system, success=ok,
+                      status="completed" if ok else "escaped",
+                      message=("Fixed-step RK4 reached the end of t_span." if ok else
+                               "The trajectory escaped |x_i| <= 1e6 (fixed-step RK4)."),
+                      nfev=4 * max(1, int(round(t_span / dt))), extras={"dt": dt})
+    return traj, tt, xt, is_max, t_stop, x_stop
+
+
+def _adaptive_turns_until_stop(system, x0, t_span, i, t_start, stop, n_points, method, rtol,
+                               atol):
+    """solve_ivp half-cycle by half-cycle, each ended by a terminal turning-point event.
+
+    A half-cycle in direction s = sign(f_i) ends where the rate f_i has fallen to
+    s * tiny (tiny = 1e-10 max(1, abs(x0_i))), just before the turning point: the time
+    and the state there differ from the turning point by O(tiny) and O(tiny^2), and the
+    next half-cycle starts on the approach side, so that a law that switches at f_i = 0
+    (dry friction) is integrated through its switch, not stopped on it.
+    """
+    x = system.check_state(x0).astype(float)
+    rule, p = system.rule, system.p
+    grid = np.linspace(0.0, t_span, max(int(n_points), 2))
+    tiny = 1e-10 * max(1.0, abs(float(x[i])))
+    t0 = 0.0
+    ts, xs = [], []
+    tt, xt, is_max = [], [], []
+    t_stop, x_stop = float("nan"), None
+    traj = None
+    f = np.asarray(rule(t0, x, p), dtype=float)
+    r0 = float(f[i])
+    if abs(r0) <= tiny:                           # released at a turning point: look ahead
+        h = 1e-6 * max(1.0, t_span)
+        r0 = float(rule(t0 + h, x + h * f, p)[i])
+    s = 1.0 if r0 > 0 else -1.0                   # direction of the first half-cycle
+    while t0 < t_span and r0 != 0.0:              # (r0 = 0: at rest, nothing moves)
+
+        def turn(t, y, s=s):
+            return float(rule(t, y, p)[i]) - s * tiny
+        turn.terminal, turn.direction = True, -s
+        t_eval = grid[grid > t0] if ts else grid
+        seg = simulate(system, x, (t0, t_span), t_eval=t_eval, method=method, rtol=rtol,
+                       atol=atol, events=[turn])
+        traj = seg
+        ts.append(seg.t)
+        xs.append(seg.x)
+        if seg.status != "event":
+            break
+        te, ye = float(seg.t_events[0][0]), np.asarray(seg.extras["y_events"][0][0], float)
+        if te <= t0:
+            break
+        if te > t_start:
+            tt.append(te)
+            xt.append(float(ye[i]))
+            is_max.append(s > 0)
+            if abs(ye[i]) <= stop:
+                t_stop, x_stop = te, ye
+                ts.append(np.array([te]))
+                xs.append(ye[:, None])
+                break
+        t0, x, s = te, ye, -s                     # the next half-cycle runs the other way
+    if traj is None:                              # at rest from the start
+        traj = simulate(system, x, t_span, t_eval=grid, method=method, rtol=rtol, atol=atol)
+        ts, xs = [traj.t], [traj.x]
+    t = np.concatenate(ts)
+    X = np.concatenate(xs, axis=1)
+    ok = traj.success
+    status = traj.status if not ok else ("event" if np.isfinite(t_stop) else "completed")
+    full = Trajectory(t=t, x=X, states=system.states, system=system, success=ok, status=status,
+                      message=traj.message if not ok else (
+                          "Stopped at the turning point t_stop." if np.isfinite(t_stop)
+                          else "The integration reached the end of t_span."))
+    return (full, np.array(tt), np.array(xt), np.array(is_max, dtype=bool), t_stop, x_stop)
+
+
+def measure_oscillation(system, x0, t_span, *, observe=0, rtol=1e-11, atol=1e-12, t_transient=0.0,
+                        n_points=2001, method="DOP853", stop_amplitude=None, dt=None):
+    r"""Maxima, minima, turning points, period and frequency of one state of an oscillation.
+
+    The system is integrated once from ``x0`` over (0, t_span).  An extremum (turning
+    point) of the observed state x_i is a zero of its rate of change, the i-th component
     of the rule,
 
     .. math:: \frac{\mathrm d x_i}{\mathrm d t} = f_i(t, \mathbf x) = 0 ,
 
-    located by the event finder of solve_ivp (a maximum where f_i crosses zero downwards,
-    a minimum where it crosses upwards).  This works for any system, not only for the
-    states (u, v) of a second-order oscillator.  The period is the mean spacing of the
-    maxima, the frequency 2 pi / period.
+    a maximum where f_i crosses zero downwards, a minimum where it crosses upwards.  This
+    works for any system, not only for the states (u, v) of a second-order oscillator.  The
+    period is the mean spacing of the maxima, the frequency 2 pi / period.
+
+    With ``stop_amplitude`` the oscillation *stops* at the first turning point with
+    ``abs(x_i) <= stop_amplitude``: the integration ends there (``status="stopped"``,
+    ``t_stop``, ``x_stop``).  For dry (Coulomb) friction of force F on a spring k,
+    ``stop_amplitude = F/k`` is exactly the sticking condition -- at a turning point inside
+    the band the spring force no longer overcomes static friction and the mass stays at
+    ``x_stop`` for good; each half-cycle lowers the amplitude by 2F/k (4F/k per cycle).
+    For a smooth damping law it reports when the amplitude has decayed below the level.
 
     Parameters
     ----------
@@ -308,7 +507,7 @@ def measure_oscillation(system, x0, t_span, *, observe=0, rtol=1e-11, atol=1e-12
         Initial state at t = 0.
     t_span : float
         Duration of the simulation in s, > 0; it must hold at least two maxima after
-        ``t_transient``.
+        ``t_transient`` for a period.
     observe : int or str
         The observed state (index or name).
     rtol, atol : float
@@ -318,21 +517,35 @@ def measure_oscillation(system, x0, t_span, *, observe=0, rtol=1e-11, atol=1e-12
         Transient in s: extrema at t <= t_transient are ignored, 0 <= t_transient < t_span.  An extremum
         at the start itself (a release from rest) is never counted.
     n_points : int
-        Samples of the stored trajectory (used by ``.plot()`` only; 2 is fastest).
+        Samples of the stored trajectory, evenly spaced on [0, t_span] (used by
+        ``.plot()``; 2 is fastest).
     method : str
         A solve_ivp method (see :func:`simulate`).
+    stop_amplitude : float, optional
+        Level >= 0 in the unit of the observed state: the oscillation stops at the first
+        turning point (after ``t_transient``) with ``abs(x_i) <= stop_amplitude``.  The
+        adaptive integration then proceeds half-cycle by half-cycle (one solve_ivp call per
+        turning point, each ended by a terminal event just before it).
+    dt : float, optional
+        Integrate instead with classical RK4 at this fixed step (compiled by
+        :func:`integrate_ensemble` when the rule compiles; ``rtol``, ``atol``, ``method``
+        and ``n_points`` are then unused: every step is stored), locating the turning points
+        by linear interpolation of the sign change of f_i between samples (error O(dt^2)).
+        Much faster for explorers, and it steps through a non-smooth law (dry friction)
+        where an adaptive solver slows to a crawl.  0 < dt <= t_span / 10.
 
     Returns
     -------
     Oscillation
         With ``success=False`` and status ``"too_few_maxima"`` when fewer than two maxima
-        are found (``t_span`` too short, or no oscillation), or with the status of the
-        simulation when it escaped or failed.
+        are found (``t_span`` too short, or no oscillation) and it did not stop, or with
+        the status of the simulation when it escaped or failed.
 
     Raises
     ------
     ValueError
-        For a bad ``t_span``, ``t_transient``, ``observe``, tolerance or ``x0``.
+        For a bad ``t_span``, ``t_transient``, ``observe``, tolerance, ``stop_amplitude``,
+        ``dt`` or ``x0``.
 
     Examples
     --------
@@ -340,9 +553,20 @@ def measure_oscillation(system, x0, t_span, *, observe=0, rtol=1e-11, atol=1e-12
     >>> osc = nv.measure_oscillation(nv.LinearSDOF(m=1, c=0, k=4), [1.0, 0.0], 10.0)
     >>> osc.success, round(osc.period, 9), round(osc.amplitude, 9)
     (True, 3.141592654, 1.0)
+
+    Coulomb friction (F/k = 0.1): the amplitude drops by 0.2 a half-cycle and sticks.
+
+    >>> coulomb = nv.DecayLawOscillator(eps=0.1, kv=0.0, kc=1.0)
+    >>> osc = nv.measure_oscillation(coulomb, [1.0, 0.0], 40.0, stop_amplitude=0.1)
+    >>> osc.status, osc.a_turn.round(9).tolist(), round(osc.t_stop, 6)
+    ('stopped', [0.8, 0.6, 0.4, 0.2, 0.0], 15.707963)
     """
     t_span = check_real("t_span", t_span, 0.0, low_open=True)
     t_transient = check_real("t_transient", t_transient, 0.0, t_span, high_open=True)
+    if stop_amplitude is not None:
+        stop_amplitude = check_real("stop_amplitude", stop_amplitude, 0.0)
+    if dt is not None:
+        dt = check_real("dt", dt, 0.0, t_span / 10, low_open=True)
     if isinstance(observe, (bool, np.bool_)):
         raise ValueError(f"`observe` must be a state index or name, got {observe!r}.")
     if isinstance(observe, (int, np.integer)):
@@ -355,49 +579,73 @@ def measure_oscillation(system, x0, t_span, *, observe=0, rtol=1e-11, atol=1e-12
     else:
         raise ValueError(f"`observe` must be a state index 0 .. {system.n_states - 1} or one "
                          f"of the names {', '.join(system.states)}, got {observe!r}.")
-    rule, p = system.rule, system.p
-
-    def rate(t, x):
-        return float(rule(t, x, p)[i])
-
-    def maximum(t, x):
-        return rate(t, x)
-    maximum.direction = -1.0
-
-    def minimum(t, x):
-        return rate(t, x)
-    minimum.direction = 1.0
-
-    traj = simulate(system, x0, t_span, n_points=n_points, method=method, rtol=rtol, atol=atol,
-                    events=[maximum, minimum])
     t_start = t_transient if t_transient > 0 else 1e-12 * t_span
+    t_stop, x_stop = float("nan"), None
+    if dt is not None or stop_amplitude is not None:
+        if dt is not None:
+            traj, tt, xt, is_max, t_stop, x_stop = _fixed_step_turns(
+                system, x0, t_span, dt, i, t_start, stop_amplitude)
+        else:
+            traj, tt, xt, is_max, t_stop, x_stop = _adaptive_turns_until_stop(
+                system, x0, t_span, i, t_start, stop_amplitude, n_points, method, rtol, atol)
+        t_max, x_max = tt[is_max], xt[is_max]
+        t_min, x_min = tt[~is_max], xt[~is_max]
+    else:
+        rule, p = system.rule, system.p
 
-    def picked(k):
-        t = np.asarray(traj.t_events[k], dtype=float)
-        if t.size == 0:
-            return np.empty(0), np.empty(0)
-        y = np.asarray(traj.extras["y_events"][k], dtype=float).reshape(t.size, -1)
-        keep = t > t_start
-        return t[keep], y[keep, i]
+        def rate(t, x):
+            return float(rule(t, x, p)[i])
 
-    t_max, x_max = picked(0)
-    t_min, x_min = picked(1)
+        def maximum(t, x):
+            return rate(t, x)
+        maximum.direction = -1.0
+
+        def minimum(t, x):
+            return rate(t, x)
+        minimum.direction = 1.0
+
+        traj = simulate(system, x0, t_span, n_points=n_points, method=method, rtol=rtol,
+                        atol=atol, events=[maximum, minimum])
+
+        def picked(k):
+            t = np.asarray(traj.t_events[k], dtype=float)
+            if t.size == 0:
+                return np.empty(0), np.empty(0)
+            y = np.asarray(traj.extras["y_events"][k], dtype=float).reshape(t.size, -1)
+            keep = t > t_start
+            return t[keep], y[keep, i]
+
+        t_max, x_max = picked(0)
+        t_min, x_min = picked(1)
+        tt = np.concatenate([t_max, t_min])
+        xt = np.concatenate([x_max, x_min])
+        order = np.argsort(tt, kind="stable")
+        tt, xt = tt[order], xt[order]
     amplitude = (0.5 * (x_max.mean() - x_min.mean()) if t_max.size and t_min.size
                  else float("nan"))
     period = frequency = float("nan")
+    if traj.success and t_max.size >= 2:
+        period = float((t_max[-1] - t_max[0]) / (t_max.size - 1))
+        frequency = 2.0 * np.pi / period
     if not traj.success:
         success, status = False, traj.status
         message = f"The simulation did not complete: {traj.message}"
+    elif np.isfinite(t_stop):
+        success, status = True, "stopped"
+        message = (f"The oscillation stopped at t = {t_stop:.6g} s, at the turning point "
+                   f"{system.states[i]} = {x_stop[i]:.6g} (|x| <= {stop_amplitude:g}), after "
+                   f"{tt.size} turning point(s)"
+                   + ("." if t_max.size >= 2 else "; too few maxima for a period."))
     elif t_max.size < 2:
         success, status = False, "too_few_maxima"
         message = (f"Only {t_max.size} maximum/maxima of {system.states[i]!r} found in "
                    f"({t_transient:g}, {t_span:g}] s: at least two are needed (increase `t_span`).")
     else:
-        period = float((t_max[-1] - t_max[0]) / (t_max.size - 1))
-        frequency = 2.0 * np.pi / period
         success, status = True, "measured"
         message = f"Period from the mean spacing of {t_max.size} maxima."
     return Oscillation(t_max=t_max, x_max=x_max, t_min=t_min, x_min=x_min, period=period,
                        frequency=frequency, amplitude=float(amplitude),
                        observe=system.states[i], trajectory=traj, success=success,
-                       status=status, message=message)
+                       status=status, message=message, t_turn=tt, x_turn=xt, t_stop=t_stop,
+                       x_stop=x_stop,
+                       stop_amplitude=float("nan") if stop_amplitude is None else stop_amplitude)
