@@ -52,6 +52,6 @@ def __getattr__(name):
     if name in ("mechanics", "perturbation"):
         return importlib.import_module(f".{name}", __name__)
     raise AttributeError(f"module 'nvlib' has no attribute {name!r}")
-from . import plotting, widgets
+from . import figures, plotting, widgets
 
 __version__ = "0.1.0"

@@ -1,0 +1,250 @@
+"""Figures of Module 1 -- Introduction (lectures 01-03).
+
+Linear SDOF responses, FRF, tuned absorber, energy levels and the selector over the
+commonly used equations (Eqs. 1.3.7-1.3.15).
+
+Every figure is built by a function ``<name>_figure(...)`` returning a
+:class:`nvlib.figures.core.Figure`: ``draw(axes, **values)``, the data it needs and the
+table of its parameters; ``.render(**values)`` gives a static matplotlib figure.  No
+ipywidgets here: the explorers of :mod:`nvlib.widgets.m1_introduction` wrap these figures.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .core import (Figure, damping_slider, dropdown, forcing_slider, frequency_ratio_slider,
+                   int_slider, plain_log_formatter, slider, toggle_buttons)
+
+__all__ = ["free_response_figure", "frf_figure", "absorber_figure", "energy_figure",
+           "EquationFigure", "equation_figure"]
+
+
+def free_response_figure(m=1.0, k=100.0, t_span=3.0):
+    """Lecture 01 · 1.1: total response of m x'' + c x' + k x = F sin(omega t) from rest.
+
+    Controls: damping ratio, frequency ratio and force amplitude.  The closed form
+    (Eq. 1.1.19) is drawn with its steady-state part, so the transient is the gap.
+    """
+    from ..linear import forced_response, steady_state
+    wn = math.sqrt(k / m)
+    t = np.linspace(0.0, t_span, 1200)
+
+    def draw(ax, zeta, r, F):
+        c = 2 * zeta * math.sqrt(k * m)
+        omega = r * wn
+        x = forced_response(t, m, c, k, F, omega, 0.0, 0.0)
+        ss = steady_state(m, c, k, F, omega)
+        ax.plot(t, x, label="total response")
+        if np.isfinite(ss.amplitude):
+            ax.plot(t, float(ss.amplitude) * np.sin(omega * t - float(ss.phase)), "--",
+                    label="steady state")
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("x [m]")
+        ax.set_title(f"m = {m:g} kg, k = {k:g} N/m, ζ = {zeta:.3g}, ω/ωn = {r:.3g}")
+        ax.legend(loc="upper right", fontsize="small")
+
+    controls = {"zeta": damping_slider(0.1, max=2.0), "r": frequency_ratio_slider(0.5),
+                "F": forcing_slider(1.0, description="force amplitude F [N]")}
+    return Figure(draw, controls, name="free_response_figure",
+                  lecture="Lecture 01 · 1.1")
+
+
+def frf_figure():
+    """Lecture 02 · 1.2: magnification factor and phase against r for a chosen damping ratio.
+
+    The peak omega_r = omega_n sqrt(1 - 2 zeta^2) and its height are marked while
+    zeta < 1/sqrt 2.
+    """
+    from ..linear import magnification_factor, peak_magnification, phase_angle, resonance_frequency
+    r = np.linspace(0.0, 3.0, 1201)
+
+    def draw(axes, zeta):
+        ax1, ax2 = axes
+        ax1.plot(r, magnification_factor(r, zeta))
+        if 0 < zeta < 1 / math.sqrt(2):
+            rr, pk = resonance_frequency(1.0, zeta), peak_magnification(zeta)
+            ax1.plot([rr], [pk], "o", color="tab:red")
+            ax1.annotate(f"r = {rr:.3f}, X/X0 = {pk:.3g}", (rr, pk), xytext=(8, -4),
+                         textcoords="offset points", fontsize="small")
+        ax1.set_ylim(0, 6)
+        ax1.set_xlabel("r = ω/ωn")
+        ax1.set_ylabel("X / X0")
+        ax2.plot(r, np.degrees(phase_angle(r, zeta)))
+        ax2.set_ylim(0, 180)
+        ax2.set_xlabel("r = ω/ωn")
+        ax2.set_ylabel("phase φ [deg]")
+        ax1.set_title(f"ζ = {zeta:.3g}")
+
+    return Figure(draw, {"zeta": damping_slider(0.1, continuous_update=True)}, ncols=2, name="frf_figure",
+                  lecture="Lecture 02 · 1.2")
+
+
+def absorber_figure():
+    """Lecture 02 · 1.2: primary-mass amplitude with a tuned absorber (Eq. 1.2.20).
+
+    Controls: mass ratio m2/m1, tuning ratio sqrt(k2/m2)/sqrt(k1/m1) and absorber
+    damping ratio.  The response without absorber is drawn for reference.
+    """
+    from matplotlib.ticker import NullLocator
+    from ..linear import harmonic_response
+    r = np.linspace(0.3, 1.8, 900)
+
+    def draw(ax, mu, tuning, zeta2):
+        m1, k1 = 1.0, 1.0
+        m2 = mu * m1
+        k2 = m2 * tuning**2
+        c2 = 2 * zeta2 * math.sqrt(k2 * m2)
+        M = np.diag([m1, m2])
+        C = np.array([[c2, -c2], [-c2, c2]])
+        K = np.array([[k1 + k2, -k2], [-k2, k2]])
+        X = harmonic_response(M, C, K, [1.0, 0.0], r)
+        with np.errstate(divide="ignore"):
+            ax.semilogy(r, 1 / np.abs(1 - r**2), color="0.6", lw=1, label="without absorber")
+        ax.semilogy(r, np.abs(X[0]), label="primary mass, with absorber")
+        ax.axvline(tuning, color="tab:red", lw=0.8, ls=":")
+        ax.set_ylim(1e-2, 1e2)
+        ax.yaxis.set_minor_locator(NullLocator())     # minor log ticks cost 40 ms a redraw
+        ax.set_xlabel("r = ω / √(k1/m1)")
+        ax.set_ylabel("k1 X1 / F")
+        ax.set_title(f"m2/m1 = {mu:.3g}, tuning = {tuning:.3g}, ζ2 = {zeta2:.3g}")
+        ax.legend(fontsize="small", loc="lower left")
+
+    controls = {"mu": slider("mass ratio m2/m1", 0.2, 0.01, 0.5, continuous_update=True),
+                "tuning": slider("tuning ωa/ωp", 1.0, 0.6, 1.4, continuous_update=True),
+                "zeta2": damping_slider(0.0, max=0.3, description="absorber ζ2",
+                                        continuous_update=True)}
+    return Figure(draw, controls, name="absorber_figure",
+                  lecture="Lecture 02 · 1.2")
+
+
+def energy_figure(oscillator, xlim, vlim, h=1.0, h_range=None):
+    """Lecture 03 · 1.3: potential well and the phase curve of one energy level h.
+
+    Parameters
+    ----------
+    oscillator : ConservativeSDOF (or any planar system with ``potential`` and ``energy``)
+    xlim, vlim : (float, float)
+    h : float
+        Initial energy level.
+    """
+    from ..plotting import plot_energy_contours
+    xs = np.linspace(*xlim, 600)
+    Fx = oscillator.potential(xs)
+    seps = oscillator.separatrix_levels(xlim) if hasattr(oscillator, "separatrix_levels") else []
+    lo, hi = h_range if h_range is not None else (float(Fx.min()), float(max(Fx.max(), h)))
+
+    def draw(axes, h):
+        ax1, ax2 = axes
+        ax1.plot(xs, Fx, color="k")
+        ax1.axhline(h, color="tab:orange", label=f"h = {h:.3g}")
+        for s in seps:
+            ax1.axhline(s, color="tab:red", lw=0.8, ls="--")
+        ax1.fill_between(xs, Fx, h, where=Fx <= h, color="tab:orange", alpha=0.2)
+        ax1.set_xlabel("x")
+        ax1.set_ylabel("potential F(x)")
+        ax1.set_ylim(min(lo, h) - 0.1 * (hi - lo), hi + 0.2 * (hi - lo))
+        ax1.legend(fontsize="small")
+        plot_energy_contours(oscillator.energy, xlim, vlim, [h], ax=ax2, n=241,
+                             colors="tab:orange", highlight=seps)
+        ax2.set_title("phase curve at level h (red: separatrix)")
+
+    return Figure(draw, {"h": slider("energy level h", h, lo, hi, continuous_update=True)},
+                    ncols=2, name="energy_figure",
+                  lecture="Lecture 03 · 1.3")
+
+
+class EquationFigure(Figure):
+    """Lecture 03 · 1.3: one of the commonly used equations (1.3.7-1.3.15) and its response.
+
+    ``draw(axes, equation, **params)``: the time history (left) and the phase plane (right,
+    the second half darker) of the model ``equation`` (a key of ``equations``, by default
+    :data:`nvlib.models.COMMON_EQUATIONS`) with its parameters overridden by ``params``,
+    simulated from the initial state and over the duration stored with it.  The parameter
+    table holds the equation choice; :meth:`parameter_controls` gives the sliders of one
+    equation's parameters (their ranges follow from the model's parameter table).  Also
+    used in Lecture 10 · 2.7.
+
+    Parameters
+    ----------
+    equations : dict, optional
+        ``{name: (model, x0, t_span)}``.
+    n_points : int
+        Samples of each simulation, in [100, 20000].
+    """
+
+    def __init__(self, equations=None, n_points=1200):
+        from ..models import COMMON_EQUATIONS
+        self.equations = dict(COMMON_EQUATIONS if equations is None else equations)
+        if not self.equations:
+            raise ValueError("`equations` must not be empty.")
+        if not 100 <= int(n_points) <= 20000:
+            raise ValueError(f"`n_points` = {n_points!r} is outside the allowed range [100, 20000].")
+        self.n_points = int(n_points)
+        super().__init__(self._draw_equation,
+                         {"equation": dropdown(options=list(self.equations),
+                                               description="equation", width="420px")},
+                         ncols=2, figsize=(9.0, 3.4), name="equation_figure",
+                         lecture="Lecture 03 · 1.3")
+
+    def parameter_controls(self, equation):
+        """Sliders (:class:`~nvlib.figures.core.Slider`) of the parameters of ``equation``."""
+        if equation not in self.equations:
+            raise ValueError(f"Unknown `equation` {equation!r}; choose from {list(self.equations)}.")
+        model = self.equations[equation][0]
+        controls = {}
+        for spec in model.parameters:
+            d = model.params[spec.name]
+            span = max(2 * abs(d), 1.0)
+            lo = max(spec.low, 0.0) if spec.low > -math.inf else -span
+            hi = min(spec.high, lo + 2 * span if lo >= 0 else span)
+            controls[spec.name] = slider(spec.name, d, lo, hi)
+        return controls
+
+    def values_with(self, values):
+        equation = values.get("equation", self.controls["equation"].value)
+        self.controls["equation"].check("equation", equation)
+        params = self.parameter_controls(equation)
+        out = {"equation": equation, **{k: c.value for k, c in params.items()}}
+        for name, v in values.items():
+            if name == "equation":
+                continue
+            if name not in params:
+                raise ValueError(f"unknown parameter {name!r} of {equation!r}; its parameters "
+                                 f"are {list(params)}.")
+            out[name] = params[name].check(name, v)
+        return out
+
+    def draw(self, axes, equation=None, **params):
+        """Draw ``equation`` (default: the current choice) with ``params`` overridden."""
+        equation = self.controls["equation"].value if equation is None else equation
+        return self._draw_equation(axes, equation, **params)
+
+    def _draw_equation(self, axes, equation, **values):
+        from ..simulate import simulate
+        if equation not in self.equations:
+            raise ValueError(f"Unknown `equation` {equation!r}; choose from {list(self.equations)}.")
+        model, x0, t_span = self.equations[equation]
+        model = model.with_params(**values)
+        # rtol 1e-5 keeps the drawn curve within ~1e-4 of a tight solution (invisible at
+        # this size) at half the cost of 1e-7: the redraw stays under 100 ms
+        traj = simulate(model, x0, t_span, n_points=self.n_points, rtol=1e-5, atol=1e-8)
+        ax1, ax2 = axes
+        traj.plot(ax=ax1, lw=0.9)
+        half = traj.t >= traj.t[-1] / 2
+        ax2.plot(traj.x[0], traj.x[1], color="0.75", lw=0.6)
+        ax2.plot(traj.x[0][half], traj.x[1][half], lw=0.9)
+        ax2.set_xlabel(traj.states[0])
+        ax2.set_ylabel(traj.states[1])
+        ax1.set_title(model.name if traj.success else f"{model.name}: {traj.status}")
+        ax2.set_title("phase plane (second half darker)")
+
+
+def equation_figure(equations=None, n_points=1200):
+    """Lecture 03 · 1.3: pick one of Eqs. 1.3.7-1.3.15, set its parameters, see the response.
+
+    Returns an :class:`EquationFigure`; e.g.
+    ``equation_figure().render(equation="1.3.12 van der Pol", eps=0.5)``.
+    """
+    return EquationFigure(equations, n_points)
