@@ -96,3 +96,86 @@ def test_duffing_potential_wells():
     duff = nv.Duffing(alpha=-1.0, beta=1.0)
     assert duff.potential(1.0) == pytest.approx(-0.25)
     assert duff.energy(np.array([0.0, 2.0])) == pytest.approx(2.0)
+
+
+# --- the free oscillators of the perturbation lectures (moved from the explorers) --------
+
+def test_hopf_lienard_linearisation_and_cycle():
+    # at the origin: eigenvalues mu/2 +/- i sqrt(1 - mu^2/4)
+    mu = 0.02
+    sys_ = nv.HopfLienard(mu=mu, c=-1.0)
+    lam = np.linalg.eigvals(sys_.jacobian(0.0, [0.0, 0.0]))
+    np.testing.assert_allclose(sorted(lam.imag), [-math.sqrt(1 - mu**2 / 4), math.sqrt(1 - mu**2 / 4)])
+    np.testing.assert_allclose(lam.real, mu / 2)
+    # the stable cycle: first-order averaging r^2 = c + sqrt(c^2 + 8 mu), about 2 sqrt(mu)
+    # for c = -1; reached from inside and from outside
+    r_avg = math.sqrt(-1.0 + math.sqrt(1.0 + 8 * mu))
+    assert sys_.cycle_amplitudes()[0] == pytest.approx(r_avg)
+    assert r_avg == pytest.approx(2 * math.sqrt(mu), rel=2 * mu)
+    for x0 in (0.1, 0.5):
+        osc = nv.measure_oscillation(sys_, [x0, 0.0], 1200.0, t_transient=1000.0, rtol=1e-9,
+                                     atol=1e-11, n_points=2)
+        assert osc.amplitude == pytest.approx(r_avg, rel=mu)
+        assert osc.frequency == pytest.approx(1.0, abs=mu)
+
+
+def test_hopf_lienard_subcritical_cycles_and_validation():
+    stable, unstable = nv.HopfLienard(mu=-0.05, c=1.0).cycle_amplitudes()
+    assert stable**2 == pytest.approx(1 + math.sqrt(0.6)) and unstable**2 == pytest.approx(1 - math.sqrt(0.6))
+    assert np.isnan(nv.HopfLienard(mu=-0.2, c=1.0).cycle_amplitudes()[0])    # c^2 + 8 mu < 0
+    with pytest.raises(ValueError, match="mu"):
+        nv.HopfLienard(mu=2.0)
+
+
+def test_weak_free_oscillator_linear_case_is_exact():
+    # k3 = cv = cr = 0: u'' + 2 eps mu u' + u = 0, zeta = eps mu, released from (a0, 0)
+    eps, mu, a0 = 0.2, 0.5, 1.5
+    z = eps * mu
+    wd = math.sqrt(1 - z**2)
+    t = np.linspace(0.0, 20.0, 201)
+    tr = nv.simulate(nv.WeakFreeOscillator(eps=eps, mu=mu, k3=0.0), [a0, 0.0], 20.0, t_eval=t,
+                     rtol=1e-11, atol=1e-13)
+    exact = a0 * np.exp(-z * t) * (np.cos(wd * t) + z / wd * np.sin(wd * t))
+    np.testing.assert_allclose(tr.x[0], exact, atol=1e-9)
+
+
+def test_weak_free_oscillator_switches():
+    u, v = 0.7, -0.4
+    eps, mu = 0.3, 0.2
+    f = lambda **k: nv.WeakFreeOscillator(eps=eps, mu=mu, **k).rhs(0.0, [u, v])[1]   # noqa: E731
+    assert f(k3=1.0) == pytest.approx(-u - eps * (2 * mu * v + u**3))
+    assert f(k3=0.0, cv=1.0) == pytest.approx(-u + eps * (-2 * mu * v + (1 - u**2) * v))
+    assert f(k3=0.0, cr=1.0) == pytest.approx(-u + eps * (-2 * mu * v + v - v**3))
+    m = nv.WeakFreeOscillator(eps=eps, mu=mu, k3=1.0, cv=0.5, cr=0.5)
+    np.testing.assert_allclose(m.jacobian(0.0, [u, v]), nv.numerical_jacobian(m.rule, 0.0, [u, v], m.p),
+                               rtol=1e-7, atol=1e-9)
+    with pytest.raises(ValueError, match="eps"):
+        nv.WeakFreeOscillator(eps=-0.1)
+
+
+def test_decay_laws_against_closed_forms():
+    eps, a0 = 0.05, 1.0
+    # viscous: exact damped linear oscillator, zeta = eps
+    wd = math.sqrt(1 - eps**2)
+    t = np.linspace(0.0, 30.0, 301)
+    tr = nv.simulate(nv.DecayLawOscillator(eps=eps, kv=1.0), [a0, 0.0], 30.0, t_eval=t,
+                     rtol=1e-11, atol=1e-13)
+    np.testing.assert_allclose(tr.x[0], a0 * np.exp(-eps * t) * (np.cos(wd * t) + eps / wd * np.sin(wd * t)),
+                               atol=1e-9)
+    # Coulomb: exact, 2 eps per half-cycle of length pi, sticking inside abs(u) <= eps
+    osc = nv.measure_oscillation(nv.DecayLawOscillator(eps=eps, kv=0.0, kc=1.0), [a0, 0.0], 60.0,
+                                 stop_amplitude=eps)
+    n = np.arange(1, osc.t_turn.size + 1)
+    np.testing.assert_allclose(osc.a_turn, a0 - 2 * eps * n, atol=1e-8)
+    np.testing.assert_allclose(osc.t_turn, n * math.pi, atol=1e-8)
+    assert osc.status == "stopped" and osc.a_turn[-1] <= eps < osc.a_turn[-2]
+    # quadratic: the averaged law a0 / (1 + 4 eps a0 t / (3 pi)) at the turning points, O(eps)
+    osc = nv.measure_oscillation(nv.DecayLawOscillator(eps=eps, kv=0.0, kq=1.0), [a0, 0.0], 60.0)
+    law = a0 / (1 + 4 * eps * a0 * osc.t_turn / (3 * math.pi))
+    assert np.max(np.abs(osc.a_turn / law - 1)) < eps / 10
+    # van der Pol switch: the limit cycle of amplitude 2
+    osc = nv.measure_oscillation(nv.DecayLawOscillator(eps=eps, kv=0.0, kp=1.0), [0.5, 0.0], 400.0,
+                                 t_transient=350.0)
+    assert osc.amplitude == pytest.approx(2.0, rel=eps / 5)
+    with pytest.raises(ValueError, match="kc"):
+        nv.DecayLawOscillator(kc=-1.0)

@@ -176,3 +176,82 @@ def test_result_is_frozen_and_plots():
     artists = osc.plot(ax=ax)
     assert len(artists) == 3
     plt.close(fig)
+
+
+# --- turning points and stopping (lecture 17) --------------------------------------------
+
+def _damped(zeta=0.05, wn=2.0):
+    # x'' + 2 zeta wn x' + wn^2 x = 0 (m = 1)
+    return nv.LinearSDOF(m=1.0, c=2 * zeta * wn, k=wn**2)
+
+
+@pytest.mark.parametrize("dt, tol", [(None, 1e-9), (0.002, 1e-5)])
+def test_viscous_turning_points_decay_exponentially(dt, tol):
+    # from rest at a0, the turning points are at multiples of T_d / 2 and each half-cycle
+    # multiplies the amplitude by exp(-zeta wn T_d / 2) (the log decrement over two)
+    zeta, wn = 0.05, 2.0
+    wd = wn * math.sqrt(1 - zeta**2)
+    osc = nv.measure_oscillation(_damped(zeta, wn), [1.0, 0.0], 30.0, dt=dt)
+    assert osc.status == "measured" and not osc.stopped
+    n = np.arange(1, osc.t_turn.size + 1)
+    np.testing.assert_allclose(osc.t_turn, n * math.pi / wd, rtol=tol, atol=tol)
+    np.testing.assert_allclose(osc.a_turn, np.exp(-zeta * wn * n * math.pi / wd), rtol=tol)
+    np.testing.assert_allclose(osc.x_max[1:] / osc.x_max[:-1], math.exp(-zeta * wn * 2 * math.pi / wd),
+                               rtol=tol)
+    assert np.all(np.sign(osc.x_turn) == (-1.0) ** n)       # minima and maxima alternate
+    assert osc.period == pytest.approx(2 * math.pi / wd, rel=tol)
+
+
+def test_viscous_stop_when_amplitude_falls_below_a_level():
+    zeta, wn, level = 0.05, 2.0, 0.3
+    wd = wn * math.sqrt(1 - zeta**2)
+    step = zeta * wn * math.pi / wd                         # log decrement per half-cycle
+    n_stop = math.ceil(math.log(1.0 / level) / step)
+    osc = nv.measure_oscillation(_damped(zeta, wn), [1.0, 0.0], 60.0, stop_amplitude=level)
+    assert osc.status == "stopped" and osc.success and osc.stopped
+    assert osc.t_turn.size == n_stop
+    assert osc.t_stop == pytest.approx(n_stop * math.pi / wd, rel=1e-9)
+    assert abs(osc.x_stop[0]) == pytest.approx(math.exp(-n_stop * step), rel=1e-8)
+    assert np.all(osc.a_turn[:-1] > level) and osc.a_turn[-1] <= level
+    assert osc.trajectory.t[-1] == pytest.approx(osc.t_stop)          # integration ends there
+    assert "stopped" in repr(osc)
+
+
+@pytest.mark.parametrize("dt, tol", [(None, 1e-8), (0.005, 2e-3)])   # RK4: O(dt) at a switch
+def test_coulomb_friction_drops_4F_over_k_per_cycle_and_sticks(dt, tol):
+    # u'' + u = -eps sign(u'): F/k = eps; each half-cycle lasts pi and lowers the amplitude
+    # by 2 F/k; the mass sticks at the first turning point with abs(u) <= F/k
+    eps, a0 = 0.1, 1.05
+    coulomb = nv.DecayLawOscillator(eps=eps, kv=0.0, kc=1.0)
+    osc = nv.measure_oscillation(coulomb, [a0, 0.0], 40.0, stop_amplitude=eps, dt=dt)
+    n = np.arange(1, 6)                                    # 0.85, 0.65, 0.45, 0.25, 0.05
+    assert osc.status == "stopped"
+    np.testing.assert_allclose(osc.a_turn, a0 - 2 * eps * n, atol=tol)
+    np.testing.assert_allclose(osc.t_turn, n * math.pi, atol=tol)
+    np.testing.assert_allclose(osc.x_max[:-1] - osc.x_max[1:], 4 * eps, atol=tol)   # per cycle
+    assert osc.t_stop == pytest.approx(5 * math.pi, abs=tol)
+    assert abs(osc.x_stop[0]) <= eps and abs(osc.x_stop[1]) < 1e-6
+    assert osc.period == pytest.approx(2 * math.pi, abs=tol)
+
+
+def test_coulomb_friction_never_moves_inside_the_band():
+    coulomb = nv.DecayLawOscillator(eps=0.1, kv=0.0, kc=1.0)
+    osc = nv.measure_oscillation(coulomb, [0.3, 0.0], 20.0, stop_amplitude=0.1)
+    assert osc.status == "stopped" and osc.a_turn == pytest.approx([0.1])   # 0.3 - 0.2
+
+
+def test_sampled_maxima_refines_a_cosine():
+    t = np.linspace(0.0, 20.0, 401)                         # h = 0.05
+    tp, xp = nv.sampled_maxima(t, 2.0 * np.cos(t - 0.3))
+    np.testing.assert_allclose(tp, 0.3 + 2 * math.pi * np.arange(tp.size), atol=1e-4)
+    np.testing.assert_allclose(xp, 2.0, atol=1e-5)
+    assert nv.sampled_maxima(t, t)[0].size == 0
+    with pytest.raises(ValueError, match="same shape"):
+        nv.sampled_maxima(t, t[:-1])
+
+
+@pytest.mark.parametrize("kwargs, name", [({"stop_amplitude": -0.1}, "stop_amplitude"),
+                                          ({"dt": 0.0}, "dt"), ({"dt": 5.0}, "dt")])
+def test_stop_and_step_arguments_are_validated(kwargs, name):
+    with pytest.raises(ValueError, match=name):
+        nv.measure_oscillation(_damped(), [1.0, 0.0], 10.0, **kwargs)
