@@ -1,0 +1,187 @@
+"""Figures (nvlib.figures) and the explorers around them (nvlib.widgets): layout by course
+module, lecture labels, no ipywidgets for static figures, every explorer redraws."""
+import inspect
+import json
+import pathlib
+import re
+import subprocess
+import sys
+
+import pytest
+
+import nvlib as nv
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+LECTURES = ROOT / "lectures"
+
+#: Explorers with small arguments where the defaults take long to build.
+EXPLORERS = {
+    "free_response": lambda w: w.free_response_explorer(),
+    "frf": lambda w: w.frf_explorer(),
+    "absorber": lambda w: w.absorber_explorer(),
+    "energy": lambda w: w.energy_explorer(nv.ConservativeSDOF.polynomial([0, 1, 0, -0.1]),
+                                          (-6, 6), (-3, 3)),
+    "equation": lambda w: w.equation_explorer(),
+    "basin": lambda w: w.basin_explorer(n=30, t_span=20.0),
+    "poincare": lambda w: w.poincare_explorer(n_points=100, n_transient=20),
+    "integrator": lambda w: w.integrator_explorer(),
+    "pendulum_truncation": lambda w: w.pendulum_truncation_explorer(),
+    "spring_pendulum": lambda w: w.spring_pendulum_explorer(),
+    "stretched_beam": lambda w: w.stretched_beam_explorer(),
+    "action": lambda w: w.action_explorer(),
+    "pendulum_absorber": lambda w: w.pendulum_absorber_explorer(),
+    "cantilever_galerkin": lambda w: w.cantilever_galerkin_explorer(),
+    "ordering": lambda w: w.ordering_explorer(),
+    "response_curve": lambda w: w.response_curve_explorer(),
+    "intrinsic_hb": lambda w: w.intrinsic_hb_explorer(n_table=8),
+    "averaging": lambda w: w.averaging_explorer(),
+    "generalized_averaging": lambda w: w.generalized_averaging_explorer(n_table=8),
+    "straightforward_expansion": lambda w: w.straightforward_expansion_explorer(),
+    "lindstedt_poincare": lambda w: w.lindstedt_poincare_explorer(),
+    "hopf_normal_form": lambda w: w.hopf_normal_form_explorer(),
+    "higher_order_mms": lambda w: w.higher_order_mms_explorer(),
+    "harmonic_balance": lambda w: w.harmonic_balance_explorer(),
+    "forced_mms": lambda w: w.forced_mms_explorer(),
+    "modified_lp": lambda w: w.modified_lp_explorer(),
+    "multiple_scales_free": lambda w: w.multiple_scales_free_explorer(),
+}
+
+#: The same small arguments for the figures (source text, run in a fresh interpreter).
+FIGURE_ARGS = {"energy": "nv.ConservativeSDOF.polynomial([0, 1, 0, -0.1]), (-6, 6), (-3, 3)",
+               "basin": "n=30, t_span=20.0", "poincare": "n_points=100, n_transient=20",
+               "intrinsic_hb": "n_table=8", "generalized_averaging": "n_table=8"}
+
+
+def _widget_modules():
+    return {int(m.__name__.rsplit(".", 1)[1][1]): m for m in
+            (nv.widgets.m1_introduction, nv.widgets.m2_equations_of_motion,
+             nv.widgets.m3_perturbation_methods, nv.widgets.m5_numerical_techniques)}
+
+
+def _figure_module(module_number):
+    mods = [m for name, m in vars(nv.figures).items() if name.startswith(f"m{module_number}_")]
+    assert len(mods) == 1, f"one nvlib/figures/m{module_number}_*.py expected"
+    return mods[0]
+
+
+def _lecture_uses():
+    """{explorer name: [(module number, lecture number), ...]} from the lecture notebooks."""
+    uses = {}
+    for path in sorted(LECTURES.glob("m*-*/l*-*.ipynb")):
+        module = int(re.match(r"m(\d+)-", path.parent.name).group(1))
+        lecture = int(re.match(r"l(\d+)-", path.name).group(1))
+        cells = json.loads(path.read_text())["cells"]
+        code = "\n".join("".join(c["source"]) for c in cells if c["cell_type"] == "code")
+        for name in set(re.findall(r"\bnv\.widgets\.(\w+_explorer)\b", code)):
+            uses.setdefault(name, []).append((module, lecture))
+    return uses
+
+
+USES = _lecture_uses()
+
+
+def test_the_lectures_use_explorers():
+    assert len(USES) >= 25 and "frf_explorer" in USES
+
+
+@pytest.mark.parametrize("name", sorted(USES))
+def test_lecture_explorer_lives_in_its_module_with_a_figure(name):
+    widget_modules = _widget_modules()
+    for module, lecture in USES[name]:
+        wmod = widget_modules[module]
+        assert name in wmod.__all__, f"{name} (lecture {lecture}) belongs in {wmod.__name__}"
+    fn = getattr(nv.widgets, name)
+    home = int(fn.__module__.rsplit(".", 1)[1][1])       # where it is defined
+    assert home in {m for m, _ in USES[name]}
+    figure_name = name[:-len("_explorer")] + "_figure"
+    fmod = _figure_module(home)
+    assert figure_name in fmod.__all__, f"{figure_name} belongs in {fmod.__name__}"
+    assert getattr(nv.figures, figure_name) is getattr(fmod, figure_name)
+
+
+@pytest.mark.parametrize("name", sorted(EXPLORERS))
+def test_explorers_redraw_and_render(name):
+    from nvlib import widgets
+    exp = EXPLORERS[name](widgets)
+    assert exp.update() is exp.figure
+    png1 = exp.to_png()
+    assert png1[:4] == b"\x89PNG"
+    # the lecture label: one format, and the lecture uses the explorer
+    match = re.fullmatch(r"Lecture (\d\d) · (\d)\.(\d+)", exp.lecture)
+    assert match, exp.lecture
+    lectures = {lec for _, lec in USES[f"{name}_explorer"]}
+    assert int(match.group(1)) in lectures
+    doc = inspect.getdoc(getattr(widgets, f"{name}_explorer"))
+    assert doc.startswith(exp.lecture)
+    assert exp.spec.name == f"{name}_figure"
+    # change the first control: the figure changes
+    key, control = next(iter(exp.controls.items()))
+    new = control.value + 0.25 * (control.max - control.value)
+    exp.update(**{key: new})
+    assert exp.to_png() != png1
+    box = exp.widget()
+    assert box.children
+
+
+@pytest.mark.parametrize("module", [1, 2, 3, 5])
+def test_figures_render_without_ipywidgets(module):
+    """Build and render every figure of a module in a fresh interpreter: no ipywidgets."""
+    fmod = _figure_module(module)
+    names = [n for n in fmod.__all__ if n.endswith("_figure")]
+    lines = ["import sys", "import matplotlib", "matplotlib.use('Agg')", "import nvlib as nv"]
+    for n in names:
+        args = FIGURE_ARGS.get(n[:-len("_figure")], "")
+        lines += [f"f = nv.figures.{n}({args})",
+                  "fig = f.render()",
+                  "assert len(fig.axes) == f.nrows * f.ncols, f",
+                  f"assert f.name == {n!r} and f.lecture.startswith('Lecture ')"]
+    lines += ["e = nv.widgets.frf_explorer(); e.update(zeta=0.05); e.draw(e.axes, zeta=0.2)",
+              "e.values",
+              "assert 'ipywidgets' not in sys.modules, 'ipywidgets imported'"]
+    subprocess.run([sys.executable, "-c", "\n".join(lines)], check=True, timeout=600)
+
+
+def test_render_checks_the_parameter_table():
+    f = nv.figures.frf_figure()
+    assert f.defaults == {"zeta": 0.1} and f.lecture == "Lecture 02 · 1.2"
+    fig = f.render(zeta=0.05)
+    assert fig.axes[0].get_title() == "ζ = 0.05"
+    with pytest.raises(ValueError, match="zeta"):
+        f.render(zeta=5.0)
+    with pytest.raises(ValueError, match="unknown"):
+        f.render(damping=0.1)
+    with pytest.raises(ValueError, match="law"):
+        nv.figures.averaging_figure().render(law="dry")
+
+
+def test_import_leaves_rcparams_alone():
+    code = ("import matplotlib as mpl; before = dict(mpl.rcParams); import nvlib, nvlib.widgets; "
+            "nvlib.widgets.frf_explorer().update(); nvlib.figures.frf_figure().render(); "
+            "assert dict(mpl.rcParams) == before")
+    subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_equation_explorer_runs_every_equation():
+    from nvlib import widgets
+    exp = widgets.equation_explorer()
+    for key in nv.COMMON_EQUATIONS:
+        exp.update(equation=key)
+        assert exp.axes[0].get_title().startswith(nv.COMMON_EQUATIONS[key][0].name)
+        assert set(exp.controls) == {p.name for p in nv.COMMON_EQUATIONS[key][0].parameters}
+    with pytest.raises(ValueError, match="equation"):
+        exp.update(equation="1.3.99 nothing")
+    fig = nv.figures.equation_figure().render(equation="1.3.12 van der Pol", eps=0.5)
+    assert fig.axes[0].get_title() == "VanDerPol"
+    with pytest.raises(ValueError, match="unknown parameter"):
+        nv.figures.equation_figure().render(equation="1.3.12 van der Pol", zeta=0.5)
+
+
+def test_slider_validation():
+    from nvlib import widgets
+    with pytest.raises(ValueError, match="outside"):
+        widgets.slider("x", 5.0, 0.0, 1.0)
+    assert widgets.damping_slider().continuous_update is False
+    with pytest.raises(ValueError, match="outside"):
+        nv.figures.core.slider("x", 5.0, 0.0, 1.0)
+    with pytest.raises(ValueError, match="one of"):
+        nv.figures.core.dropdown(options=["a", "b"], value="c", description="x")
