@@ -16,8 +16,6 @@ from __future__ import annotations
 import copy
 import math
 
-import numpy as np
-
 __all__ = ["Control", "Slider", "Choice", "Figure", "slider", "int_slider", "dropdown",
            "toggle_buttons", "damping_slider", "frequency_ratio_slider", "forcing_slider",
            "nonlinearity_slider", "reset_axes", "plain_log_formatter"]

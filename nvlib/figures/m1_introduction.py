@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from .core import (Figure, damping_slider, dropdown, forcing_slider, frequency_ratio_slider,
-                   int_slider, plain_log_formatter, slider, toggle_buttons)
+                  slider)
 
 __all__ = ["free_response_figure", "frf_figure", "absorber_figure", "energy_figure",
            "EquationFigure", "equation_figure"]
@@ -77,8 +77,8 @@ def frf_figure():
         ax2.set_ylabel("phase φ [deg]")
         ax1.set_title(f"ζ = {zeta:.3g}")
 
-    return Figure(draw, {"zeta": damping_slider(0.1, continuous_update=True)}, ncols=2, name="frf_figure",
-                  lecture="Lecture 02 · 1.2")
+    return Figure(draw, {"zeta": damping_slider(0.1, continuous_update=True)}, ncols=2,
+                  name="frf_figure", lecture="Lecture 02 · 1.2")
 
 
 def absorber_figure():

@@ -14,10 +14,11 @@ import math
 
 import numpy as np
 
-from .core import (Figure, damping_slider, dropdown, forcing_slider, frequency_ratio_slider,
-                   int_slider, plain_log_formatter, slider, toggle_buttons)
+from .core import Figure, dropdown, int_slider, slider
 
-__all__ = ["pendulum_truncation_figure", "cantilever_galerkin_figure", "stretched_beam_figure", "action_figure", "ordering_figure", "spring_pendulum_figure", "pendulum_absorber_figure"]
+__all__ = ["pendulum_truncation_figure", "cantilever_galerkin_figure", "stretched_beam_figure",
+           "action_figure", "ordering_figure", "spring_pendulum_figure",
+           "pendulum_absorber_figure"]
 
 
 def pendulum_truncation_figure(theta0=60.0, periods=3.0, g=9.81, l=1.0):
@@ -91,8 +92,8 @@ def pendulum_truncation_figure(theta0=60.0, periods=3.0, g=9.81, l=1.0):
             ax.yaxis.set_major_locator(MaxNLocator(5))
 
     controls = {"theta0": slider("amplitude θ0 [deg]", theta0, 1.0, 179.0, 1.0)}
-    return Figure(draw, controls, ncols=2, figsize=(9.0, 3.6), name="pendulum_truncation_figure",
-                  lecture="Lecture 04 · 2.1")
+    return Figure(draw, controls, ncols=2, figsize=(9.0, 3.6),
+                  name="pendulum_truncation_figure", lecture="Lecture 04 · 2.1")
 
 
 def cantilever_galerkin_figure(mu=0.0, n_modes=3, n_quad=201, a_max=0.5):
@@ -235,8 +236,8 @@ def stretched_beam_figure(bc="simply-supported", amplitude=1.5, axial_load=0.0, 
                 "P": slider("pre-load P = N0L²/EI", axial_load, -8.0, 40.0, 0.5),
                 "bc": dropdown(options=list(choices), value=bc, description="ends",
                                  width="260px")}
-    return Figure(draw, controls, ncols=2, figsize=(9.0, 3.4), name="stretched_beam_figure",
-                  lecture="Lecture 06 · 2.3")
+    return Figure(draw, controls, ncols=2, figsize=(9.0, 3.4),
+                  name="stretched_beam_figure", lecture="Lecture 06 · 2.3")
 
 
 def action_figure(t2=0.8, k=1, theta0=1.0, g=9.81, l=1.0, eta_max=0.4, n_nodes=64):
@@ -464,8 +465,8 @@ def spring_pendulum_figure(ratio=2.0, stretch=0.05, theta0=0.005, t_span=100.0, 
 
     controls = {"ratio": slider("tuning ωr/ωθ", ratio, 1.5, 3.0, 0.005),
                 "stretch": slider("initial stretch [m]", stretch, 0.01, 0.15, 0.005)}
-    return Figure(draw, controls, ncols=2, figsize=(9.0, 3.6), name="spring_pendulum_figure",
-                  lecture="Lecture 05 · 2.2")
+    return Figure(draw, controls, ncols=2, figsize=(9.0, 3.6),
+                  name="spring_pendulum_figure", lecture="Lecture 05 · 2.2")
 
 
 def pendulum_absorber_figure(mu=0.1, tuning=1.0, zeta_a=0.002, theta=0.3, zeta1=0.05):
@@ -542,5 +543,5 @@ def pendulum_absorber_figure(mu=0.1, tuning=1.0, zeta_a=0.002, theta=0.3, zeta1=
                 "tuning": slider("tuning √(g/l)/ωp", tuning, 0.6, 1.4, continuous_update=True),
                 "zeta_a": slider("pendulum ζa", zeta_a, 0.0, 0.2, continuous_update=True),
                 "theta": slider("swing θ [rad]", theta, 0.0, 1.5, continuous_update=True)}
-    return Figure(draw, controls, ncols=2, figsize=(8.0, 3.4), name="pendulum_absorber_figure",
-                  lecture="Lecture 08 · 2.5")
+    return Figure(draw, controls, ncols=2, figsize=(8.0, 3.4),
+                  name="pendulum_absorber_figure", lecture="Lecture 08 · 2.5")

@@ -15,10 +15,13 @@ import math
 
 import numpy as np
 
-from .core import (Figure, damping_slider, dropdown, forcing_slider, frequency_ratio_slider,
-                   int_slider, plain_log_formatter, slider, toggle_buttons)
+from .core import Figure, dropdown, int_slider, plain_log_formatter, slider, toggle_buttons
 
-__all__ = ["hopf_normal_form_figure", "modified_lp_figure", "multiple_scales_free_figure", "straightforward_expansion_figure", "lindstedt_poincare_figure", "forced_mms_figure", "higher_order_mms_figure", "averaging_figure", "generalized_averaging_figure", "harmonic_balance_figure", "intrinsic_hb_figure"]
+__all__ = ["hopf_normal_form_figure", "modified_lp_figure", "multiple_scales_free_figure",
+           "straightforward_expansion_figure", "lindstedt_poincare_figure",
+           "forced_mms_figure", "higher_order_mms_figure", "averaging_figure",
+           "generalized_averaging_figure", "harmonic_balance_figure",
+           "intrinsic_hb_figure"]
 
 
 def _phase_model_breakdown(order, level=0.1):
@@ -162,8 +165,8 @@ def hopf_normal_form_figure(t_span=150.0, mu=0.05, c=-1.0):
 
     controls = {"mu": slider("μ", mu, -0.2, 0.2, 0.005),
                 "c": slider("cubic coefficient c", c, -2.0, 2.0, 0.05)}
-    return Figure(draw, controls, ncols=2, figsize=(9.0, 3.5), name="hopf_normal_form_figure",
-                  lecture="Lecture 19 · 3.9")
+    return Figure(draw, controls, ncols=2, figsize=(9.0, 3.5),
+                  name="hopf_normal_form_figure", lecture="Lecture 19 · 3.9")
 
 
 def modified_lp_figure(n_periods=4.0, steps_per_period=200):
@@ -382,8 +385,8 @@ def multiple_scales_free_figure(t_max=300.0, dt=0.02):
                 "a0": slider("initial amplitude a0", 1.0, 0.1, 3.0, 0.05),
                 "system": dropdown(options=list(specs), value="van der Pol",
                                      description="system", width="260px")}
-    return Figure(draw, controls, ncols=2, figsize=(10.0, 3.6), name="multiple_scales_free_figure",
-                  lecture="Lecture 14 · 3.4")
+    return Figure(draw, controls, ncols=2, figsize=(10.0, 3.6),
+                  name="multiple_scales_free_figure", lecture="Lecture 14 · 3.4")
 
 
 def straightforward_expansion_figure(eps=0.1, a=1.0, order=1, t_span=80.0, dt=0.01):
@@ -463,8 +466,8 @@ def straightforward_expansion_figure(eps=0.1, a=1.0, order=1, t_span=80.0, dt=0.
                 "order": toggle_buttons(options=[("O(ε)", 1), ("O(ε²)", 2)], value=order,
                                          description="order"),
                 "t_span": slider("time span", t_span, 10.0, 300.0, 10.0)}
-    return Figure(draw, controls, nrows=2, figsize=(8.0, 4.8), name="straightforward_expansion_figure",
-                  lecture="Lecture 11 · 3.1")
+    return Figure(draw, controls, nrows=2, figsize=(8.0, 4.8),
+                  name="straightforward_expansion_figure", lecture="Lecture 11 · 3.1")
 
 
 def lindstedt_poincare_figure(eps=0.5, a=1.0, order=2, system="Duffing, hardening",
@@ -613,8 +616,8 @@ def lindstedt_poincare_figure(eps=0.5, a=1.0, order=2, system="Duffing, hardenin
                                          value=order, description="order"),
                 "system": dropdown(options=list(systems), value=system,
                                      description="system")}
-    return Figure(draw, controls, ncols=3, figsize=(11.0, 3.4), name="lindstedt_poincare_figure",
-                  lecture="Lecture 12 · 3.2")
+    return Figure(draw, controls, ncols=3, figsize=(11.0, 3.4),
+                  name="lindstedt_poincare_figure", lecture="Lecture 12 · 3.2")
 
 
 def forced_mms_figure(f=1.25, mu=0.25, alpha=1.0):
@@ -790,8 +793,8 @@ def higher_order_mms_figure(mu=0.25, Omega_range=(0.6, 1.8), n_omega=120):
     controls = {"f": slider("forcing f", 1.0, 0.2, 2.0, 0.05),
                 "alpha": slider("nonlinearity α", 1.0, 0.2, 2.0, 0.05),
                 "eps": slider("bookkeeping ε", 0.2, 0.02, 0.4, 0.01)}
-    return Figure(draw, controls, ncols=2, figsize=(9.0, 3.4), name="higher_order_mms_figure",
-                  lecture="Lecture 22 · 3.12")
+    return Figure(draw, controls, ncols=2, figsize=(9.0, 3.4),
+                  name="higher_order_mms_figure", lecture="Lecture 22 · 3.12")
 
 
 def averaging_figure(t_max=300.0, dt=0.02):
@@ -856,7 +859,8 @@ def averaging_figure(t_max=300.0, dt=0.02):
                                   stop_amplitude=eps if law == "Coulomb" else None)
         tt, x, v = osc.trajectory.t, osc.trajectory.x[0], osc.trajectory.x[1]
         if osc.stopped:
-            rest = np.linspace(osc.t_stop, t_span, max(2, int(round((t_span - osc.t_stop) / dt))))[1:]
+            n_rest = max(2, int(round((t_span - osc.t_stop) / dt)))
+            rest = np.linspace(osc.t_stop, t_span, n_rest)[1:]       # at rest from t_stop
             tt, x = np.append(tt, rest), np.append(x, np.full(rest.size, osc.x_stop[0]))
             v = np.append(v, np.zeros(rest.size))
         amp = np.hypot(x, v)                              # exact a (omega0 = 1)
@@ -1040,8 +1044,8 @@ def generalized_averaging_figure(eps_max=1.0, n_table=20):
             ax.yaxis.set_major_locator(MaxNLocator(5))
 
     controls = {"eps": slider("ε", 0.3, 0.05, eps_max, 0.01)}
-    return Figure(draw, controls, ncols=2, figsize=(10.0, 4.0), name="generalized_averaging_figure",
-                  lecture="Lecture 18 · 3.8")
+    return Figure(draw, controls, ncols=2, figsize=(10.0, 4.0),
+                  name="generalized_averaging_figure", lecture="Lecture 18 · 3.8")
 
 
 def harmonic_balance_figure(delta=0.2, alpha=1.0, beta=1.0, H_ref=21):
@@ -1128,8 +1132,8 @@ def harmonic_balance_figure(delta=0.2, alpha=1.0, beta=1.0, H_ref=21):
                                  continuous_update=False, width="260px"),
                 "gamma": slider("forcing γ", 2.0, 0.1, 3.0, 0.05),
                 "Omega": slider("frequency Ω", 1.6, 0.3, 3.5, 0.01)}
-    return Figure(draw, controls, ncols=2, figsize=(9.0, 3.4), name="harmonic_balance_figure",
-                  lecture="Lecture 16 · 3.6")
+    return Figure(draw, controls, ncols=2, figsize=(9.0, 3.4),
+                  name="harmonic_balance_figure", lecture="Lecture 16 · 3.6")
 
 
 def intrinsic_hb_figure(q=0.5, mu_max=0.3, n_table=10):
@@ -1258,5 +1262,5 @@ def intrinsic_hb_figure(q=0.5, mu_max=0.3, n_table=10):
                 "order": toggle_buttons(options=[("order 2", 2), ("order 3", 3),
                                                   ("order 4", 4)], value=2,
                                          description="IMSHB")}
-    return Figure(draw, controls, ncols=2, figsize=(10.0, 4.2), name="intrinsic_hb_figure",
-                  lecture="Lecture 21 · 3.11")
+    return Figure(draw, controls, ncols=2, figsize=(10.0, 4.2),
+                  name="intrinsic_hb_figure", lecture="Lecture 21 · 3.11")

@@ -14,8 +14,7 @@ import math
 
 import numpy as np
 
-from .core import (Figure, damping_slider, dropdown, forcing_slider, frequency_ratio_slider,
-                   int_slider, plain_log_formatter, slider, toggle_buttons)
+from .core import Figure, dropdown, slider
 
 __all__ = ["basin_figure", "poincare_figure", "integrator_figure", "response_curve_figure"]
 
@@ -39,8 +38,8 @@ def basin_figure(n=90, t_span=40.0):
         ax.set_title(f"δ = {delta:.3g}: basin of x = -1 (blue) and x = +1 (orange); "
                      f"unresolved {basin.unresolved_fraction:.1%}", fontsize="small")
 
-    return Figure(draw, {"delta": slider("damping δ", 0.25, 0.05, 1.0)}, figsize=(5.6, 4.6), name="basin_figure",
-                  lecture="Lecture 30 · 5.3")
+    return Figure(draw, {"delta": slider("damping δ", 0.25, 0.05, 1.0)}, figsize=(5.6, 4.6),
+                  name="basin_figure", lecture="Lecture 30 · 5.3")
 
 
 def poincare_figure(n_points=600, n_transient=100, steps_per_period=100):

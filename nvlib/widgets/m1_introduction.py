@@ -8,7 +8,8 @@ from __future__ import annotations
 from .. import figures as _figures
 from .core import Explorer
 
-__all__ = ["free_response_explorer", "frf_explorer", "absorber_explorer", "energy_explorer", "EquationExplorer", "equation_explorer"]
+__all__ = ["free_response_explorer", "frf_explorer", "absorber_explorer", "energy_explorer",
+           "EquationExplorer", "equation_explorer"]
 
 
 def free_response_explorer(m=1.0, k=100.0, t_span=3.0):
@@ -44,7 +45,8 @@ def energy_explorer(oscillator, xlim, vlim, h=1.0, h_range=None):
     Sliders over :func:`nvlib.figures.energy_figure` (its docstring describes the
     figure and the arguments).
     """
-    return Explorer(_figures.energy_figure(oscillator=oscillator, xlim=xlim, vlim=vlim, h=h, h_range=h_range))
+    return Explorer(_figures.energy_figure(oscillator=oscillator, xlim=xlim, vlim=vlim, h=h,
+                                           h_range=h_range))
 
 
 class EquationExplorer(Explorer):

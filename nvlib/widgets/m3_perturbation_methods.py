@@ -8,7 +8,11 @@ from __future__ import annotations
 from .. import figures as _figures
 from .core import Explorer
 
-__all__ = ["hopf_normal_form_explorer", "modified_lp_explorer", "multiple_scales_free_explorer", "straightforward_expansion_explorer", "lindstedt_poincare_explorer", "forced_mms_explorer", "higher_order_mms_explorer", "averaging_explorer", "generalized_averaging_explorer", "harmonic_balance_explorer", "intrinsic_hb_explorer"]
+__all__ = ["hopf_normal_form_explorer", "modified_lp_explorer", "multiple_scales_free_explorer",
+           "straightforward_expansion_explorer", "lindstedt_poincare_explorer",
+           "forced_mms_explorer", "higher_order_mms_explorer", "averaging_explorer",
+           "generalized_averaging_explorer", "harmonic_balance_explorer",
+           "intrinsic_hb_explorer"]
 
 
 def hopf_normal_form_explorer(t_span=150.0, mu=0.05, c=-1.0):
@@ -26,7 +30,8 @@ def modified_lp_explorer(n_periods=4.0, steps_per_period=200):
     Sliders over :func:`nvlib.figures.modified_lp_figure` (its docstring describes the
     figure and the arguments).
     """
-    return Explorer(_figures.modified_lp_figure(n_periods=n_periods, steps_per_period=steps_per_period))
+    return Explorer(_figures.modified_lp_figure(n_periods=n_periods,
+                                                steps_per_period=steps_per_period))
 
 
 def multiple_scales_free_explorer(t_max=300.0, dt=0.02):
@@ -44,7 +49,8 @@ def straightforward_expansion_explorer(eps=0.1, a=1.0, order=1, t_span=80.0, dt=
     Sliders over :func:`nvlib.figures.straightforward_expansion_figure` (its docstring describes the
     figure and the arguments).
     """
-    return Explorer(_figures.straightforward_expansion_figure(eps=eps, a=a, order=order, t_span=t_span, dt=dt))
+    return Explorer(_figures.straightforward_expansion_figure(eps=eps, a=a, order=order,
+                                                              t_span=t_span, dt=dt))
 
 
 def lindstedt_poincare_explorer(eps=0.5, a=1.0, order=2, system="Duffing, hardening",
@@ -54,7 +60,8 @@ def lindstedt_poincare_explorer(eps=0.5, a=1.0, order=2, system="Duffing, harden
     Sliders over :func:`nvlib.figures.lindstedt_poincare_figure` (its docstring describes the
     figure and the arguments).
     """
-    return Explorer(_figures.lindstedt_poincare_figure(eps=eps, a=a, order=order, system=system, periods=periods, dt=dt))
+    return Explorer(_figures.lindstedt_poincare_figure(eps=eps, a=a, order=order,
+                                                       system=system, periods=periods, dt=dt))
 
 
 def forced_mms_explorer(f=1.25, mu=0.25, alpha=1.0):
@@ -72,7 +79,8 @@ def higher_order_mms_explorer(mu=0.25, Omega_range=(0.6, 1.8), n_omega=120):
     Sliders over :func:`nvlib.figures.higher_order_mms_figure` (its docstring describes the
     figure and the arguments).
     """
-    return Explorer(_figures.higher_order_mms_figure(mu=mu, Omega_range=Omega_range, n_omega=n_omega))
+    return Explorer(_figures.higher_order_mms_figure(mu=mu, Omega_range=Omega_range,
+                                                     n_omega=n_omega))
 
 
 def averaging_explorer(t_max=300.0, dt=0.02):
@@ -99,7 +107,8 @@ def harmonic_balance_explorer(delta=0.2, alpha=1.0, beta=1.0, H_ref=21):
     Sliders over :func:`nvlib.figures.harmonic_balance_figure` (its docstring describes the
     figure and the arguments).
     """
-    return Explorer(_figures.harmonic_balance_figure(delta=delta, alpha=alpha, beta=beta, H_ref=H_ref))
+    return Explorer(_figures.harmonic_balance_figure(delta=delta, alpha=alpha, beta=beta,
+                                                     H_ref=H_ref))
 
 
 def intrinsic_hb_explorer(q=0.5, mu_max=0.3, n_table=10):

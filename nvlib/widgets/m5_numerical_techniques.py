@@ -26,7 +26,8 @@ def poincare_explorer(n_points=600, n_transient=100, steps_per_period=100):
     Sliders over :func:`nvlib.figures.poincare_figure` (its docstring describes the
     figure and the arguments).
     """
-    return Explorer(_figures.poincare_figure(n_points=n_points, n_transient=n_transient, steps_per_period=steps_per_period))
+    return Explorer(_figures.poincare_figure(n_points=n_points, n_transient=n_transient,
+                                             steps_per_period=steps_per_period))
 
 
 def integrator_explorer(method="rk4", dt=0.25, periods=5):
@@ -44,4 +45,5 @@ def response_curve_explorer(gamma=0.2, delta=0.1, alpha=1.0, beta=0.3, Omega_max
     Sliders over :func:`nvlib.figures.response_curve_figure` (its docstring describes the
     figure and the arguments).
     """
-    return Explorer(_figures.response_curve_figure(gamma=gamma, delta=delta, alpha=alpha, beta=beta, Omega_max=Omega_max))
+    return Explorer(_figures.response_curve_figure(gamma=gamma, delta=delta, alpha=alpha,
+                                                   beta=beta, Omega_max=Omega_max))
