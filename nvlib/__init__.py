@@ -9,9 +9,10 @@ from .systems import Model, Param, System, numerical_jacobian
 from .models import (COMMON_EQUATIONS, DoublePendulum, Duffing, DuffingMathieu, Hill,
                      LinearSDOF, Mathieu, MultiFrequencyDuffing, Pendulum,
                      QuadraticCubicOscillator, Rayleigh, StronglyForcedDuffing, TunedAbsorber,
-                     VanDerPol, WeaklyForcedDuffing, Lorenz, SpringPendulum)
+                     VanDerPol, WeaklyForcedDuffing, Lorenz, SpringPendulum,
+                     HopfLienard, WeakFreeOscillator, DecayLawOscillator)
 from .results import Result, ResponseCurve, ResultList
-from .simulate import Oscillation, Trajectory, measure_oscillation, simulate
+from .simulate import Oscillation, Trajectory, measure_oscillation, sampled_maxima, simulate
 from .ensemble import EnsembleResult, integrate_ensemble
 from .linear import (ModalAnalysis, ModalResponse, damping_ratio, damping_regime,
                      forced_response, free_response, harmonic_response,
@@ -61,6 +62,6 @@ def __getattr__(name):
     if name in ("mechanics", "perturbation"):
         return importlib.import_module(f".{name}", __name__)
     raise AttributeError(f"module 'nvlib' has no attribute {name!r}")
-from . import plotting, widgets
+from . import figures, plotting, widgets
 
 __version__ = "0.1.0"

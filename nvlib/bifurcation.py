@@ -26,7 +26,7 @@ import numpy as np
 from ._validation import check_array, check_real
 from .continuation import continuation, continue_equilibria
 from .equilibria import find_fixed_point
-from .stability import _follow_equilibria
+from ._tracking import follow_equilibria
 from .systems import Model, Param, System
 
 __all__ = ["SaddleNode", "Transcritical", "Pitchfork", "ImperfectPitchfork", "Hopf",
@@ -879,7 +879,7 @@ def eigenvalue_path(system, param, values, x0, *, follow="newton", x0_tol=1e-6, 
     if follow not in ("newton", "arclength"):
         raise ValueError(f"`follow` must be 'newton' or 'arclength', got {follow!r}.")
     if follow == "newton":
-        values, X, J, status, msg, k_ok = _follow_equilibria(system, param, values, x0, x0_tol)
+        values, X, J, status, msg, k_ok = follow_equilibria(system, param, values, x0, x0_tol)
         ev = np.full((values.size, system.n_states), np.nan, dtype=complex)
         for k in range(k_ok):
             ev[k] = np.linalg.eigvals(J[:, :, k])

@@ -92,11 +92,6 @@ class FrequencyResponse(ResponseCurve):
         """The forcing frequencies, ``Omega``."""
         return self.Omega
 
-    @property
-    def jumps(self):
-        """Deprecated: ``[(sp.value, sp.amplitude) for sp in special_points]``."""
-        return [(sp.value, sp.amplitude) for sp in self.special_points]
-
     def __repr__(self):
         j = ", ".join(f"({sp.value:.4f}, {sp.amplitude:.4f})" for sp in self.special_points)
         return f"FrequencyResponse({self.system!r}, {self.Omega.size} points, folds [{j}])"

@@ -135,7 +135,7 @@ def bifurcation_explorer(mu=0.25, kind="pitchfork", h=0.0, subcritical=False):
     Closed forms only: a redraw takes a few tens of ms.
     """
     import ipywidgets as w
-    from .widgets import Explorer, slider
+    from .widgets.core import Explorer, slider
     normal_form_model(kind, mu, h=h, subcritical=subcritical)          # validate
     controls = {
         "mu": slider("μ", mu, -1.0, 1.0, 0.01, continuous_update=True),
@@ -206,7 +206,7 @@ def duffing_fold_explorer(f=0.3, mu=0.1, alpha=1.0, f_max=0.6):
     Controls: forcing f in [0.02, f_max] and damping mu in [0.02, 0.2]; alpha fixed
     (argument).  See :func:`draw_duffing_folds`.  Closed forms only.
     """
-    from .widgets import Explorer, slider
+    from .widgets.core import Explorer, slider
     if not 0.02 <= f <= f_max:
         raise ValueError(f"`f` = {f!r} is outside the allowed range [0.02, {f_max}].")
     if not 0.02 <= mu <= 0.2:

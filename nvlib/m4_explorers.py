@@ -174,7 +174,7 @@ def trace_determinant_explorer(c=0.5, k=1.0):
     c, k : float
         Initial slider values, in [-3, 3] and [-2, 4].
     """
-    from .widgets import Explorer, slider
+    from .widgets.core import Explorer, slider
     if not -3.0 <= c <= 3.0:
         raise ValueError(f"`c` = {c!r} is outside the allowed range [-3, 3].")
     if not -2.0 <= k <= 4.0:

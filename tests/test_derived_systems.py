@@ -225,6 +225,6 @@ def test_continuing_the_slow_flow_in_the_detuning_finds_both_folds():
         assert abs(p.lam - s_exact) < 1e-8, (p.lam, s_exact)
         assert abs(p.u[0] - a_exact) < 1e-6, (p.u[0], a_exact)   # a is flat in sigma there
     # every point of the branch satisfies the frequency-response relation
-    a_br, sig_br = br.u[:, 0], br.lam
+    a_br, sig_br = br.u[0], br.lam
     resid = a_br**2 * ((sig_br - k * a_br**2) ** 2 + mu**2) - F**2
     assert np.max(np.abs(resid)) < 1e-9

@@ -103,11 +103,6 @@ class SlowFlowResponse(ResponseCurve):
         """The forcing frequencies, ``Omega``."""
         return self.Omega
 
-    @property
-    def jumps(self):
-        """Deprecated: ``tuple((sp.value, sp.amplitude) for sp in special_points)``."""
-        return tuple((sp.value, sp.amplitude) for sp in self.special_points)
-
     def __repr__(self):
         j = ", ".join(f"({sp.value:.4f}, {sp.amplitude:.4f})" for sp in self.special_points)
         return f"SlowFlowResponse({self.label}, {self.amplitude.size} points, folds [{j}])"
