@@ -288,18 +288,18 @@ def test_three_state_lorenz_origin_below_rho_one():
 
 
 # ---------------------------------------------------------------------------------------
-# Lecture 23 explorer (nvlib.m4_explorers)
+# Lecture 23 explorer (nvlib.figures.m4_stability_bifurcation)
 # ---------------------------------------------------------------------------------------
-def test_m4_explorers_import_no_ipywidgets():
+def test_m4_figures_import_no_ipywidgets():
     import subprocess
     import sys
-    code = ("import sys, nvlib.m4_explorers; "
+    code = ("import sys, nvlib.figures.m4_stability_bifurcation; "
             "assert 'ipywidgets' not in sys.modules; assert 'matplotlib' not in sys.modules")
     subprocess.run([sys.executable, "-c", code], check=True)
 
 
 def test_linear_phase_trajectories_match_closed_form():
-    from nvlib.m4_explorers import linear_phase_trajectories
+    from nvlib.figures.m4_stability_bifurcation import linear_phase_trajectories
     # x'' + 2 x' + x = 0 (critically damped, defective A): x = (1 + t) e^-t from (1, 0)
     t, x = linear_phase_trajectories([[0.0, 1.0], [-1.0, -2.0]], [[1.0], [0.0]], 5.0, 101)
     np.testing.assert_allclose(x[:, 0, 0], (1 + t) * np.exp(-t), rtol=1e-12, atol=1e-14)
@@ -314,7 +314,7 @@ def test_linear_phase_trajectories_match_closed_form():
 ])
 def test_trace_determinant_figure_classifies_like_the_eigenvalues(c, k, kind):
     import matplotlib.pyplot as plt
-    from nvlib.m4_explorers import draw_trace_determinant
+    from nvlib.figures.m4_stability_bifurcation import draw_trace_determinant
     fig, axes = plt.subplots(1, 2)
     assert draw_trace_determinant(axes, c, k) == kind
     assert nv.classify_eigenvalues(np.linalg.eigvals([[0.0, 1.0], [-k, -c]])) == kind
@@ -322,19 +322,12 @@ def test_trace_determinant_figure_classifies_like_the_eigenvalues(c, k, kind):
     assert (tau[0], det[0]) == (-c, k)
 
 
-def test_trace_determinant_explorer_redraws_fast():
-    import time
+def test_trace_determinant_explorer_redraws():
     from matplotlib.figure import Figure
-    e = nv.widgets.trace_determinant_explorer()
-    e.update()                                         # warm-up
-    times = []
+    e = nv.widgets.trace_determinant_explorer()      # redraw times: bench_widgets.py
     for c, k in ((0.5, 1.0), (-1.0, 2.0), (0.0, 1.0), (2.0, 1.0), (1.0, -1.5)):
-        tic = time.perf_counter()
-        fig = e.update(c=c, k=k)
-        times.append(time.perf_counter() - tic)
-        assert isinstance(fig, Figure)
-    assert sorted(times)[len(times) // 2] < 0.15, times     # median; budget 200 ms
+        assert isinstance(e.update(c=c, k=k), Figure)
     assert e.to_png()[:8] == b"\x89PNG\r\n\x1a\n"
     assert e.widget().children                         # the ipywidgets box builds
-    with pytest.raises(ValueError, match="allowed range"):
+    with pytest.raises(ValueError, match="outside"):
         nv.widgets.trace_determinant_explorer(c=5.0)

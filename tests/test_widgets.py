@@ -53,9 +53,8 @@ FIGURE_ARGS = {"energy": "nv.ConservativeSDOF.polynomial([0, 1, 0, -0.1]), (-6, 
 
 
 def _widget_modules():
-    return {int(m.__name__.rsplit(".", 1)[1][1]): m for m in
-            (nv.widgets.m1_introduction, nv.widgets.m2_equations_of_motion,
-             nv.widgets.m3_perturbation_methods, nv.widgets.m5_numerical_techniques)}
+    return {int(name[1]): m for name, m in vars(nv.widgets).items()
+            if re.fullmatch(r"m\d_\w+", name)}
 
 
 def _figure_module(module_number):

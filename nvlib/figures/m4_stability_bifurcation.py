@@ -1,12 +1,387 @@
-"""Figures of Module 4 -- Stability and bifurcation (lectures 23-27).
+r"""Figures of Module 4 -- Stability and bifurcation (lectures 23-27).
 
-Empty for now.  The figures of these lectures will live here, one ``<name>_figure``
-function each (see :mod:`nvlib.figures.core`): stability of fixed points (23 · 4.1),
-bifurcation of fixed points (24 · 4.2), stability of periodic response by Floquet theory
-(25 · 4.3), limit cycles and bifurcation of periodic response (26 · 4.4), quasi-periodic
-and chaotic response (27 · 4.5).  Their explorers go to :mod:`nvlib.widgets` in a module
-of the same name.
+* Lecture 23 · 4.1: :func:`trace_determinant_figure` -- the trace–determinant plane and the
+  phase portrait of :math:`\ddot x + c\dot x + kx = 0` (:func:`draw_trace_determinant`).
+* Lecture 24 · 4.2: :func:`bifurcation_figure` -- a normal form chosen by name, its
+  closed-form diagram with a cursor at mu, the phase line (or the radial flow of Hopf) and
+  the eigenvalues (:func:`draw_normal_form`); :func:`duffing_fold_figure` -- the Duffing
+  response with its jump points and the fold curve with its cusp in the (sigma, f) plane
+  (:func:`draw_duffing_folds`).
+
+Lectures 25-27 (Floquet theory, bifurcation of periodic response, quasi-periodic and
+chaotic response) will add theirs here.  Each ``<name>_figure`` returns a
+:class:`~nvlib.figures.core.Figure`; nothing here imports ipywidgets.
 """
 from __future__ import annotations
 
-__all__ = []
+import math
+
+import numpy as np
+
+from ..bifurcation import DuffingSlowFlow, Hopf, ImperfectPitchfork, Pitchfork, SaddleNode, \
+    Transcritical
+from ..plotting import plot_branch
+from .core import Figure, Slider, Choice
+
+__all__ = ["trace_determinant_figure", "bifurcation_figure", "duffing_fold_figure",
+           "draw_trace_determinant", "draw_normal_form", "draw_duffing_folds",
+           "linear_phase_trajectories", "normal_form_model", "NORMAL_FORM_CHOICES"]
+
+#: Limits of the plane drawn by :func:`draw_trace_determinant` (trace, determinant).
+TAU_LIM = (-3.2, 3.2)
+DET_LIM = (-2.2, 4.2)
+_BOX = 2.0                       # half-width of the phase portrait
+
+
+def linear_phase_trajectories(A, x0, t_span, n_points=241):
+    r"""Exact trajectories of :math:`\dot{\mathbf x} = \mathbf A\mathbf x` from several starts.
+
+    The state is advanced by the matrix exponential of one step,
+    :math:`\mathbf x_{j+1} = e^{\mathbf A\,\Delta t}\,\mathbf x_j` (``scipy.linalg.expm``),
+    which is exact for every matrix, defective (ζ = 1) or not.
+
+    Parameters
+    ----------
+    A : array_like, shape (n, n)
+    x0 : array_like, shape (n, m)
+        ``m`` initial states as columns.
+    t_span : float
+        Duration (s), > 0.
+    n_points : int
+        Samples, ``t = linspace(0, t_span, n_points)``.
+
+    Returns
+    -------
+    t : ndarray, shape (n_points,)
+    x : ndarray, shape (n_points, n, m)
+
+    Examples
+    --------
+    >>> t, x = linear_phase_trajectories([[0, 1], [-1, 0]], [[1.0], [0.0]], np.pi, 3)
+    >>> np.round(x[-1, :, 0], 12) + 0.0
+    array([-1.,  0.])
+    """
+    from scipy.linalg import expm
+    A = np.asarray(A, dtype=float)
+    x0 = np.asarray(x0, dtype=float)
+    if A.ndim != 2 or A.shape[0] != A.shape[1]:
+        raise ValueError(f"`A` must be a square matrix, got shape {A.shape}.")
+    if x0.ndim != 2 or x0.shape[0] != A.shape[0]:
+        raise ValueError(f"`x0` must have shape ({A.shape[0]}, m), got {x0.shape}.")
+    if not (np.isfinite(t_span) and t_span > 0):
+        raise ValueError(f"`t_span` must be a positive duration, got {t_span!r}.")
+    n_points = int(n_points)
+    if n_points < 2:
+        raise ValueError(f"`n_points` must be >= 2, got {n_points}.")
+    t = np.linspace(0.0, float(t_span), n_points)
+    step = expm(A * (t[1] - t[0]))
+    x = np.empty((n_points, *x0.shape))
+    x[0] = x0
+    for j in range(1, n_points):
+        x[j] = step @ x[j - 1]
+    return t, x
+
+
+def _plane(ax):
+    """Boundaries and region names of the trace–determinant plane (fixed limits)."""
+    tt = np.linspace(*TAU_LIM, 161)
+    ax.fill_between(tt, DET_LIM[0], 0.0, color="#fde0dd", lw=0)
+    ax.fill_between(tt[tt <= 0], 0.0, DET_LIM[1], color="#e5f5e0", lw=0)
+    ax.plot(tt, tt ** 2 / 4, color="0.35", lw=1.0)
+    ax.axhline(0.0, color="0.35", lw=1.0)
+    ax.plot([0.0, 0.0], [0.0, DET_LIM[1]], color="0.35", lw=1.6)
+    for txt, xy in (("saddle", (0.0, -1.4)), ("stable\nfocus", (-0.9, 3.3)),
+                    ("unstable\nfocus", (0.9, 3.3)), ("stable\nnode", (-2.75, 1.0)),
+                    ("unstable\nnode", (2.75, 1.0)), ("centre", (0.0, 3.95))):
+        ax.text(*xy, txt, ha="center", va="center", fontsize=8, color="0.3")
+    ax.text(-2.35, 1.75, "Δ = τ²/4", fontsize=7, color="0.35", rotation=-42)
+    ax.set_xlim(*TAU_LIM)
+    ax.set_ylim(*DET_LIM)
+    ax.set_xlabel("trace τ = −c")
+    ax.set_ylabel("determinant Δ = k")
+
+
+def draw_trace_determinant(axes, c, k, t_span=8.0):
+    r"""Trace–determinant plane and phase portrait of :math:`\ddot x + c\dot x + kx = 0`.
+
+    The explorer's drawing function, ``draw(axes, c=..., k=...)``.  With
+    :math:`\mathbf A = \begin{pmatrix}0 & 1\\ -k & -c\end{pmatrix}`: :math:`\tau = -c`,
+    :math:`\Delta = k`.  Left: the plane (stable half green, saddles red), the parabola
+    :math:`\Delta = \tau^2/4`, the point :math:`(\tau, \Delta)` and its
+    :func:`~nvlib.classify_trace_determinant` region.  Right: eight exact trajectories
+    (:func:`linear_phase_trajectories`) from a circle of radius 1.5 over ``t_span``, the
+    real eigen-directions (solid stable, dashed unstable) and the fixed point (filled when
+    asymptotically stable).
+
+    Parameters
+    ----------
+    axes : sequence of two matplotlib Axes
+    c : float
+        Damping per unit mass (1/s); negative values give negative damping.
+    k : float
+        Stiffness per unit mass (1/s²); negative values give a saddle.
+    t_span : float
+        Duration of the trajectories (s).
+
+    Returns
+    -------
+    str
+        The region name.
+    """
+    from matplotlib.collections import LineCollection
+    from matplotlib.ticker import FixedLocator, NullLocator
+    from ..stability import classify_trace_determinant
+    ax1, ax2 = axes
+    tau, det = -float(c), float(k)
+    kind = classify_trace_determinant(tau, det)
+    A = np.array([[0.0, 1.0], [-det, tau]])
+    lam = np.linalg.eigvals(A)
+    stable = bool(np.all(lam.real < 0))
+    _plane(ax1)
+    ax1.plot([tau], [det], "o", ms=9, color="tab:blue", mec="k", zorder=5)
+    ax1.set_title(f"c = {c:.3g}, k = {k:.3g}: {kind}", fontsize="medium")
+    ang = np.linspace(0.0, 2 * math.pi, 8, endpoint=False) + 0.3
+    x0 = 1.5 * np.vstack([np.cos(ang), np.sin(ang)])
+    _, X = linear_phase_trajectories(A, x0, t_span)
+    with np.errstate(invalid="ignore"):
+        outside = np.maximum.accumulate(np.max(np.abs(X), axis=1) > 1.05 * _BOX, axis=0)
+    X = np.where(outside[:, None, :], np.nan, X)
+    colors = ("tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown",
+              "tab:pink", "tab:olive")
+    segments = [np.column_stack([X[:, 0, j], X[:, 1, j]]) for j in range(X.shape[2])]
+    ax2.add_collection(LineCollection(segments, colors=colors, linewidths=1.0))
+    ax2.scatter(X[0, 0], X[0, 1], s=9, c=colors, zorder=4)
+    if np.all(np.abs(lam.imag) < 1e-12):
+        _, vecs = np.linalg.eig(A)
+        s = np.linspace(-1.2 * _BOX, 1.2 * _BOX, 2)
+        for lam_i, v in zip(lam.real, vecs.T):
+            v = np.real(v) / np.linalg.norm(np.real(v))
+            ax2.plot(s * v[0], s * v[1], color="k", lw=0.9, ls="-" if lam_i < 0 else "--")
+    ax2.plot([0.0], [0.0], "o", ms=7, color="k", mfc="k" if stable else "white", zorder=5)
+    lam_txt = ", ".join(f"{z.real:+.3g}{z.imag:+.3g}i" for z in sorted(lam, key=lambda z: z.imag))
+    ax2.set_title(f"λ = {lam_txt}", fontsize="medium")
+    ax2.set_xlim(-_BOX, _BOX)
+    ax2.set_ylim(-_BOX, _BOX)
+    ax2.set_xlabel("x")
+    ax2.set_ylabel("v = dx/dt")
+    for ax, xt, yt in ((ax1, (-3, -2, -1, 0, 1, 2, 3), (-2, 0, 2, 4)),
+                       (ax2, (-2, -1, 0, 1, 2), (-2, -1, 0, 1, 2))):
+        ax.xaxis.set_major_locator(FixedLocator(xt))     # fixed ticks: tick labels
+        ax.yaxis.set_major_locator(FixedLocator(yt))     # dominate a redraw otherwise
+        ax.xaxis.set_minor_locator(NullLocator())
+        ax.yaxis.set_minor_locator(NullLocator())
+    return kind
+
+
+#: Names accepted by :func:`normal_form_model` (the explorer's menu).
+NORMAL_FORM_CHOICES = ("saddle-node", "transcritical", "pitchfork", "imperfect pitchfork",
+                       "hopf")
+_MU_RANGE = (-1.0, 1.0)
+
+
+def normal_form_model(kind, mu, h=0.0, subcritical=False):
+    """The normal-form model behind the explorer's menu entry ``kind``.
+
+    ``subcritical`` picks the sign of the cubic term of the pitchfork (``c = +1``) and of
+    Hopf (``l1 = +1``); ``h`` is the imperfection of the imperfect pitchfork.
+    """
+    sign = 1.0 if subcritical else -1.0
+    if kind == "saddle-node":
+        return SaddleNode(mu=mu)
+    if kind == "transcritical":
+        return Transcritical(mu=mu)
+    if kind == "pitchfork":
+        return Pitchfork(mu=mu, c=sign)
+    if kind == "imperfect pitchfork":
+        return ImperfectPitchfork(mu=mu, h=h)
+    if kind == "hopf":
+        return Hopf(mu=mu, omega=1.0, l1=sign)
+    raise ValueError(f"Unknown `kind` {kind!r}; allowed: {NORMAL_FORM_CHOICES}.")
+
+
+def _fixed_ticks(ax, xt, yt):
+    from matplotlib.ticker import FixedLocator, NullLocator
+    ax.xaxis.set_major_locator(FixedLocator(xt))      # fixed ticks: new tick labels
+    ax.yaxis.set_major_locator(FixedLocator(yt))      # would dominate a redraw
+    ax.xaxis.set_minor_locator(NullLocator())
+    ax.yaxis.set_minor_locator(NullLocator())
+
+
+def draw_normal_form(axes, mu=0.25, kind="pitchfork", h=0.0, subcritical=False):
+    """Three panels for one normal form at the parameter ``mu``.
+
+    (a) the closed-form bifurcation diagram (stable solid, unstable dashed, critical
+    points open circles) with a cursor at ``mu`` and the equilibria there (filled stable,
+    open unstable); (b) the phase line: the vector field x' = f(x) (for Hopf the radial
+    flow r' = mu r + l1 r^3) with arrows along the axis; (c) the eigenvalues of every
+    equilibrium (for Hopf those of the origin, mu +/- i, and the radial exponent -2 mu of
+    the limit cycle, crosses).
+    """
+    ax1, ax2, ax3 = axes
+    model = normal_form_model(kind, mu, h=h, subcritical=subcritical)
+    hopf = kind == "hopf"
+    model.diagram(_MU_RANGE, n=201).plot(ax=ax1, color="k")
+    ax1.axvline(mu, color="tab:red", lw=0.8, ls=":")
+    colors = ("tab:blue", "tab:orange", "tab:green")
+    here = [b for b in model.branches([mu]) if np.isfinite(b.x[0])]
+    for b, col in zip(here, colors):
+        face = col if b.stable[0] else "white"
+        ax1.plot([mu], [b.x[0]], "o", color=col, mfc=face, ms=7, zorder=6)
+    ax1.set_xlim(*_MU_RANGE)
+    ax1.set_ylim((-0.1, 1.6) if hopf else (-1.6, 1.6))
+    ax1.set_title(f"{model.kind}: diagram", fontsize="medium")
+    _fixed_ticks(ax1, (-1, -0.5, 0, 0.5, 1), (0, 0.5, 1, 1.5) if hopf else (-1.5, 0, 1.5))
+    # (b) phase line
+    xs = np.linspace(0.0 if hopf else -1.6, 1.6, 161)
+    if hopf:
+        fx = mu * xs + model.p.l1 * xs**3
+    else:
+        fx = np.asarray(model.rule(0.0, (xs,), model.p)[0], dtype=float) * np.ones_like(xs)
+    ax2.plot(xs, fx, color="0.3", lw=1.2)
+    ax2.axhline(0.0, color="0.6", lw=0.8)
+    xa = np.linspace(xs[0] + 0.05, xs[-1] - 0.05, 13)
+    fa = np.interp(xa, xs, fx)
+    ax2.plot(xa[fa > 0], np.zeros((fa > 0).sum()), ">", color="0.45", ms=5)
+    ax2.plot(xa[fa < 0], np.zeros((fa < 0).sum()), "<", color="0.45", ms=5)
+    for b, col in zip(here, colors):
+        ax2.plot([b.x[0]], [0.0], "o", color=col, mfc=col if b.stable[0] else "white", ms=8,
+                 zorder=6)
+    ax2.set_xlim(xs[0], xs[-1])
+    ax2.set_ylim(-1.5, 1.5)
+    ax2.set_xlabel("r" if hopf else "x")
+    ax2.set_ylabel("dr/dt" if hopf else "dx/dt")
+    ax2.set_title(f"phase line at μ = {mu:.3g}", fontsize="medium")
+    _fixed_ticks(ax2, (0, 0.5, 1, 1.5) if hopf else (-1.5, 0, 1.5), (-1, 0, 1))
+    # (c) eigenvalues
+    ax3.axvline(0.0, color="0.6", lw=0.8)
+    ax3.axhline(0.0, color="0.85", lw=0.6)
+    if hopf:
+        ax3.plot([mu, mu], [1.0, -1.0], "o", color="tab:blue",
+                 mfc="tab:blue" if mu < 0 else "white", ms=7, label="origin μ ± iω")
+        cyc = [b for b in here if b.name == "limit cycle"]
+        for b in cyc:
+            ax3.plot([b.eigenvalue[0]], [0.0], "x", color="tab:orange", ms=8, mew=2,
+                     label="limit cycle (radial)")
+        ax3.legend(loc="upper left", fontsize="x-small")
+    else:
+        for b, col in zip(here, colors):
+            ax3.plot([b.eigenvalue[0]], [0.0], "o", color=col,
+                     mfc=col if b.stable[0] else "white", ms=7)
+    ax3.set_xlim(-2.5, 2.5)
+    ax3.set_ylim(-1.5, 1.5)
+    ax3.set_xlabel("Re λ")
+    ax3.set_ylabel("Im λ")
+    ax3.set_title("eigenvalues", fontsize="medium")
+    _fixed_ticks(ax3, (-2, -1, 0, 1, 2), (-1, 0, 1))
+
+
+def draw_duffing_folds(axes, f=0.3, mu=0.1, alpha=1.0, f_max=0.6):
+    """Two panels for the Duffing slow flow at forcing ``f`` and damping ``mu``.
+
+    (a) the first-order response curve a(sigma) (stable solid, unstable dashed), its jump
+    points (open circles) with arrows to where a slow sweep lands, and the cusp amplitude;
+    (b) the fold curve in the (sigma, f) plane up to ``f_max`` with its cusp, on the sigma
+    axis of (a), the current forcing as a horizontal line and the current jump points on it.
+    """
+    ax1, ax2 = axes
+    flow = DuffingSlowFlow(mu=mu, alpha=alpha, f=f)
+    cusp = flow.cusp()
+    kap = 0.375 * alpha
+    a_pk = f / (2 * mu)
+    lo, hi = -1.0, max(1.0, 1.15 * kap * a_pk**2)
+    rc = flow.response_curve((lo, hi), n_points=600)
+    rc.plot(ax=ax1, color="k", label="response (stable solid, unstable dashed)")
+    for j in rc.jumps:
+        # where a slow sweep lands: the other equilibrium at the fold's detuning
+        k = np.flatnonzero(np.diff(np.sign(rc.sigma - j["sigma"])) != 0)
+        amps = rc.a[k] + (rc.a[k + 1] - rc.a[k]) * (j["sigma"] - rc.sigma[k]) / (
+            rc.sigma[k + 1] - rc.sigma[k])
+        land = amps[np.argmax(np.abs(amps - j["a"]))] if amps.size else j["a"]
+        ax1.annotate("", xy=(j["sigma"], land), xytext=(j["sigma"], j["a"]),
+                     arrowprops={"arrowstyle": "->", "color": "tab:red", "lw": 1.2})
+    ax1.axhline(cusp["a"], color="tab:purple", lw=0.8, ls=":", label="cusp amplitude a_c")
+    ax1.set_xlim(lo, hi)
+    ax1.set_ylim(0.0, 1.1 * a_pk)
+    ax1.legend(loc="upper left", fontsize="x-small")
+    text = ("jumps at σ = " + ", ".join(f"{j['sigma']:.3f}" for j in rc.jumps)
+            if rc.jumps else "no jumps (f < f_c)")
+    ax1.set_title(f"f = {f:.3g}, μ = {mu:.3g}: {text}", fontsize="medium")
+    fc = flow.fold_curve(max(f_max, 1.05 * cusp["f"]), n_points=300)
+    fc.plot(ax=ax2, horizontal="sigma", color="tab:red")
+    ax2.axhline(f, color="0.4", lw=0.8, ls="--")
+    if rc.jumps:
+        ax2.plot([j["sigma"] for j in rc.jumps], [f] * len(rc.jumps), "o", color="k",
+                 mfc="white", ms=6, zorder=6)
+    ax2.set_xlim(lo, hi)                              # the same sigma axis as (a)
+    ax2.set_ylim(0.0, max(f_max, 1.05 * cusp["f"]))
+    ax2.set_xlabel("detuning σ")
+    ax2.set_ylabel("forcing f")
+    ax2.set_title(f"folds: cusp at σ_c = {cusp['sigma']:.3f}, f_c = {cusp['f']:.4f}",
+                  fontsize="medium")
+    from matplotlib.ticker import MaxNLocator, NullLocator
+    for ax in axes:                                   # few ticks: text dominates a redraw
+        ax.xaxis.set_major_locator(MaxNLocator(4))
+        ax.yaxis.set_major_locator(MaxNLocator(4))
+        ax.xaxis.set_minor_locator(NullLocator())
+        ax.yaxis.set_minor_locator(NullLocator())
+
+
+def trace_determinant_figure(c=0.5, k=1.0):
+    """Lecture 23 · 4.1: move x'' + c x' + k x = 0 through the trace–determinant plane.
+
+    Parameters: damping c in [-3, 3] and stiffness k in [-2, 4] (per unit mass).  The point
+    (τ, Δ) = (-c, k) moves on the plane (left) and the phase portrait (right) changes type
+    as it crosses Δ = 0 (saddle), τ = 0 (centre: c = 0) and the parabola Δ = τ²/4
+    (critical damping, ζ = c/(2√k) = 1).  See :func:`draw_trace_determinant` (which
+    returns the region name).
+    """
+    controls = {"c": Slider("damping c", c, -3.0, 3.0, 0.05),
+                "k": Slider("stiffness k", k, -2.0, 4.0, 0.05)}
+
+    def draw(axes, c, k):
+        return draw_trace_determinant(axes, c, k)
+
+    return Figure(draw, controls, ncols=2, figsize=(9.0, 3.8), name="trace_determinant_figure",
+                  lecture="Lecture 23 · 4.1")
+
+
+def bifurcation_figure(mu=0.25, kind="pitchfork", h=0.0, subcritical=False):
+    """Lecture 24 · 4.2: the normal forms of the fixed-point bifurcations.
+
+    Parameters: mu in [-1, 1]; the normal form (saddle-node, transcritical, pitchfork,
+    imperfect pitchfork, Hopf); the imperfection h in [-0.3, 0.3] (imperfect pitchfork
+    only); super- or subcritical (pitchfork and Hopf).  See :func:`draw_normal_form`.
+    Closed forms only: a redraw takes a few tens of ms.
+    """
+    normal_form_model(kind, mu, h=h, subcritical=subcritical)          # validate
+    controls = {
+        "mu": Slider("μ", mu, -1.0, 1.0, 0.01, continuous_update=True),
+        "kind": Choice("normal form", NORMAL_FORM_CHOICES, kind),
+        "h": Slider("imperfection h", h, -0.3, 0.3, 0.01, continuous_update=True),
+        "subcritical": Choice("cubic sign", [("supercritical", False), ("subcritical", True)],
+                              subcritical, style="toggle"),
+    }
+    return Figure(draw_normal_form, controls, ncols=3, figsize=(11.0, 3.4),
+                  name="bifurcation_figure", lecture="Lecture 24 · 4.2")
+
+
+def duffing_fold_figure(f=0.3, mu=0.1, alpha=1.0, f_max=0.6):
+    """Lecture 24 · 4.2: jump points of the Duffing response and the cusp in (sigma, f).
+
+    Parameters: forcing f in [0.02, f_max] and damping mu in [0.02, 0.2]; ``alpha`` (fixed,
+    non-zero) is the cubic coefficient.  See :func:`draw_duffing_folds`.  Closed forms only.
+    """
+    if not 0.02 <= f <= f_max:
+        raise ValueError(f"`f` = {f!r} is outside the allowed range [0.02, {f_max}].")
+    if not 0.02 <= mu <= 0.2:
+        raise ValueError(f"`mu` = {mu!r} is outside the allowed range [0.02, 0.2].")
+    if alpha == 0:
+        raise ValueError("`alpha` must be non-zero.")
+
+    def draw(axes, f, mu):
+        draw_duffing_folds(axes, f=f, mu=mu, alpha=alpha, f_max=f_max)
+
+    controls = {"f": Slider("forcing f", f, 0.02, f_max, 0.005),
+                "mu": Slider("damping μ", mu, 0.02, 0.2, 0.005)}
+    return Figure(draw, controls, ncols=2, figsize=(10.0, 3.8), name="duffing_fold_figure",
+                  lecture="Lecture 24 · 4.2")

@@ -3,6 +3,7 @@
 
 One module per course module (:mod:`~nvlib.widgets.m1_introduction`,
 :mod:`~nvlib.widgets.m2_equations_of_motion`, :mod:`~nvlib.widgets.m3_perturbation_methods`,
+:mod:`~nvlib.widgets.m4_stability_bifurcation`,
 :mod:`~nvlib.widgets.m5_numerical_techniques`) and :mod:`~nvlib.widgets.core` with
 :class:`Explorer` and the sliders.  Every explorer ``<name>_explorer(...)`` wraps the
 figure ``nvlib.figures.<name>_figure(...)`` and tells its lecture (``explorer.lecture``,
@@ -17,15 +18,12 @@ from .core import (Explorer, damping_slider, forcing_slider, frequency_ratio_sli
 from .m1_introduction import *          # noqa: F401,F403
 from .m2_equations_of_motion import *   # noqa: F401,F403
 from .m3_perturbation_methods import *  # noqa: F401,F403
+from .m4_stability_bifurcation import *  # noqa: F401,F403
 from .m5_numerical_techniques import *  # noqa: F401,F403
 from . import (m1_introduction, m2_equations_of_motion, m3_perturbation_methods,
-               m5_numerical_techniques)
+               m4_stability_bifurcation, m5_numerical_techniques)
 
 __all__ = (core.__all__ + m1_introduction.__all__ + m2_equations_of_motion.__all__
-           + m3_perturbation_methods.__all__ + m5_numerical_techniques.__all__)
+           + m3_perturbation_methods.__all__ + m4_stability_bifurcation.__all__
+           + m5_numerical_techniques.__all__)
 
-# Module 4 explorers written before the split (to be moved into figures/ and widgets/
-# m4_stability_bifurcation.py).
-from ..m4_explorers import trace_determinant_explorer  # noqa: E402
-from ..m4_bifurcation_explorers import (bifurcation_explorer, draw_duffing_folds,  # noqa: E402
-                                        draw_normal_form, duffing_fold_explorer)
