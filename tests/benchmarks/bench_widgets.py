@@ -29,13 +29,15 @@ MODULES = (widgets.m1_introduction, widgets.m2_equations_of_motion,
 
 
 def explorers():
-    """{name: factory} of every explorer defined in a course-module file."""
+    """{"lNN name": factory} of every explorer defined in a course-module file; NN from the
+    lecture label that starts its docstring ("Lecture 02 · 1.2: ...")."""
     out = {}
     for mod in MODULES:
         for name in mod.__all__:
             obj = getattr(mod, name)
             if name.endswith("_explorer") and obj.__module__ == mod.__name__:
-                out[name] = ARGS.get(name, obj)
+                label = "l" + obj.__doc__.split()[1]
+                out[f"{label} {name}"] = ARGS.get(name, obj)
     return out
 
 
@@ -56,14 +58,9 @@ def time_redraws(explorer, n=15):
 
 def main():
     worst = 0.0
-    rows = []
-    for name, make in explorers().items():
-        exp = make()
-        label = "l" + exp.lecture.split()[1]             # "Lecture 02 · 1.2" -> "l02"
-        rows.append((f"{label} {name}", exp))
     print(f"{'explorer':36s} {'median ms':>10s} {'max ms':>8s}")
-    for name, exp in sorted(rows, key=lambda r: r[0]):   # keys start with the lecture number
-        med, mx = time_redraws(exp)
+    for name, make in sorted(explorers().items()):  # keys start with the lecture number
+        med, mx = time_redraws(make())               # one explorer alive at a time
         worst = max(worst, med)
         print(f"{name:36s} {med:10.1f} {mx:8.1f}")
     exp = widgets.equation_explorer()
