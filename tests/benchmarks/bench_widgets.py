@@ -24,8 +24,8 @@ BUDGET_MS = 150.0
 ARGS = {"energy_explorer": lambda: widgets.energy_explorer(
     nv.ConservativeSDOF.polynomial([0, 1, 0, -0.1]), (-6, 6), (-3.5, 3.5), h=1.0)}
 
-MODULES = (widgets.m1_introduction, widgets.m2_equations_of_motion,
-           widgets.m3_perturbation_methods, widgets.m5_numerical_techniques)
+MODULES = tuple(m for name, m in sorted(vars(widgets).items())
+                if name[:1] == "m" and name[1:2].isdigit() and name[2:3] == "_")
 
 
 def explorers():
@@ -42,7 +42,7 @@ def explorers():
 
 
 def time_redraws(explorer, n=15):
-    key, control = next(iter(explorer.controls.items()))
+    key, control = next((k, c) for k, c in explorer.controls.items() if hasattr(c, "min"))
     lo, hi = control.min, control.max
     explorer.update()
     explorer.to_png()                                    # warm-up
