@@ -24,8 +24,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ._validation import check_array, check_real
-from .continuation import continuation, continue_equilibria
+from .continuation import SpecialPoint, continuation, continue_equilibria
 from .equilibria import find_fixed_point
+from .results import ResponseCurve
 from ._tracking import follow_equilibria
 from .systems import Model, Param, System
 
@@ -485,7 +486,7 @@ class DuffingSlowFlow(Model):
         Examples
         --------
         >>> rc = DuffingSlowFlow(mu=0.1, alpha=1.0, f=0.3).response_curve((-0.5, 2.0))
-        >>> round(rc.peak[1], 12), len(rc.jumps)
+        >>> round(rc.peak[1], 12), len(rc.special('fold'))
         (1.5, 2)
         """
         self._check_closed_form()
@@ -499,8 +500,17 @@ class DuffingSlowFlow(Model):
         a = a_pk * np.sin(phi)
         sigma = kap * a ** 2 - mu / np.tan(phi)
         det = mu ** 2 + (sigma - kap * a ** 2) * (sigma - 3 * kap * a ** 2)
-        return DuffingResponse(sigma=sigma, a=a, stable=det > 0, det=det,
-                               peak=(kap * a_pk ** 2, a_pk), jumps=self.jump_points())
+        folds = []
+        for j in self.jump_points():
+            i = int(np.argmin(np.hypot(sigma - j["sigma"], a - j["a"])))
+            folds.append((j, i))
+        out = DuffingResponse(sigma=sigma, a=a, stable=det > 0, det=det,
+                              backbone_peak=(kap * a_pk ** 2, a_pk), special_points=(),
+                              mu=mu, alpha=self.p.alpha, f=f)
+        sps = tuple(SpecialPoint(kind="fold", index=i, u=out.equilibrium(j["sigma"], j["a"]),
+                                 lam=float(j["sigma"]), amplitude=float(j["a"]))
+                    for j, i in folds)
+        return replace(out, special_points=sps)
 
     def _fold_branch(self, sign, z):
         """sigma and f on the fold locus, branch ``sign`` of sigma = 2 kappa z +- sqrt(...)."""
@@ -655,8 +665,13 @@ class DuffingSlowFlow(Model):
 
 
 @dataclass(frozen=True, repr=False)
-class DuffingResponse:
+class DuffingResponse(ResponseCurve):
     r"""Closed-form response curve of :class:`DuffingSlowFlow` (:meth:`~DuffingSlowFlow.response_curve`).
+
+    A :class:`~nvlib.results.ResponseCurve` in the detuning (``param = "sigma"``):
+    ``values`` is :math:`\sigma`, ``amplitude`` is :math:`a`, the folds are its
+    ``special_points`` and ``state_at(sigma)`` gives the slow-flow equilibria
+    :math:`(p, q)` on each branch.
 
     Attributes
     ----------
@@ -665,33 +680,68 @@ class DuffingResponse:
     stable : ndarray of bool
     det : ndarray
         :math:`\det\mathbf J` of the slow flow (the trace is :math:`-2\mu`).
-    peak : (float, float)
-        ``(sigma, a)`` of the peak, on the backbone.
-    jumps : list of dict
-        The folds (``sigma``, ``a``), by increasing ``sigma``.
+    backbone_peak : (float, float)
+        ``(sigma, a)`` of the exact peak, on the backbone (``peak`` returns it).
+    special_points : tuple of SpecialPoint
+        The folds (kind ``"fold"``, ``value`` = sigma, ``amplitude`` = a, ``u`` = (p, q)),
+        by increasing sigma.
+    mu, alpha, f : float
+        The slow flow's parameters.
     """
 
     sigma: np.ndarray
     a: np.ndarray
     stable: np.ndarray
     det: np.ndarray
-    peak: tuple
-    jumps: list
+    backbone_peak: tuple
+    special_points: tuple
+    mu: float
+    alpha: float
+    f: float
+    param = "sigma"
+
+    @property
+    def values(self):
+        return self.sigma
+
+    @property
+    def amplitude(self):
+        return self.a
+
+    @property
+    def peak(self):
+        """``(sigma, a)`` of the peak, exact (on the backbone sigma = 3 alpha a^2 / 8)."""
+        return self.backbone_peak
+
+    def equilibrium(self, sigma, a):
+        """The slow-flow equilibrium (p, q) with amplitude ``a`` at detuning ``sigma``."""
+        nu = sigma - 0.375 * self.alpha * a ** 2
+        d = 2 * (self.mu ** 2 + nu ** 2)
+        return np.array([-nu * self.f / d, self.mu * self.f / d])
+
+    def _state(self, i, s, value):
+        # the exact equilibrium: the root z = a^2 of the response cubic
+        # z [(sigma - kappa z)^2 + mu^2] = f^2/4 nearest to the interpolated amplitude
+        a = float(self.a[i] + s * (self.a[i + 1] - self.a[i]))
+        kap, sig = 0.375 * self.alpha, float(value)
+        z = np.roots([kap ** 2, -2 * sig * kap, sig ** 2 + self.mu ** 2, -0.25 * self.f ** 2])
+        z = z.real[(np.abs(z.imag) < 1e-9 * (1 + np.abs(z.real))) & (z.real > 0)]
+        if z.size:
+            a = float(np.sqrt(z[np.argmin(np.abs(z - a * a))]))
+        return self.equilibrium(sig, a)
 
     def __repr__(self):
-        j = ", ".join(f"{d['sigma']:.6g}" for d in self.jumps)
-        return f"DuffingResponse(peak a={self.peak[1]:.6g} at sigma={self.peak[0]:.6g}, jumps at [{j}])"
+        j = ", ".join(f"{sp.value:.6g}" for sp in self.special_points)
+        return (f"DuffingResponse(peak a={self.peak[1]:.6g} at sigma={self.peak[0]:.6g}, "
+                f"folds at [{j}])")
 
-    def plot(self, ax=None, color="k", label=None, jumps=True):
-        """Stable solid, unstable dashed, jump points as open circles; returns artists."""
-        from .plotting import get_ax, plot_branch
-        ax = get_ax(ax)
-        artists = plot_branch(self.sigma, self.a, self.stable, ax=ax, color=color, label=label)
-        if jumps and self.jumps:
-            artists += ax.plot([j["sigma"] for j in self.jumps], [j["a"] for j in self.jumps],
-                               "o", color=color, markerfacecolor="white", zorder=5)
-        ax.set_xlabel("σ")
-        ax.set_ylabel("a")
+    def plot(self, ax=None, color="k", label=None, annotate=True, **kwargs):
+        """Stable solid, unstable dashed, folds as open circles; returns artists."""
+        artists = super().plot(ax=ax, color=color, label=label, annotate=annotate, **kwargs)
+        ax = artists[0].axes if artists else ax
+        if ax is not None:
+            ax.set_xlabel("σ")
+            ax.set_ylabel("a")
         return artists
 
 

@@ -418,3 +418,24 @@ def test_duffing_fold_explorer_redraws():
     assert "no jumps" in e.figure.axes[0].get_title()
     with pytest.raises(ValueError, match="mu"):
         nv.widgets.duffing_fold_explorer(mu=0.5)
+
+
+def test_duffing_response_is_a_response_curve_whose_states_are_equilibria():
+    """The closed-form curve answers the family's protocol: at a detuning inside the fold
+    window three amplitudes, stable-unstable-stable, and ``state_at`` gives (p, q) that
+    are equilibria of the slow flow with those amplitudes."""
+    flow = nv.DuffingSlowFlow(mu=0.1, alpha=1.0, f=0.3)
+    rc = flow.response_curve((-0.5, 2.0), n_points=2000)
+    assert isinstance(rc, nv.ResponseCurve) and rc.param == "sigma"
+    lo, hi = rc.fold_window()
+    assert [sp.value for sp in rc.special("fold")] == pytest.approx(
+        [j["sigma"] for j in flow.jump_points()], abs=1e-12)
+    s_mid = 0.5 * (lo + hi)
+    amps = rc.amplitudes_at(s_mid)
+    assert amps.size == 3 and rc.stable_at(s_mid).tolist() == [True, False, True]
+    for a, pq in zip(amps, rc.state_at(s_mid)):
+        assert np.hypot(*pq) == pytest.approx(a, rel=1e-3)    # amps: interpolated
+        rhs = flow.with_params(sigma=s_mid).rhs(0.0, pq)
+        assert np.max(np.abs(rhs)) < 1e-12                     # states: exact roots
+    # the exact peak f/(2 mu) on the backbone sigma = 3 alpha a^2 / 8
+    assert rc.peak == pytest.approx((0.375 * 1.5**2, 1.5), abs=1e-14)

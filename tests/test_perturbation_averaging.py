@@ -9,6 +9,9 @@ import sympy as sp
 
 import nvlib as nv
 from nvlib.perturbation import Oscillator, a, averaging, beta, eps, multiple_scales, t
+from nvlib.perturbation import Oscillator, a, averaging, eps, t, u, v
+from scipy.special import ellipk
+from nvlib.perturbation import Oscillator, a, averaging, eps
 
 R = sp.Rational
 W0, AL, MU, F, C = sp.symbols("omega0 alpha mu f c", positive=True)
@@ -149,3 +152,86 @@ def test_averaging_results_print_and_plot():
     assert len(free.plot(amplitudes=np.linspace(0, 1, 50), eps=0.1, alpha=1.0)) == 1
     with pytest.raises(ValueError, match="phase"):
         av.amplitude_history()
+
+
+# --------------------------------------------------------------------------------------
+# Lecture 17 additions: Averaging.amplitude_history is cached (the explorer and the notebook
+# ask for the same closed forms) and still gives the analytical decay laws.
+# --------------------------------------------------------------------------------------
+W0, C = sp.symbols("omega0 c", positive=True)
+
+
+a0 = sp.Symbol("a_0", positive=True)
+
+
+def test_cubic_damping_closed_form():
+    """u'' + omega0^2 u + eps c u'^3 = 0: a' = -3 eps c omega0^2 a^3/8,
+    a = a0 / sqrt(1 + 3 eps c omega0^2 a0^2 t/4)."""
+    av = averaging(Oscillator.from_expression(-W0**2 * u - eps * C * v**3))
+    assert sp.simplify(av.a_dot + sp.Rational(3, 8) * eps * C * W0**2 * a**3) == 0
+    hist = av.amplitude_history(a0)
+    assert sp.simplify(hist**2 - a0**2 / (1 + sp.Rational(3, 4) * eps * C * W0**2 * a0**2 * t)) == 0
+
+
+def test_amplitude_history_is_cached_and_accepts_numbers():
+    av = averaging(Oscillator.van_der_pol(omega0=1))
+    assert av.amplitude_history(a0) is av.amplitude_history(a0)
+    h = av.amplitude_history(sp.Rational(1, 2))             # a0 = 1/2
+    assert h.subs(t, 0) == sp.Rational(1, 2)
+    exact = 2 / sp.sqrt(1 + 15 * sp.exp(-eps * t))          # 4/a0^2 - 1 = 15
+    assert sp.simplify(h**2 - exact**2) == 0
+
+
+# --------------------------------------------------------------------------------------
+# Lecture 18 additions: Averaging.frequency_initial_amplitude converts the KBM amplitude
+# (first harmonic) into the initial displacement u(0), u'(0) = 0 of Lindstedt-Poincare.
+# Checked against closed forms: Duffing (-21/256), the pendulum's exact period series
+# (T/T0 = 1 + A^2/16 + 11 A^4/3072) and the quadratic-cubic frequency.
+# --------------------------------------------------------------------------------------
+W0, AL, A2, A3 = sp.symbols("omega0 alpha alpha2 alpha3", positive=True)
+
+
+def test_duffing_kbm_amplitude_to_initial_displacement():
+    kbm = averaging(Oscillator.duffing(omega0=W0, alpha=AL), 2)
+    assert same(kbm.frequency, W0 + 3 * eps * AL * a**2 / (8 * W0)
+                - R(15, 256) * eps**2 * AL**2 * a**4 / W0**3)
+    assert same(kbm.frequency_initial_amplitude(),
+                W0 + 3 * eps * AL * a**2 / (8 * W0) - R(21, 256) * eps**2 * AL**2 * a**4 / W0**3)
+    # by hand: u(0) = a + eps alpha a^3/(32 omega0^2), inverted to O(eps)
+    u0 = sp.Symbol("u0", positive=True)
+    a_of_u0 = u0 - eps * AL * u0**3 / (32 * W0**2)
+    by_hand = sp.series(kbm.frequency.subs(a, a_of_u0), eps, 0, 3).removeO()
+    assert same(by_hand.subs(u0, a), kbm.frequency_initial_amplitude())
+
+
+def test_first_order_is_unchanged():
+    kb = averaging(Oscillator.duffing(omega0=W0, alpha=AL), 1)
+    assert same(kb.frequency_initial_amplitude(), kb.frequency)
+
+
+def test_pendulum_matches_the_exact_period_series():
+    """omega(A) = 1 - A^2/16 + A^4/3072 + O(A^6) from T/T0 = 2K(sin^2(A/2))/pi."""
+    kbm = averaging(Oscillator.pendulum(2), 2)
+    w = kbm.frequency_initial_amplitude().subs(eps, 1)
+    assert same(w, 1 - a**2 / 16 + a**4 / 3072)
+    for A in (0.05, 0.1, 0.2):
+        exact = np.pi / (2 * ellipk(np.sin(A / 2) ** 2))
+        assert abs(float(w.subs(a, A)) - exact) < 0.01 * A**6
+
+
+def test_quadratic_cubic_frequency():
+    """Amplitude scaling: omega = omega0 + (9 alpha3 omega0^2 - 10 alpha2^2) a^2/(24 omega0^3),
+    a = u(0) (the mean shift of u1 enters u(0) but is of the same order as the result)."""
+    osc = Oscillator.quadratic_cubic(omega0=W0, alpha2=A2, alpha3=A3, scaling="amplitude")
+    kbm = averaging(osc, 2)
+    expected = W0 + eps**2 * (9 * A3 * W0**2 - 10 * A2**2) * a**2 / (24 * W0**3)
+    assert same(kbm.frequency, expected)
+    assert same(kbm.frequency_initial_amplitude(), expected)   # the change of a is O(eps^3)
+
+
+def test_frequency_initial_amplitude_rejects_non_conservative_and_forced():
+    with pytest.raises(ValueError, match="conservative"):
+        averaging(Oscillator.van_der_pol(omega0=1), 2).frequency_initial_amplitude()
+    with pytest.raises(ValueError, match="free"):
+        averaging(Oscillator.duffing(omega0=1, alpha=AL, mu=1, f=1), 1,
+                  "primary").frequency_initial_amplitude()

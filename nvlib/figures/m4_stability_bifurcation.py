@@ -291,26 +291,25 @@ def draw_duffing_folds(axes, f=0.3, mu=0.1, alpha=1.0, f_max=0.6):
     lo, hi = -1.0, max(1.0, 1.15 * kap * a_pk**2)
     rc = flow.response_curve((lo, hi), n_points=600)
     rc.plot(ax=ax1, color="k", label="response (stable solid, unstable dashed)")
-    for j in rc.jumps:
+    folds = rc.special("fold")
+    for sp in folds:
         # where a slow sweep lands: the other equilibrium at the fold's detuning
-        k = np.flatnonzero(np.diff(np.sign(rc.sigma - j["sigma"])) != 0)
-        amps = rc.a[k] + (rc.a[k + 1] - rc.a[k]) * (j["sigma"] - rc.sigma[k]) / (
-            rc.sigma[k + 1] - rc.sigma[k])
-        land = amps[np.argmax(np.abs(amps - j["a"]))] if amps.size else j["a"]
-        ax1.annotate("", xy=(j["sigma"], land), xytext=(j["sigma"], j["a"]),
+        amps = rc.amplitudes_at(sp.value)
+        land = amps[np.argmax(np.abs(amps - sp.amplitude))] if amps.size else sp.amplitude
+        ax1.annotate("", xy=(sp.value, land), xytext=(sp.value, sp.amplitude),
                      arrowprops={"arrowstyle": "->", "color": "tab:red", "lw": 1.2})
     ax1.axhline(cusp["a"], color="tab:purple", lw=0.8, ls=":", label="cusp amplitude a_c")
     ax1.set_xlim(lo, hi)
     ax1.set_ylim(0.0, 1.1 * a_pk)
     ax1.legend(loc="upper left", fontsize="x-small")
-    text = ("jumps at σ = " + ", ".join(f"{j['sigma']:.3f}" for j in rc.jumps)
-            if rc.jumps else "no jumps (f < f_c)")
+    text = ("jumps at σ = " + ", ".join(f"{sp.value:.3f}" for sp in folds)
+            if folds else "no jumps (f < f_c)")
     ax1.set_title(f"f = {f:.3g}, μ = {mu:.3g}: {text}", fontsize="medium")
     fc = flow.fold_curve(max(f_max, 1.05 * cusp["f"]), n_points=300)
     fc.plot(ax=ax2, horizontal="sigma", color="tab:red")
     ax2.axhline(f, color="0.4", lw=0.8, ls="--")
-    if rc.jumps:
-        ax2.plot([j["sigma"] for j in rc.jumps], [f] * len(rc.jumps), "o", color="k",
+    if folds:
+        ax2.plot([sp.value for sp in folds], [f] * len(folds), "o", color="k",
                  mfc="white", ms=6, zorder=6)
     ax2.set_xlim(lo, hi)                              # the same sigma axis as (a)
     ax2.set_ylim(0.0, max(f_max, 1.05 * cusp["f"]))
