@@ -24,6 +24,7 @@ from .plotting import BASIN_COLORS as _COLORS
 from .plotting import PERIOD_MARKERS as _MARKERS
 from .basins import Basin
 from .maps import StroboscopicMap
+from .results import Result
 
 __all__ = ["classify_attractors", "AttractorClassification", "Attractor", "basin_of_forced",
            "ForcedBasin", "ESCAPED", "APERIODIC"]
@@ -69,7 +70,7 @@ class Attractor:
 
 
 @dataclass(frozen=True, repr=False)
-class AttractorClassification:
+class AttractorClassification(Result):
     """Result of :func:`classify_attractors`.
 
     Attributes

@@ -12,12 +12,13 @@ import numpy as np
 
 from ._validation import check_array, check_grid, check_real
 from .ensemble import integrate_ensemble
+from .results import Result
 
 __all__ = ["basin_of_attraction", "Basin"]
 
 
 @dataclass(frozen=True, repr=False)
-class Basin:
+class Basin(Result):
     """Result of :func:`basin_of_attraction`.
 
     Attributes
@@ -52,7 +53,8 @@ class Basin:
         return f"Basin({self.labels.shape[1]}x{self.labels.shape[0]} grid, fractions [{fr}])"
 
     def plot(self, ax=None, colors=None, **kwargs):
-        """Colour map of the basins with the attractors marked; returns the image.
+        """Colour map of the basins with the attractors marked; returns the list of artists
+        (the image first, then the attractor markers).
 
         Black: escaped, white: unresolved; one colour per attractor (a default palette
         of ten, or ``colors``).
@@ -73,11 +75,12 @@ class Basin:
                         extent=(self.x[0] - dx, self.x[-1] + dx, self.y[0] - dy, self.y[-1] + dy),
                         aspect="auto", interpolation="nearest", **kwargs)
         i, j = getattr(self, "dims", (0, 1))
+        artists = [img]
         for a in self.attractors:
-            plot_fixed_point(a[i], a[j], True, ax=ax)
+            artists += plot_fixed_point(a[i], a[j], True, ax=ax)
         ax.set_xlabel(self.state_names[0])
         ax.set_ylabel(self.state_names[1])
-        return img
+        return artists
 
 
 def _final_states(args):

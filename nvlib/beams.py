@@ -21,6 +21,7 @@ from functools import lru_cache
 import numpy as np
 
 from ._validation import check_array, check_real
+from .results import Result
 
 __all__ = ["END_CONDITIONS", "characteristic_equation", "beam_roots", "beam_modes",
            "BeamModes"]
@@ -187,7 +188,7 @@ def _rigid_shape(bc, j, xi):
 
 
 @dataclass(frozen=True, repr=False)
-class BeamModes:
+class BeamModes(Result):
     """Roots and mode shapes of a beam; see :func:`beam_modes`.
 
     Attributes

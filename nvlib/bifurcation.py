@@ -26,7 +26,7 @@ import numpy as np
 from ._validation import check_array, check_real
 from .continuation import SpecialPoint, continuation, continue_equilibria
 from .equilibria import find_fixed_point
-from .results import ResponseCurve
+from .results import ResponseCurve, Result
 from ._tracking import follow_equilibria
 from .systems import Model, Param, System
 
@@ -84,7 +84,7 @@ def _branch(name, mu, x, lam):
 
 
 @dataclass(frozen=True, repr=False)
-class BifurcationDiagram:
+class BifurcationDiagram(Result):
     """Closed-form bifurcation diagram of a normal form (:meth:`_NormalForm.diagram`).
 
     Attributes
@@ -781,7 +781,7 @@ class EigenvalueCrossing:
 
 
 @dataclass(frozen=True, repr=False)
-class EigenvaluePath:
+class EigenvaluePath(Result):
     """Result of :func:`eigenvalue_path`.
 
     Attributes
@@ -1045,7 +1045,7 @@ class CuspPoint:
 
 
 @dataclass(frozen=True, repr=False)
-class FoldCurve:
+class FoldCurve(Result):
     r"""Result of :func:`continue_folds`.
 
     Attributes

@@ -28,6 +28,7 @@ from ._validation import check_array, check_grid, check_real
 from .plotting import ATTRACTOR_COLORS as _EDGE
 from .plotting import BASIN_COLORS as _COLORS
 from .plotting import PERIOD_MARKERS as _MARKERS
+from .results import Result
 
 __all__ = ["simple_cell_mapping", "CellMapping", "PeriodicGroup", "CellBasinComparison",
            "SINK"]
@@ -62,7 +63,7 @@ class PeriodicGroup:
 
 
 @dataclass(frozen=True, repr=False)
-class CellBasinComparison:
+class CellBasinComparison(Result):
     """Result of :meth:`CellMapping.compare`.
 
     Attributes
@@ -97,9 +98,23 @@ class CellBasinComparison:
         return (f"CellBasinComparison(agreement {self.agreement:.4f}, {self.n_mismatch} "
                 f"mismatched cells, {self.boundary_share:.0%} of them boundary cells)")
 
+    def plot(self, ax=None, color="tab:red", **kwargs):
+        """The mismatched cells (``color``) on the cell grid, in cell indices (i_x, i_y);
+        returns ``[image]``."""
+        from matplotlib.colors import ListedColormap
+        from .plotting import get_ax
+        ax = get_ax(ax)
+        img = ax.imshow(self.mismatch.astype(float), origin="lower",
+                        cmap=ListedColormap(["white", color]), vmin=0.0, vmax=1.0,
+                        aspect="auto", interpolation="nearest", **kwargs)
+        ax.set_xlabel("cell $i_x$")
+        ax.set_ylabel("cell $i_y$")
+        ax.set_title(f"agreement {self.agreement:.1%}", fontsize="small")
+        return [img]
+
 
 @dataclass(frozen=True, repr=False)
-class CellMapping:
+class CellMapping(Result):
     """Result of :func:`simple_cell_mapping`.
 
     Cells are numbered z = i_y * n_x + i_x (i_x along the first gridded state), so a

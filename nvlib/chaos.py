@@ -18,13 +18,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ._validation import check_array, check_real, progress_bar
+from .results import Result
 
 __all__ = ["lyapunov_spectrum", "LyapunovSpectrum", "largest_lyapunov_exponent",
            "LargestLyapunov", "orbit_diagram", "OrbitDiagram"]
 
 
 @dataclass(frozen=True, repr=False)
-class LyapunovSpectrum:
+class LyapunovSpectrum(Result):
     """Result of :func:`lyapunov_spectrum`.
 
     Attributes
@@ -193,7 +194,7 @@ def _escaped(x, k):
 # Largest exponent from a time series (Rosenstein et al. 1993)
 # ---------------------------------------------------------------------------------------
 @dataclass(frozen=True, repr=False)
-class LargestLyapunov:
+class LargestLyapunov(Result):
     """Result of :func:`largest_lyapunov_exponent`.
 
     Attributes
@@ -307,7 +308,7 @@ def largest_lyapunov_exponent(x, dt=1.0, *, embedding_dimension=3, lag=1, min_se
 # Orbit diagrams
 # ---------------------------------------------------------------------------------------
 @dataclass(frozen=True, repr=False)
-class OrbitDiagram:
+class OrbitDiagram(Result):
     """Result of :func:`orbit_diagram`.
 
     Attributes
@@ -341,7 +342,7 @@ class OrbitDiagram:
         return np.array(out)
 
     def plot(self, state=0, ax=None, **kwargs):
-        """Scatter of the section points against the parameter; returns the artist."""
+        """Scatter of the section points against the parameter; returns ``[scatter]``."""
         from .plotting import get_ax
         ax = get_ax(ax)
         i = self.states.index(state) if isinstance(state, str) else state
@@ -352,7 +353,7 @@ class OrbitDiagram:
         art = ax.scatter(P, self.points[:, :, i].ravel(), **kwargs)
         ax.set_xlabel(self.param)
         ax.set_ylabel(f"{self.states[i]} on the section")
-        return art
+        return [art]
 
 
 def orbit_diagram(system, param, values, x0=None, *, n_transient=200, n_record=100,

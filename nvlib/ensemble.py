@@ -21,17 +21,23 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import check_array, check_real, stack_states
+from .results import Result
 
 __all__ = ["integrate_ensemble", "EnsembleResult"]
 
 
-class MemberStatus:
-    """``success``/``message`` of a result whose ``escaped`` (N,) flags the members that left
-    the integrator's box or became non-finite (shared by ensembles and map orbits)."""
+class MemberStatus(Result):
+    """``success``/``status``/``message`` of a result whose ``escaped`` (N,) flags the members
+    that left the integrator's box or became non-finite (shared by ensembles and map orbits)."""
 
     @property
     def success(self):
         return not bool(self.escaped.any())
+
+    @property
+    def status(self):
+        """``"completed"``, or ``"escaped"`` when a member escaped."""
+        return "completed" if self.success else "escaped"
 
     @property
     def message(self):
@@ -65,6 +71,25 @@ class EnsembleResult(MemberStatus):
     def __repr__(self):
         return (f"EnsembleResult({self.final_state.shape[1]} members, {self.t.size} samples, "
                 f"{self.message})")
+
+    def plot(self, ax=None, state=0, members=None, **kwargs):
+        """One state of every member (or of ``members``, an index or slice) against time.
+
+        ``state`` is the index of the state (the result does not carry state names).
+        Returns the list of lines, one per member.
+        """
+        from .plotting import get_ax
+        ax = get_ax(ax)
+        y = self.x[int(state)]
+        if members is not None:
+            y = y[:, members]
+        kwargs.setdefault("color", "k")
+        kwargs.setdefault("lw", 0.6)
+        kwargs.setdefault("alpha", 0.5 if np.ndim(y) > 1 and np.shape(y)[1] > 1 else 1.0)
+        lines = ax.plot(self.t, y, **kwargs)
+        ax.set_xlabel("t")
+        ax.set_ylabel(f"state {int(state)}")
+        return lines
 
 
 def integrate_ensemble(system, x0, t_span, dt, *, sample_every=None, params=None,

@@ -10,6 +10,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import check_array
+from .results import Result
 from .systems import System
 
 __all__ = ["classify_eigenvalues", "classify_map_multipliers", "FixedPoint", "find_fixed_point", "find_fixed_points",
@@ -48,7 +49,7 @@ def classify_eigenvalues(eigenvalues, tol=1e-9):
 
 
 @dataclass(frozen=True, repr=False)
-class FixedPoint:
+class FixedPoint(Result):
     """A fixed point with its linearisation.
 
     Attributes
@@ -85,22 +86,27 @@ class FixedPoint:
         return f"FixedPoint(x=[{loc}], kind={self.kind!r})"
 
     def plot(self, ax=None, span=1.0, density=1.0, eigen_directions=True):
-        """Local phase portrait (planar systems): streamlines, the point, eigen-directions."""
+        """Local phase portrait (planar systems): streamlines, the point, eigen-directions.
+
+        Returns the list of artists: the streamlines, the eigen-direction lines, the
+        marker; the axes are titled with the point's ``kind``.
+        """
         from .plotting import get_ax, plot_fixed_point, plot_vector_field
         ax = get_ax(ax)
         x0, y0 = self.x[:2]
-        plot_vector_field(self.system, (x0 - span, x0 + span), (y0 - span, y0 + span),
-                          ax=ax, density=density)
+        stream = plot_vector_field(self.system, (x0 - span, x0 + span), (y0 - span, y0 + span),
+                                   ax=ax, density=density)
+        artists = [stream.lines]
         if eigen_directions:
             for lam, vec in zip(self.eigenvalues, self.eigenvectors.T):
                 if abs(lam.imag) < 1e-12 and np.all(np.abs(vec.imag) < 1e-12):
                     v = vec.real / np.linalg.norm(vec.real) * span
                     style = "-" if lam.real < 0 else "--"
-                    ax.plot([x0 - v[0], x0 + v[0]], [y0 - v[1], y0 + v[1]], style,
-                            color="tab:red", lw=1.5)
-        plot_fixed_point(x0, y0, self.stable, ax=ax)
+                    artists += ax.plot([x0 - v[0], x0 + v[0]], [y0 - v[1], y0 + v[1]], style,
+                                       color="tab:red", lw=1.5)
+        artists += plot_fixed_point(x0, y0, self.stable, ax=ax)
         ax.set_title(self.kind)
-        return ax
+        return artists
 
 
 def classify_map_multipliers(multipliers, tol=1e-9):

@@ -41,6 +41,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import check_array, check_real, check_t_span, check_tolerances
+from .results import Result
 from .systems import System, numerical_jacobian
 
 __all__ = ["monodromy", "FloquetResult", "classify_multipliers", "CROSSINGS",
@@ -54,7 +55,7 @@ CROSSINGS = ("stable", "+1", "-1", "complex pair", "unstable")
 # The variational integrator shared by floquet, shooting and continuation
 # ---------------------------------------------------------------------------------------
 @dataclass(frozen=True, repr=False)
-class VariationalSolution:
+class VariationalSolution(Result):
     r"""Result of :func:`simulate_variational`: the state and its linearisation at ``tf``.
 
     Attributes
@@ -90,6 +91,9 @@ class VariationalSolution:
     status: str
     message: str
     nfev: int
+
+    _no_plot_hint = ("Draw the multipliers of nvlib.monodromy (FloquetResult.plot) or a "
+                     "trajectory from nvlib.simulate instead.")
 
     @property
     def success(self):
@@ -326,7 +330,7 @@ def classify_multipliers(mu, tol=1e-6, exclude_trivial=False):
 # The result
 # ---------------------------------------------------------------------------------------
 @dataclass(frozen=True, repr=False)
-class FloquetResult:
+class FloquetResult(Result):
     r"""Monodromy matrix and Floquet multipliers of one periodic solution.
 
     Attributes

@@ -41,6 +41,7 @@ import numpy as np
 
 from ._validation import check_array, check_real
 from .beams import end_condition, beam_modes
+from .results import Result
 from .systems import System
 
 __all__ = ["GalerkinModes", "ReducedModel", "ReducedSystem", "galerkin_modes",
@@ -114,7 +115,7 @@ def _quad_count(n_quad):
 
 # -- modes on the quadrature grid ------------------------------------------------------------
 @dataclass(frozen=True, repr=False)
-class GalerkinModes:
+class GalerkinModes(Result):
     """Mode shapes and derivatives on a quadrature grid, with their Gram matrices.
 
     Attributes

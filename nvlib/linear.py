@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import check_array, check_real
+from .results import Result
 
 __all__ = [
     "natural_frequency", "damping_ratio", "damping_regime", "free_response",
@@ -265,7 +266,7 @@ def harmonic_response(M, C, K, F, omega):
 
 
 @dataclass(frozen=True, repr=False)
-class ModalAnalysis:
+class ModalAnalysis(Result):
     """Result of :func:`modal_analysis`.
 
     Attributes
@@ -373,7 +374,7 @@ def rayleigh_coefficients(omega1, omega2, zeta1, zeta2):
 
 
 @dataclass(frozen=True, repr=False)
-class ModalResponse:
+class ModalResponse(Result):
     """Result of :func:`modal_response`: physical and modal coordinates against time."""
 
     t: np.ndarray

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import check_array, check_real
+from .results import Result
 from .simulate import simulate
 from .systems import System
 
@@ -18,7 +19,7 @@ __all__ = ["check_superposition", "SuperpositionTest"]
 
 
 @dataclass(frozen=True, repr=False)
-class SuperpositionTest:
+class SuperpositionTest(Result):
     """Result of :func:`check_superposition`.
 
     Attributes

@@ -48,7 +48,7 @@ class MapOrbit(MemberStatus):
         return f"MapOrbit({self.x.shape[2]} members, {self.k.size} samples, {self.message})"
 
     def plot(self, x=0, y=1, ax=None, **kwargs):
-        """Scatter of the iterates (a Poincare section); returns the artist."""
+        """Scatter of the iterates (a Poincare section); returns ``[scatter]``."""
         from .plotting import get_ax
         ax = get_ax(ax)
         i = self.states.index(x) if isinstance(x, str) else x
@@ -58,7 +58,7 @@ class MapOrbit(MemberStatus):
         art = ax.scatter(self.x[i].ravel(), self.x[j].ravel(), **kwargs)
         ax.set_xlabel(self.states[i])
         ax.set_ylabel(self.states[j])
-        return art
+        return [art]
 
 
 class _MapMethods:

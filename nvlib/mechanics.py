@@ -45,6 +45,7 @@ import sympy as sp
 from sympy.core.function import AppliedUndef
 
 from ._validation import check_real
+from .results import Result
 
 __all__ = [
     "EquationsOfMotion", "Linearization", "FieldEquations", "ModelComparison",
@@ -1287,7 +1288,7 @@ def collect_orders(expr, eps, max_order, expansion=None):
 # exact vs truncated
 # =========================================================================================
 @dataclass(frozen=True, repr=False)
-class ModelComparison:
+class ModelComparison(Result):
     """Two models integrated from the same state; see :func:`compare_models`.
 
     Attributes

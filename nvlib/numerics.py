@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import check_array, check_real, check_t_span
+from .results import Result
 from .simulate import Trajectory
 from .systems import numerical_jacobian
 
@@ -39,7 +40,7 @@ _EPS = np.finfo(float).eps
 # Roots of algebraic equations
 # ---------------------------------------------------------------------------------------
 @dataclass(frozen=True, repr=False)
-class RootResult:
+class RootResult(Result):
     """Result of :func:`bisection` or :func:`newton`.
 
     Attributes
@@ -647,7 +648,7 @@ def convergence_order(step_sizes, errors):
 
 
 @dataclass(frozen=True, repr=False)
-class OrderStudy:
+class OrderStudy(Result):
     """Result of :func:`global_error`: global error at ``t_span`` against the step.
 
     Attributes

@@ -1,8 +1,23 @@
 r"""Shared behaviour of nvlib results, and the family of response curves.
 
-Every result is a frozen dataclass mixing in :class:`Result`: ``success``, ``status`` and
-``message`` (defaults for results that cannot fail), a short ``repr`` and
-``.plot(ax=None)`` returning the artists drawn.
+Every result of nvlib -- every object an analysis function or method returns, from
+:class:`~nvlib.simulate.Trajectory` and :class:`~nvlib.shooting.PeriodicOrbit` to
+:class:`~nvlib.basins.Basin`, :class:`~nvlib.chaos.LyapunovSpectrum` and the perturbation
+results (:class:`~nvlib.perturbation.MultipleScales`, ...) -- is a frozen dataclass and a
+:class:`Result`:
+
+* ``success``, ``status`` and ``message``: fields or properties of a result that can
+  fail, defaults (``True``, ``"completed"``, ``""``) for one that cannot;
+* a short ``repr`` (one line, under 200 characters);
+* ``.plot(ax=None, ...)`` drawing it on ``ax`` (a new figure when omitted) and returning
+  the list (or tuple) of artists drawn; a result with no natural figure raises
+  ``NotImplementedError`` naming what to plot instead.
+
+Results pickle (they travel through ``concurrent.futures`` executors) and work with
+``dataclasses.replace``.  Not results: systems and models, the equations that build them
+(:class:`~nvlib.mechanics.EquationsOfMotion`, :class:`~nvlib.perturbation.SlowFlow`,
+:class:`~nvlib.galerkin.ReducedModel`, ...), and the small records a result holds
+(:class:`~nvlib.continuation.SpecialPoint`, :class:`~nvlib.attractors.Attractor`, ...).
 
 Six results mean "amplitude against a parameter, with stability": the one-term harmonic
 balance (:class:`~nvlib.harmonic_balance.FrequencyResponse`), the multi-harmonic balance
@@ -45,21 +60,29 @@ __all__ = ["Result", "ResponseCurve", "ResultList", "FOLD_KINDS"]
 
 #: Kinds of special points that are folds (turning points in the parameter).
 FOLD_KINDS = ("fold", "cyclic fold")
-_DEFAULTS = {"success": True, "status": "completed", "message": "", "param": "λ"}
+_DEFAULTS = {"success": True, "status": "completed", "message": ""}
 
 
 class Result:
     """Mixin of every nvlib result: outcome fields, short repr, ``plot``.
 
     A dataclass result that can fail declares ``success``, ``status`` and ``message`` as
-    fields; one that cannot inherits these defaults (``True``, ``"completed"``, ``""``).
+    fields (or properties); one that cannot inherits these defaults (``True``,
+    ``"completed"``, ``""``).  The mixin has no state and no ``__init__``: it changes
+    neither a dataclass's fields nor ``dataclasses.replace``, copying or pickling.
     """
+
+    #: Fallback values of attributes the subclass does not define.
+    _result_defaults = _DEFAULTS
 
     def __getattr__(self, name):
         # defaults that do not leak into dataclass fields of the same name (dataclasses
-        # read class attributes as field defaults; instance fallbacks are invisible to it)
-        if name in _DEFAULTS:
-            return _DEFAULTS[name]
+        # read class attributes as field defaults; instance fallbacks are invisible to it).
+        # Only reached when normal lookup fails, so fields and properties always win; the
+        # lookup of ``_result_defaults`` goes to the class and cannot recurse.
+        defaults = type(self)._result_defaults
+        if name in defaults:
+            return defaults[name]
         raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
 
     def _repr_body(self):
@@ -70,9 +93,18 @@ class Result:
         tail = "" if self.success else f", status={self.status!r}"
         return f"{type(self).__name__}({body}{tail})"
 
-    def plot(self, ax=None, **kwargs):    # pragma: no cover - every result overrides it
-        """Draw the result on ``ax`` (a new figure when omitted); returns the artists."""
-        raise NotImplementedError(f"{type(self).__name__} has no plot.")
+    #: What to draw instead, for a result without a figure of its own (see :meth:`plot`).
+    _no_plot_hint = ""
+
+    def plot(self, ax=None, **kwargs):
+        """Draw the result on ``ax`` (a new figure when omitted); returns the artists.
+
+        Results with a natural figure override this; the others raise
+        ``NotImplementedError``.
+        """
+        hint = f" {self._no_plot_hint}" if self._no_plot_hint else ""
+        raise NotImplementedError(f"{type(self).__name__} has no natural figure, so no "
+                                  f"plot.{hint}")
 
 
 class ResponseCurve(Result):
@@ -82,6 +114,8 @@ class ResponseCurve(Result):
     (n_points,)), ``stable`` (bool, shape (n_points,)), ``special_points`` (tuple of
     :class:`~nvlib.continuation.SpecialPoint`) and ``_state(i, s)``, the solution at the
     fractional branch position ``i + s`` (0 <= s <= 1).
+
+    ``param`` defaults to ``"λ"`` for a curve that does not name its parameter.
 
     Examples
     --------
@@ -93,6 +127,8 @@ class ResponseCurve(Result):
     >>> [round(w, 4) for w in fr.fold_window()]
     [1.1683, 1.256]
     """
+
+    _result_defaults = {**_DEFAULTS, "param": "λ"}
 
     @property
     def n_points(self):

@@ -21,13 +21,14 @@ import numpy as np
 
 from ._validation import check_real, check_tolerances
 from .floquet import FloquetResult, simulate_variational
+from .results import Result
 from .systems import System
 
 __all__ = ["shoot", "PeriodicOrbit"]
 
 
 @dataclass(frozen=True, repr=False)
-class PeriodicOrbit:
+class PeriodicOrbit(Result):
     r"""A periodic orbit found by :func:`shoot`.
 
     Attributes

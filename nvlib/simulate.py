@@ -10,12 +10,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ._validation import check_array, check_real
+from .results import Result
 
 __all__ = ["simulate", "Trajectory", "measure_oscillation", "Oscillation", "sampled_maxima"]
 
 
 @dataclass(frozen=True, repr=False)
-class Trajectory:
+class Trajectory(Result):
     """Result of :func:`simulate`.
 
     Attributes
@@ -218,7 +219,7 @@ def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
 
 
 @dataclass(frozen=True, repr=False)
-class Oscillation:
+class Oscillation(Result):
     """Result of :func:`measure_oscillation`: the extrema of one state of one simulation.
 
     Attributes

@@ -21,6 +21,7 @@ from fractions import Fraction
 import numpy as np
 
 from ._validation import check_array, check_real, check_steps_per_period
+from .results import Result
 
 __all__ = ["amplitude_spectrum", "steady_state_spectrum", "Spectrum", "HarmonicComponent",
            "HarmonicContent"]
@@ -80,7 +81,7 @@ class HarmonicComponent:
 
 
 @dataclass(frozen=True, repr=False)
-class HarmonicContent:
+class HarmonicContent(Result):
     """Table of the spectral lines at rational multiples of a fundamental frequency.
 
     Iterating gives the :class:`HarmonicComponent` rows, ordered by frequency;
@@ -150,7 +151,7 @@ class HarmonicContent:
 
 
 @dataclass(frozen=True, repr=False)
-class Spectrum:
+class Spectrum(Result):
     """One-sided amplitude spectrum of a real, uniformly sampled signal.
 
     The signal is represented as ``x(t) ~ sum_k amplitude[k] cos(omega[k] t + phase[k])``

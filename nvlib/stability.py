@@ -29,6 +29,7 @@ import numpy as np
 from ._validation import check_array, check_real
 from ._tracking import follow_equilibria
 from .equilibria import classify_eigenvalues, find_fixed_point
+from .results import Result
 from .systems import System
 
 __all__ = ["characteristic_polynomial", "routh_hurwitz", "RouthHurwitz",
@@ -103,7 +104,7 @@ def _charpoly(A, s, name):
 
 
 @dataclass(frozen=True, repr=False)
-class RouthHurwitz:
+class RouthHurwitz(Result):
     r"""Result of :func:`routh_hurwitz`.
 
     Attributes
@@ -616,7 +617,7 @@ def _definiteness(expr, y, fn, radius, n_grid, grid_pts, tol=1e-12):
 
 
 @dataclass(frozen=True, repr=False)
-class LyapunovTest:
+class LyapunovTest(Result):
     r"""Result of :func:`lyapunov_test`.
 
     Attributes
@@ -1002,7 +1003,7 @@ def classify_trace_determinant(trace, det, tol=1e-9):
 
 
 @dataclass(frozen=True, repr=False)
-class TraceDeterminantPath:
+class TraceDeterminantPath(Result):
     r"""Result of :func:`trace_determinant_path`.
 
     Attributes

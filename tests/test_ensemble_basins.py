@@ -100,7 +100,7 @@ def test_basin_plot_colours_dims_and_sampling_checks():
     from matplotlib.colors import to_hex
     b = nv.Basin(x=np.arange(6.0), y=np.array([0.0, 1.0]), labels=np.tile(np.arange(6) - 1, (2, 1)),
                  attractors=np.zeros((5, 2)), state_names=("x", "v"))
-    img = b.plot()
+    img = b.plot()[0]                                 # the image, then the markers
     colours = {to_hex(c) for c in img.to_rgba(img.get_array())[0]}
     assert len(colours) == 6                          # unresolved + five distinct basins
     with pytest.raises(ValueError, match="dims"):

@@ -55,8 +55,8 @@ def test_non_convergence_is_reported_not_raised():
 
 def test_fixed_point_plot():
     fp = nv.find_fixed_point(nv.linear_flow(nv.FIXED_POINT_GALLERY["saddle"]), [0.1, 0.1])
-    ax = fp.plot()
-    assert ax.get_title() == "saddle"
+    artists = fp.plot()
+    assert artists[0].axes.get_title() == "saddle"
 
 
 def test_bad_guess():

@@ -1,6 +1,8 @@
-"""The response-curve family (nvlib.results): one protocol for the six members, the
-at-a-value queries checked across methods on the Duffing primary resonance, the one-term
-folds against the discriminant of the frequency-response relation, and ResultList."""
+"""The result protocol (nvlib.results): every public result class of nvlib is an
+nv.Result (success/status/message, short repr, plot returning artists, pickling); the
+response-curve family: one protocol for the six members, the at-a-value queries checked
+across methods on the Duffing primary resonance, the one-term folds against the
+discriminant of the frequency-response relation, and ResultList."""
 import math
 
 import matplotlib
@@ -246,3 +248,153 @@ def test_result_list_plots_every_member_with_one_legend(one_term, multi, mms):
     assert {"-", "--"} <= styles                          # stable solid, unstable dashed
     plt.close(fig)
     assert nv.ResultList is ResultList and nv.ResponseCurve is ResponseCurve
+
+
+# ---------------------------------------------------------------------------------------
+# every result is a Result (issue 9, item 2)
+# ---------------------------------------------------------------------------------------
+# Public dataclasses of nvlib that are not results, each with the reason.
+NOT_RESULTS = {
+    "nvlib.systems.Param": "a parameter declaration of a System",
+    "nvlib.mechanics.EquationsOfMotion": "equations that build a System (to_system)",
+    "nvlib.mechanics.FieldEquations": "symbolic field equations, the input of a Galerkin model",
+    "nvlib.mechanics.Linearization": "symbolic linear equations M, C, K (unpacks as a tuple)",
+    "nvlib.galerkin.ReducedModel": "modal equations that build a System (to_system)",
+    "nvlib.perturbation.slow_flow.SlowFlow": "modulation equations that build a System "
+                                             "(to_system); the results hold one",
+    "nvlib.perturbation.oscillator.Oscillator": "the problem statement of a perturbation method",
+    "nvlib.perturbation.oscillator.Forcing": "a term of an Oscillator",
+    "nvlib.continuation.SpecialPoint": "a small record held by the response curves",
+    "nvlib.bifurcation.EigenvalueCrossing": "a small record held by EigenvaluePath",
+    "nvlib.bifurcation.CuspPoint": "a small record held by FoldCurve",
+    "nvlib.bifurcation.ClosedFormBranch": "a branch of a normal form's closed-form diagram, "
+                                          "held by BifurcationDiagram",
+    "nvlib.attractors.Attractor": "a small record held by AttractorClassification/ForcedBasin",
+    "nvlib.cellmap.PeriodicGroup": "a small record held by CellMapping",
+    "nvlib.spectra.HarmonicComponent": "a small record held by HarmonicContent",
+    "nvlib.conservative.Equilibrium": "a small record (position, potential, kind)",
+    "nvlib.linear.SteadyState": "a small closed-form record (amplitude, phase)",
+    "nvlib.perturbation.slow_flow.SteadyState": "a small record of a slow-flow equilibrium",
+    "nvlib.stability.Definiteness": "a small record (kind and the minors of a quadratic form)",
+}
+
+
+def _nvlib_classes():
+    import importlib
+    import inspect
+    import pkgutil
+    seen = {}
+    for info in pkgutil.walk_packages(nv.__path__, "nvlib."):
+        mod = importlib.import_module(info.name)
+        for name, obj in vars(mod).items():
+            if inspect.isclass(obj) and obj.__module__ == mod.__name__ and not name.startswith("_"):
+                seen[f"{obj.__module__}.{name}"] = obj
+    return seen
+
+
+def test_every_public_result_class_is_a_result():
+    import dataclasses
+    classes = _nvlib_classes()
+    assert set(NOT_RESULTS) <= set(classes), set(NOT_RESULTS) - set(classes)   # no stale entry
+    results = {}
+    for qual, cls in classes.items():
+        if not dataclasses.is_dataclass(cls) or qual in NOT_RESULTS:
+            continue
+        assert issubclass(cls, nv.Result), f"{qual} is a public dataclass but not an nv.Result"
+        results[qual] = cls
+    for qual in NOT_RESULTS:
+        assert not issubclass(classes[qual], nv.Result), qual
+    # the ones the issue names are among them (the enumeration did not silently miss a module)
+    names = {q.rsplit(".", 1)[1] for q in results}
+    assert {"Trajectory", "Oscillation", "EnsembleResult", "MapOrbit", "VariationalSolution",
+            "FloquetResult", "PeriodicOrbit", "LyapunovSpectrum", "LargestLyapunov",
+            "OrbitDiagram", "Spectrum", "HarmonicContent", "Basin", "ForcedBasin",
+            "AttractorClassification", "CellMapping", "FixedPoint", "SuperpositionTest",
+            "ModalAnalysis", "ModalResponse", "BeamModes", "GalerkinModes", "RootResult",
+            "OrderStudy", "RouthHurwitz", "LyapunovTest", "TraceDeterminantPath",
+            "BifurcationDiagram", "EigenvaluePath", "FoldCurve", "LindstedtPoincare",
+            "ModifiedLindstedtPoincare", "MultipleScales", "Averaging", "NormalForm",
+            "HopfNormalForm", "StraightforwardExpansion", "IntrinsicHarmonicBalance",
+            "HarmonicBalanceSolution", "ModelComparison"} <= names
+    for qual, cls in results.items():                  # a figure, or a reason for none
+        assert cls.plot is not nv.Result.plot or cls._no_plot_hint, qual
+    # the mixin adds no fields and keeps the dataclass's own repr/outcome where it has them
+    for qual, cls in results.items():
+        assert "success" not in vars(nv.Result) and "status" not in vars(nv.Result)
+        assert cls.__repr__ is not object.__repr__, qual
+
+
+@pytest.fixture(scope="module")
+def sample_results():
+    duff = nv.Duffing(delta=0.2, alpha=-1.0, beta=1.0)
+    forced = nv.Duffing(delta=0.3, alpha=1.0, beta=1.0, gamma=0.5, omega=1.2)
+    return {
+        "Trajectory": nv.simulate(duff, [1.0, 0.0], 10.0),
+        "PeriodicOrbit": nv.shoot(forced, [1.0, 0.0]),
+        "LyapunovSpectrum": nv.lyapunov_spectrum(nv.Lorenz(), [1.0, 1.0, 1.0], 20.0, dt=0.01),
+        "Basin": nv.basin_of_attraction(duff, (-2, 2), (-2, 2), [[-1, 0], [1, 0]], n=8,
+                                        t_span=60.0),
+        "EnsembleResult": nv.integrate_ensemble(duff, np.array([[0.5, 1.0], [0.0, 0.0]]),
+                                                (0.0, 2.0), 0.05),
+        "MapOrbit": nv.HenonMap().iterate([0.1, 0.1], 20),
+        "FixedPoint": nv.find_fixed_point(duff, [0.9, 0.1]),
+    }
+
+
+def test_results_answer_one_protocol(sample_results):
+    from matplotlib.artist import Artist
+    for name, r in sample_results.items():
+        assert type(r).__name__ == name and isinstance(r, nv.Result)
+        assert r.success is True, (name, r.message)
+        assert isinstance(r.status, str) and r.status and isinstance(r.message, str), name
+        text = repr(r)
+        assert text.startswith(name) and len(text) < 200 and "\n" not in text, text
+        fig, ax = plt.subplots()
+        artists = r.plot(ax=ax)
+        assert isinstance(artists, (list, tuple)) and artists, name
+        assert all(isinstance(a, Artist) for a in artists), (name, artists)
+        assert all(a.axes is ax for a in artists if hasattr(a, "axes")), name
+        plt.close(fig)
+
+
+def test_results_pickle_and_replace(sample_results):
+    """Results travel through concurrent.futures executors: pickling keeps fields and the
+    outcome; dataclasses.replace keeps the type."""
+    import dataclasses
+    import pickle
+    for name, r in sample_results.items():
+        back = pickle.loads(pickle.dumps(r))
+        assert type(back) is type(r) and repr(back) == repr(r), name
+        assert (back.success, back.status, back.message) == (r.success, r.status, r.message)
+        for f in dataclasses.fields(r):
+            a, b = getattr(r, f.name), getattr(back, f.name)
+            if isinstance(a, np.ndarray):
+                np.testing.assert_array_equal(a, b, err_msg=f"{name}.{f.name}")
+        first = dataclasses.fields(r)[0].name
+        copy = dataclasses.replace(r, **{first: getattr(r, first)})
+        assert type(copy) is type(r) and repr(copy) == repr(r), name
+
+
+def test_outcome_defaults_and_failures():
+    import dataclasses
+    # a result that cannot fail gets the defaults; its own fields always win
+    modal = nv.modal_analysis(np.eye(2), [[2, -1], [-1, 2]])
+    assert (modal.success, modal.status, modal.message) == (True, "completed", "")
+    with pytest.raises(AttributeError, match="no attribute 'nonsense'"):
+        modal.nonsense
+    assert not hasattr(modal, "param")                 # "param" defaults only on curves
+    # an escaping ensemble says so in all three
+    blow = nv.System(lambda t, x, p: x ** 2, ("x",))
+    ens = nv.integrate_ensemble(blow, np.array([[0.1, 5.0]]), (0.0, 2.0), 0.01,
+                                max_amplitude=1e3)
+    assert (ens.success, ens.status) == (False, "escaped") and "1 of 2" in ens.message
+    # a field named like a default is a field
+    traj = nv.simulate(nv.Duffing(), [1.0, 0.0], 1.0)
+    assert dataclasses.replace(traj, status="escaped", success=False).status == "escaped"
+
+
+def test_a_result_without_a_figure_says_what_to_draw():
+    sol = nv.simulate_variational(nv.LinearSDOF(), [1.0, 0.0], 1.0)
+    assert sol.success and sol.status == "completed"
+    with pytest.raises(NotImplementedError, match="VariationalSolution has no natural figure"):
+        sol.plot()

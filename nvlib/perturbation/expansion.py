@@ -28,6 +28,7 @@ from . import _symbols as S
 from ._algebra import (NumericFunction, check_order, harmonics, latex_rows, substitute_series,
                        tidy, to_real)
 from .oscillator import _structure, check_oscillator, require_polynomial
+from ..results import Result
 
 __all__ = ["straightforward_expansion", "StraightforwardExpansion"]
 
@@ -55,7 +56,7 @@ def _solve_polynomial_particular(p_coeffs, lam, w0sq):
 
 
 @dataclass(frozen=True, repr=False)
-class StraightforwardExpansion:
+class StraightforwardExpansion(Result):
     r"""Result of :func:`straightforward_expansion`.
 
     Attributes

@@ -44,6 +44,7 @@ from . import _symbols as S
 from ._algebra import (NumericFunction, by_power, check_order, latex_rows, polynomial_terms,
                        short)
 from .oscillator import Oscillator, check_oscillator
+from ..results import Result
 
 __all__ = ["intrinsic_harmonic_balance", "IntrinsicHarmonicBalance", "theta"]
 
@@ -56,7 +57,7 @@ _XI, _ETA = sp.symbols("_xi _eta", real=True)
 
 
 @dataclass(frozen=True, repr=False)
-class IntrinsicHarmonicBalance:
+class IntrinsicHarmonicBalance(Result):
     r"""Result of :func:`intrinsic_harmonic_balance`.
 
     Attributes

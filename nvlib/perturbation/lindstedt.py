@@ -46,6 +46,7 @@ from ._algebra import (NumericFunction, by_power, short, check_order, is_zero, l
                        polynomial_terms,
                        series_mul, substitute_series, tidy, to_real)
 from .oscillator import check_oscillator, require_polynomial
+from ..results import Result
 
 __all__ = ["lindstedt_poincare", "modified_lindstedt_poincare", "LindstedtPoincare",
            "ModifiedLindstedtPoincare", "alpha_m"]
@@ -101,7 +102,7 @@ def _backbone_plot(freq_fn, amplitude, ax, params, label, x_is_ratio=False):
 
 
 @dataclass(frozen=True, repr=False)
-class LindstedtPoincare:
+class LindstedtPoincare(Result):
     r"""Result of :func:`lindstedt_poincare`.
 
     Attributes
@@ -246,7 +247,7 @@ def _lp(osc, order):
 # modified Lindstedt-Poincare
 # ---------------------------------------------------------------------------------------
 @dataclass(frozen=True, repr=False)
-class ModifiedLindstedtPoincare:
+class ModifiedLindstedtPoincare(Result):
     r"""Result of :func:`modified_lindstedt_poincare`.
 
     Attributes

@@ -59,6 +59,7 @@ from ._algebra import NumericFunction, check_order, harmonics, real_imag, short,
 from ._modal import ModalScales
 from .oscillator import _structure, check_oscillator, require_polynomial
 from .slow_flow import SlowFlow
+from ..results import Result
 
 __all__ = ["multiple_scales", "MultipleScales", "RESONANCES"]
 
@@ -84,7 +85,7 @@ def _resonance_ratio(resonance, ratio):
     return {None: (1, 1), "primary": (1, 1), "parametric": (1, 2)}[resonance]
 
 
-class _ModulationResult:
+class _ModulationResult(Result):
     """What the multiple-scales and averaging results share: the slow flow's modulation
     equations, display and plot, the numeric free frequency, and its conversion to the
     initial displacement (fields ``slow_flow``, ``frequency``, ``oscillator``, ``order``,

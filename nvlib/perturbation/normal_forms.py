@@ -51,6 +51,7 @@ from ._algebra import (NumericFunction, check_order, conjugate, harmonics, latex
                        polynomial_terms, real_imag, substitute_series)
 from .oscillator import check_oscillator, require_polynomial
 from .slow_flow import SlowFlow
+from ..results import Result
 
 __all__ = ["normal_form", "NormalForm", "normal_form_hopf", "HopfNormalForm"]
 
@@ -62,7 +63,7 @@ r = sp.Symbol("r", positive=True)
 
 
 @dataclass(frozen=True, repr=False)
-class NormalForm:
+class NormalForm(Result):
     r"""Result of :func:`normal_form`.
 
     Attributes
@@ -208,7 +209,7 @@ def _normal_form(osc, order):
 # Hopf normal form of a planar system
 # ---------------------------------------------------------------------------------------
 @dataclass(frozen=True, repr=False)
-class HopfNormalForm:
+class HopfNormalForm(Result):
     r"""Result of :func:`normal_form_hopf`.
 
     Attributes
