@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import check_array, check_real, check_t_span
 from .results import Result
 
 __all__ = ["simulate", "Trajectory", "measure_oscillation", "Oscillation", "sampled_maxima"]
@@ -99,19 +99,6 @@ class Trajectory(Result):
         return self.system.energy(self.x)
 
 
-def _time_span(t_span):
-    if np.ndim(t_span) == 0:
-        t0, tf = 0.0, check_real("t_span", t_span, 0, low_open=True)
-    else:
-        span = check_array("t_span", t_span, ndim=1)
-        if span.size != 2:
-            raise ValueError(f"`t_span` must be (t0, tf) or a positive duration, got {t_span!r}.")
-        t0, tf = float(span[0]), float(span[1])
-        if tf == t0:
-            raise ValueError("`t_span` must have tf != t0.")
-    return t0, tf
-
-
 def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
              rtol=1e-9, atol=1e-12, max_step=np.inf, max_amplitude=1e6, events=None):
     """Integrate ``system`` from ``x0`` over ``t_span`` with :func:`scipy.integrate.solve_ivp`.
@@ -155,7 +142,7 @@ def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
     ('completed', (2, 2001))
     """
     x0 = system.check_state(x0)
-    t0, tf = _time_span(t_span)
+    t0, tf = check_t_span(t_span)
     rtol = check_real("rtol", rtol, 0, low_open=True)
     atol = check_real("atol", atol, 0, low_open=True)
     max_amplitude = check_real("max_amplitude", max_amplitude, 0, low_open=True)

@@ -12,20 +12,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import check_array, check_real, progress_bar
 from .continuation import SpecialPoint
 from .results import ResponseCurve
 from .ensemble import integrate_ensemble
 from .simulate import simulate
 
 __all__ = ["frequency_sweep", "Sweep", "map_parameters"]
-
-
-def _progress(iterable, enabled, total=None, desc=None):
-    if not enabled:
-        return iterable
-    from tqdm.auto import tqdm
-    return tqdm(iterable, total=total, desc=desc, leave=False)
 
 
 def map_parameters(func, values, *, executor=None, progress=False, desc=None):
@@ -51,9 +44,9 @@ def map_parameters(func, values, *, executor=None, progress=False, desc=None):
     if not values:
         raise ValueError("`values` must not be empty.")
     if executor is None:
-        return [func(v) for v in _progress(values, progress, len(values), desc)]
+        return [func(v) for v in progress_bar(values, progress, len(values), desc)]
     futures = [executor.submit(func, v) for v in values]
-    return [f.result() for f in _progress(futures, progress, len(futures), desc)]
+    return [f.result() for f in progress_bar(futures, progress, len(futures), desc)]
 
 
 @dataclass(frozen=True, repr=False)
@@ -219,7 +212,7 @@ def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n
     x = np.zeros(system.n_states) if x0 is None else system.check_state(x0)
     amps, states = [], []
     success, message = True, "completed"
-    for val in _progress(values, progress, values.size, f"sweep {direction}"):
+    for val in progress_bar(values, progress, values.size, f"sweep {direction}"):
         sys_v = system.with_params(**{param: float(val)})
         T = sys_v.period
         if T is None:
