@@ -235,8 +235,8 @@ class StroboscopicMap(DiscreteMap):
     ----------
     flow : System
         The system integrated.
-    map_period : float
-        T in s.
+
+    The map's period T (s) is the property :attr:`map_period`.
 
     Raises
     ------
