@@ -10,7 +10,7 @@ from .models import (COMMON_EQUATIONS, DoublePendulum, Duffing, DuffingMathieu, 
                      LinearSDOF, Mathieu, MultiFrequencyDuffing, Pendulum,
                      QuadraticCubicOscillator, Rayleigh, StronglyForcedDuffing, TunedAbsorber,
                      VanDerPol, WeaklyForcedDuffing, Lorenz, SpringPendulum,
-                     HopfLienard, WeakFreeOscillator, DecayLawOscillator)
+                     HopfLienard, WeakFreeOscillator, DecayLawOscillator, ForcedVanDerPol)
 from .results import Result, ResponseCurve, ResultList
 from .simulate import Oscillation, Trajectory, measure_oscillation, sampled_maxima, simulate
 from .ensemble import EnsembleResult, integrate_ensemble

@@ -524,6 +524,44 @@ class VanDerPol(Model):
         return ((0.0, 1.0), (-p.omega0**2 - 2 * p.eps * x_ * v, p.eps * (1 - x_**2)))
 
 
+class ForcedVanDerPol(Model):
+    """Forced van der Pol oscillator x'' - eps (1 - x^2) x' + omega0^2 x = F cos(Omega t).
+
+    The self-excited oscillator of Eq. (1.3.12) driven harmonically: near Omega = omega0
+    it entrains (locks to the forcing), outside the locking region the response is
+    quasi-periodic (a torus), and for large ``eps`` and ``F`` the torus breaks down.
+    ``F = 0`` is the free oscillator (then ``period`` is None, the system is autonomous).
+
+    Examples
+    --------
+    >>> vdp = ForcedVanDerPol(eps=0.1, F=0.05, Omega=1.0)
+    >>> round(vdp.period, 6)
+    6.283185
+    """
+
+    states = ("x", "v")
+    parameters = (
+        Param("omega0", 1.0, **_POS, unit="rad/s", doc="linear natural frequency"),
+        Param("eps", 0.1, **_NONNEG, doc="strength of the self-excitation"),
+        Param("F", 0.0, doc="forcing amplitude (per unit mass)"),
+        Param("Omega", 1.0, **_POS, unit="rad/s", doc="forcing frequency"),
+    )
+
+    @staticmethod
+    def rule(t, x, p):
+        x, v = x
+        return (v, p.F * np.cos(p.Omega * t) - p.omega0**2 * x + p.eps * (1 - x * x) * v)
+
+    @staticmethod
+    def jacobian_rule(t, x, p):
+        x_, v = x
+        return ((0.0, 1.0), (-p.omega0**2 - 2 * p.eps * x_ * v, p.eps * (1 - x_ * x_)))
+
+    @property
+    def period(self):
+        return _period(self.p.Omega) if self.p.F != 0 else None
+
+
 class Hill(Model):
     """Hill's equation, Eq. (1.3.13): x'' + p(t) x = 0 with a periodic stiffness.
 

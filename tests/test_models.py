@@ -179,3 +179,20 @@ def test_decay_laws_against_closed_forms():
     assert osc.amplitude == pytest.approx(2.0, rel=eps / 5)
     with pytest.raises(ValueError, match="kc"):
         nv.DecayLawOscillator(kc=-1.0)
+
+
+def test_forced_van_der_pol_reduces_to_linear_forced_response_at_eps_zero():
+    # eps = 0: x'' + x = F cos(Omega t) has the steady amplitude F / |1 - Omega^2|.
+    vdp = nv.ForcedVanDerPol(eps=0.0, F=0.3, Omega=0.5)
+    x0 = [0.3 / (1 - 0.25), 0.0]              # exactly on the particular solution
+    tr = nv.simulate(vdp, x0, 4 * vdp.period, rtol=1e-10, atol=1e-12)
+    assert abs(abs(tr.x[0]).max() - 0.4) < 1e-6
+
+
+def test_forced_van_der_pol_unforced_is_autonomous_with_limit_cycle_two():
+    vdp = nv.ForcedVanDerPol(eps=0.05)
+    assert vdp.period is None
+    tr = nv.simulate(vdp, [0.5, 0.0], 400.0, rtol=1e-9)
+    assert abs(abs(tr.x[0][tr.t > 300]).max() - 2.0) < 2e-3   # 2 + O(eps^2)
+    with pytest.raises(ValueError, match="Omega"):
+        nv.ForcedVanDerPol(Omega=0.0)
