@@ -10,7 +10,7 @@ from numbers import Real
 
 import numpy as np
 
-__all__ = ["check_real", "check_array", "check_state", "check_steps_per_period", "check_grid",
+__all__ = ["check_real", "check_int", "check_array", "check_state", "check_steps_per_period", "check_grid",
            "stack_states", "check_t_span", "check_tolerances", "progress_bar"]
 
 #: Fewest RK4 steps per forcing period any fixed-step tool accepts (one rule for the
@@ -27,6 +27,33 @@ def _fmt_range(low, high, low_open, high_open):
     return f"{lo}{low_s}, {high_s}{hi}"
 
 
+def _as_real(name, value):
+    """``value`` as a float if it is a real number (a Python/numpy real or a 0-d numeric
+    array); strings, booleans, complex numbers and sequences are refused, not coerced."""
+    if isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"`{name}` must be a real number, got the boolean {value!r}.")
+    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf":
+        return float(value)
+    if isinstance(value, (Real, np.floating, np.integer)):
+        return float(value)
+    if isinstance(value, (list, tuple, np.ndarray)):
+        raise ValueError(f"`{name}` must be a single real number, got {type(value).__name__} "
+                         f"{value!r}.")
+    raise ValueError(f"`{name}` must be a real number, got {type(value).__name__} {value!r}.")
+
+
+def check_int(name, value, low=-math.inf, high=math.inf):
+    """Return ``value`` as an int after checking it is a whole number in ``[low, high]``.
+
+    A count is never rounded or truncated: 2.0 is accepted as 2, 2.5 is refused.
+    """
+    v = check_real(name, value, low, high)
+    if v != int(v):
+        raise ValueError(f"`{name}` must be a whole number in "
+                         f"{_fmt_range(low, high, False, False)}, got {value!r}.")
+    return int(v)
+
+
 def check_real(name, value, low=-math.inf, high=math.inf, *, low_open=False, high_open=False):
     """Return ``value`` as a float after checking it is a finite real in the given range.
 
@@ -35,12 +62,7 @@ def check_real(name, value, low=-math.inf, high=math.inf, *, low_open=False, hig
     ValueError
         If ``value`` is not a real number, is NaN/inf, or lies outside the range.
     """
-    if isinstance(value, bool) or not isinstance(value, (Real, np.floating, np.integer)):
-        try:
-            value = float(np.asarray(value).item())
-        except (TypeError, ValueError):
-            raise ValueError(f"`{name}` must be a real number, got {value!r}.") from None
-    value = float(value)
+    value = _as_real(name, value)
     allowed = _fmt_range(low, high, low_open, high_open)
     if not math.isfinite(value):
         raise ValueError(f"`{name}` must be finite, got {value}; allowed range {allowed}.")
@@ -85,11 +107,7 @@ def check_steps_per_period(value, name="steps_per_period"):
     The one rule of every fixed-step tool that samples a forcing period (the RK4 step is
     dt = T / steps_per_period): see :data:`MIN_STEPS_PER_PERIOD`.
     """
-    v = check_real(name, value, MIN_STEPS_PER_PERIOD)
-    if v != int(v):
-        raise ValueError(f"`{name}` must be a whole number of steps >= {MIN_STEPS_PER_PERIOD}, "
-                         f"got {value!r}.")
-    return int(v)
+    return check_int(name, value, MIN_STEPS_PER_PERIOD)
 
 
 def check_grid(xlim, ylim, n):
@@ -99,7 +117,7 @@ def check_grid(xlim, ylim, n):
     ``(x0, x1), (y0, y1), (nx, ny)`` (floats and ints).
     """
     nx, ny = (n, n) if np.ndim(n) == 0 else n
-    nx, ny = int(check_real("n", nx, 2)), int(check_real("n", ny, 2))
+    nx, ny = check_int("n", nx, 2), check_int("n", ny, 2)
     x0, x1 = check_array("xlim", xlim, shape=(2,))
     y0, y1 = check_array("ylim", ylim, shape=(2,))
     if not (x1 > x0 and y1 > y0):

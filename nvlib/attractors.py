@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_grid, check_real
+from ._validation import check_int, check_array, check_grid, check_real
 from .plotting import ATTRACTOR_COLORS as _EDGE
 from .plotting import BASIN_COLORS as _COLORS
 from .plotting import PERIOD_MARKERS as _MARKERS
@@ -274,9 +274,9 @@ def _as_known(attractors, n):
 
 
 def _check_options(n_transient, n_record, max_period, tol, merge_tol):
-    n_transient = int(check_real("n_transient", n_transient, 0))
-    max_period = int(check_real("max_period", max_period, 1))
-    n_record = int(check_real("n_record", n_record, max_period + 1))
+    n_transient = check_int("n_transient", n_transient, 0)
+    max_period = check_int("max_period", max_period, 1)
+    n_record = check_int("n_record", n_record, max_period + 1)
     tol = check_real("tol", tol, 0, low_open=True)
     merge_tol = check_real("merge_tol", merge_tol, 0, low_open=True)
     return n_transient, n_record, max_period, tol, merge_tol

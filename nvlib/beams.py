@@ -20,7 +20,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import check_int, check_array, check_real
 from .results import Result
 
 __all__ = ["END_CONDITIONS", "characteristic_equation", "beam_roots", "beam_modes",
@@ -130,7 +130,7 @@ def beam_roots(bc, n_modes=3, *, mass_ratio=0.0, include_rigid_body=False):
     """
     bc = end_condition(bc)
     mu = _mass_ratio(bc, mass_ratio)
-    n_modes = int(check_real("n_modes", n_modes, 1))
+    n_modes = check_int("n_modes", n_modes, 1)
     n_rigid = _RIGID_BODY.get(bc, 0) if include_rigid_body else 0
     n_flex = max(n_modes - n_rigid, 0)
     roots = [0.0] * min(n_rigid, n_modes)

@@ -23,7 +23,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import check_int, check_array, check_real
 from .continuation import SpecialPoint, continuation, continue_equilibria
 from .equilibria import find_fixed_point
 from .results import ResponseCurve, Result
@@ -160,7 +160,7 @@ class _NormalForm(Model):
         rng = check_array("mu_range", mu_range, shape=(2,))
         if not rng[0] < rng[1]:
             raise ValueError(f"`mu_range` must be (low, high) with low < high, got {mu_range}.")
-        n = int(check_real("n", n, 3, 1e6))
+        n = check_int("n", n, 3, 1e6)
         mu = np.linspace(rng[0], rng[1], n)
         cps = [c for c in self.critical_points() if rng[0] <= c["mu"] <= rng[1]]
         return BifurcationDiagram(kind=self.kind, mu=mu, branches=self.branches(mu),
@@ -491,7 +491,7 @@ class DuffingSlowFlow(Model):
         """
         self._check_closed_form()
         rng = check_array("sigma_range", sigma_range, shape=(2,))
-        n = int(check_real("n_points", n_points, 10, 1e7))
+        n = check_int("n_points", n_points, 10, 1e7)
         mu, kap, f = self.p.mu, 0.375 * self.p.alpha, self.p.f
         a_pk = f / (2 * mu)
         span = float(np.max(np.abs(rng))) + abs(kap) * a_pk ** 2 + mu
@@ -627,7 +627,7 @@ class DuffingSlowFlow(Model):
         self._check_closed_form(need_mu=False)
         cusp = self.cusp()
         f_max = check_real("f_max", f_max, cusp["f"], low_open=True)
-        n = int(check_real("n_points", n_points, 10, 1e7))
+        n = check_int("n_points", n_points, 10, 1e7)
         mu, kap = self.p.mu, 0.375 * self.p.alpha
         z0 = mu / abs(kap)
 

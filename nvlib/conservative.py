@@ -12,7 +12,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import check_int, check_array, check_real
 from .systems import System
 
 __all__ = ["ConservativeSDOF", "Equilibrium", "duffing_free_frequency", "duffing_free_period",
@@ -205,8 +205,8 @@ class ConservativeSDOF(System):
         lo, hi = check_array("x_range", x_range, shape=(2,))
         if not hi > lo:
             raise ValueError("`x_range` must be increasing (a, b) with b > a.")
-        n_nodes = int(check_real("n_nodes", n_nodes, 2))
-        n_grid = int(check_real("n_grid", n_grid, 10))
+        n_nodes = check_int("n_nodes", n_nodes, 2)
+        n_grid = check_int("n_grid", n_grid, 10)
         xs0 = check_array("x0", np.atleast_1d(np.asarray(x0, dtype=float)))
         theta, weights = _gauss_legendre_half_pi(n_nodes)
         steps = np.concatenate(([0.0], np.geomspace(1e-9, 1.0, n_grid)))

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_real, stack_states
+from ._validation import check_int, check_array, check_real, check_t_span, stack_states
 from .results import Result
 
 __all__ = ["integrate_ensemble", "EnsembleResult"]
@@ -92,8 +92,12 @@ class EnsembleResult(MemberStatus):
         return lines
 
 
+#: Largest sample array :func:`integrate_ensemble` allocates (bytes).
+MAX_SAMPLE_BYTES = 2 * 2**30
+
+
 def integrate_ensemble(system, x0, t_span, dt, *, sample_every=None, params=None,
-                       max_amplitude=1e6, backend="auto"):
+                       max_amplitude=1e6, backend="auto", max_work=2e9):
     """Integrate an ensemble with classical RK4 at a fixed step.
 
     Parameters
@@ -102,8 +106,9 @@ def integrate_ensemble(system, x0, t_span, dt, *, sample_every=None, params=None
         Its rule must accept states of shape ``(n_states, N)`` (all nvlib models do).
     x0 : array_like, shape (n_states, N) or (n_states,)
         Initial states, one column per member.
-    t_span : (float, float)
-        Start and end time; the end is reached with ``round((tf - t0)/dt)`` steps.
+    t_span : float or (float, float)
+        Duration (from t = 0) or start and end time, tf > t0; the end is reached with
+        ``round((tf - t0)/dt)`` steps.
     dt : float
         Step in s (> 0).  The step is adjusted slightly so that it divides the span.
     sample_every : int, optional
@@ -115,6 +120,10 @@ def integrate_ensemble(system, x0, t_span, dt, *, sample_every=None, params=None
         Members leaving this box are flagged in ``escaped`` and set to NaN.
     backend : {"auto", "numba", "numpy"}
         "auto" uses the compiled kernel when the rule compiles, else numpy.
+    max_work : float
+        Cap on RK4 steps x members (default 2e9, about a minute compiled): a larger run
+        raises ``ValueError`` up front instead of locking the kernel in one uninterruptible
+        compiled call.  Sample storage is capped at 2 GiB (raise ``sample_every``).
 
     Returns
     -------
@@ -128,15 +137,28 @@ def integrate_ensemble(system, x0, t_span, dt, *, sample_every=None, params=None
         raise ValueError(f"`x0` must have {n} rows (states {system.states}), got {x.shape[0]}.")
     x = x.copy()
     N = x.shape[1]
-    t0, tf = (float(v) for v in check_array("t_span", t_span, shape=(2,)))
-    if tf <= t0:
-        raise ValueError("`t_span` must be increasing (t0, tf) with tf > t0.")
+    system.check_rule(0.0 if np.ndim(t_span) == 0 else float(np.ravel(t_span)[0]), x[:, 0],
+                      finite=False)               # the number of derivatives, once
+    t0, tf = check_t_span(t_span)
+    if tf < t0:
+        raise ValueError(f"`t_span` must run forward, (t0, tf) with tf > t0; got {t_span!r}.")
     dt = check_real("dt", dt, 0, low_open=True)
     n_steps = max(1, int(round((tf - t0) / dt)))
+    max_work = check_real("max_work", max_work, 1)
+    if n_steps * N > max_work:
+        raise ValueError(
+            f"The run needs {n_steps:.3g} RK4 steps x {N} members = {n_steps * N:.3g} "
+            f"member-steps, above `max_work` = {max_work:.3g} (about a minute of compiled "
+            "work): shorten `t_span`, enlarge `dt`, split the ensemble, or pass a larger "
+            "`max_work`.")
     h = (tf - t0) / n_steps
-    if sample_every is not None and float(sample_every) != int(float(sample_every)):
-        raise ValueError(f"`sample_every` must be a whole number of steps, got {sample_every!r}.")
-    every = n_steps if sample_every is None else int(check_real("sample_every", sample_every, 1))
+    every = n_steps if sample_every is None else check_int("sample_every", sample_every, 1)
+    n_samples = n_steps // every + 2
+    if n * n_samples * N * 8 > MAX_SAMPLE_BYTES:
+        raise ValueError(
+            f"Storing {n_samples} samples of {n} states for {N} members needs "
+            f"{n * n_samples * N * 8 / 2**30:.3g} GiB (limit "
+            f"{MAX_SAMPLE_BYTES / 2**30:.0f} GiB): pass a larger `sample_every`.")
     max_amplitude = check_real("max_amplitude", max_amplitude, 0, low_open=True)
     if backend not in ("auto", "numba", "numpy"):
         raise ValueError(f"`backend` must be 'auto', 'numba' or 'numpy', got {backend!r}.")
@@ -148,6 +170,9 @@ def integrate_ensemble(system, x0, t_span, dt, *, sample_every=None, params=None
             arr = check_array(f"params[{key!r}]", val, ndim=(0, 1))
             if arr.ndim == 1 and arr.size != N:
                 raise ValueError(f"`params[{key!r}]` must have {N} values, got {arr.size}.")
+            spec = system.param_spec(key)
+            if spec is not None:
+                spec.validate_array(val, f"params[{key!r}]")
             swept.append(key)
             sweep_values.append(np.broadcast_to(arr, (N,)).astype(float))
             values[key] = np.broadcast_to(arr, (N,)).astype(float)

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import check_int, check_array, check_real
 from .results import Result
 
 __all__ = [
@@ -428,7 +428,7 @@ def modal_response(M, C, K, F, omega, t, x0=None, v0=None, n_modes=None):
     t = check_array("t", t, ndim=1)
     x0 = np.zeros(n) if x0 is None else check_array("x0", x0, shape=(n,))
     v0 = np.zeros(n) if v0 is None else check_array("v0", v0, shape=(n,))
-    n_modes = n if n_modes is None else int(check_real("n_modes", n_modes, 1, n))
+    n_modes = n if n_modes is None else check_int("n_modes", n_modes, 1, n)
     Pw = modal.weighted_modal_matrix
     Cm = Pw.T @ C @ Pw
     off = Cm - np.diag(np.diag(Cm))

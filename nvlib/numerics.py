@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_real, check_t_span
+from ._validation import check_int, check_array, check_real, check_t_span
 from .results import Result
 from .simulate import Trajectory
 from .systems import numerical_jacobian
@@ -141,7 +141,7 @@ class RootResult(Result):
             q, or NaN when fewer than two usable pairs are left (e.g. convergence in one
             step, or no convergence).
         """
-        n_pairs = int(check_real("n_pairs", n_pairs, 1))
+        n_pairs = check_int("n_pairs", n_pairs, 1)
         e = self.errors(exact)
         scale = max(1.0, float(np.max(np.abs(np.asarray(self.root, dtype=float)))))
         floor = 64 * _EPS * scale
@@ -246,7 +246,7 @@ def bisection(f, a, b, *, xtol=1e-12, max_iter=200):
         raise ValueError(f"`a` and `b` must differ to form a bracket, got a = b = {a:g}.")
     a, b = min(a, b), max(a, b)
     xtol = check_real("xtol", xtol, 0, low_open=True)
-    max_iter = int(check_real("max_iter", max_iter, 1))
+    max_iter = check_int("max_iter", max_iter, 1)
     with np.errstate(all="ignore"):
         fa, fb = float(_safe_call(f, a)), float(_safe_call(f, b))
     for name, x, fx in (("a", a, fa), ("b", b, fb)):
@@ -353,7 +353,7 @@ def newton(f, x0, *, jac=None, tol=1e-12, max_iter=50):
     if jac is not None and not callable(jac):
         raise ValueError(f"`jac` must be callable as jac(x) or None, got {jac!r}.")
     tol = check_real("tol", tol, 0, low_open=True)
-    max_iter = int(check_real("max_iter", max_iter, 1))
+    max_iter = check_int("max_iter", max_iter, 1)
     x = check_array("x0", x0, ndim=(0, 1))
     vector = x.ndim == 1
     x = x.copy() if vector else float(x)
@@ -529,7 +529,7 @@ def fixed_step(system, x0, t_span, dt, method="rk4", *, sample_every=1, max_ampl
     if tf <= t0:
         raise ValueError(f"`t_span` must be increasing (t0, tf) with tf > t0, got {t_span!r}.")
     dt = check_real("dt", dt, 0, low_open=True)
-    every = int(check_real("sample_every", sample_every, 1))
+    every = check_int("sample_every", sample_every, 1)
     max_amplitude = check_real("max_amplitude", max_amplitude, 0, low_open=True)
     if np.any(np.abs(x0) > max_amplitude):
         raise ValueError(f"`x0` exceeds `max_amplitude` = {max_amplitude:g}.")

@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import check_array, check_real, check_t_span
+from ._validation import check_int, check_array, check_real, check_t_span
 from .results import Result
 
 __all__ = ["simulate", "Trajectory", "measure_oscillation", "Oscillation", "sampled_maxima"]
@@ -60,8 +60,8 @@ class Trajectory(Result):
         return self.x[:, -1].copy()
 
     def __repr__(self):
-        return (f"Trajectory({self.system!r}, t=[{self.t[0]:g}, {self.t[-1]:g}], "
-                f"{self.t.size} points, status={self.status!r})")
+        span = f"t=[{self.t[0]:g}, {self.t[-1]:g}]" if self.t.size else "no samples"
+        return f"Trajectory({self.system!r}, {span}, {self.t.size} points, status={self.status!r})"
 
     def plot(self, states=None, ax=None, **kwargs):
         """Plot states against time; returns the list of lines.
@@ -99,8 +99,22 @@ class Trajectory(Result):
         return self.system.energy(self.x)
 
 
+#: Default cap on the evaluations of a rule in one :func:`simulate` call (about 5-15 s of
+#: work in Python); ``max_nfev=`` raises it.
+MAX_NFEV = 1_000_000
+
+
+class _Stop(Exception):
+    """Raised inside the right-hand side to end solve_ivp with a reason."""
+
+    def __init__(self, status, message):
+        super().__init__(message)
+        self.status, self.message = status, message
+
+
 def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
-             rtol=1e-9, atol=1e-12, max_step=np.inf, max_amplitude=1e6, events=None):
+             rtol=1e-9, atol=1e-12, max_step=np.inf, max_amplitude=1e6, events=None,
+             max_nfev=MAX_NFEV):
     """Integrate ``system`` from ``x0`` over ``t_span`` with :func:`scipy.integrate.solve_ivp`.
 
     Parameters
@@ -124,15 +138,25 @@ def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
         of overflowing.
     events : callable or list of callables, optional
         Passed to solve_ivp, with signature ``event(t, x)``.
+    max_nfev : int
+        Cap on the evaluations of the rule (default :data:`MAX_NFEV`): a run that needs
+        more (a horizon of 1e9 periods, a stiff system on an explicit method) stops with
+        ``status="work_limit"`` and a message saying how to raise it, instead of running
+        for hours.
 
     Returns
     -------
     Trajectory
+        ``status`` is ``"completed"``, ``"event"``, ``"escaped"``, ``"non_finite"`` (the
+        rule returned NaN or inf: the samples up to the last finite state are kept),
+        ``"work_limit"`` or ``"failed"`` (the solver gave up).
 
     Raises
     ------
     ValueError
-        For a malformed ``x0`` (wrong length, NaN), ``t_span`` or tolerance.
+        For a malformed ``x0`` (wrong length, NaN), ``t_span`` or tolerance, and for a rule
+        that at the initial state returns the wrong number of derivatives or a non-finite
+        one.
 
     Examples
     --------
@@ -149,7 +173,7 @@ def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
     if np.any(np.abs(x0) > max_amplitude):
         raise ValueError(f"`x0` exceeds `max_amplitude` = {max_amplitude:g}.")
     if t_eval is None:
-        n_points = int(check_real("n_points", n_points, 2))
+        n_points = check_int("n_points", n_points, 2)
         t_eval = np.linspace(t0, tf, n_points)
     else:
         t_eval = check_array("t_eval", t_eval, ndim=1)
@@ -157,10 +181,31 @@ def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
         if t_eval.min() < lo - 1e-12 * abs(hi) or t_eval.max() > hi + 1e-12 * abs(hi):
             raise ValueError("`t_eval` must lie within `t_span`.")
 
+    max_nfev = check_int("max_nfev", max_nfev, 1)
+    system.check_rule(t0, x0)
     rule, p = system.rule, system.p
+    calls = [0]
+    last_finite = [t0, x0]
 
     def fun(t, x):
-        return rule(t, x, p)
+        calls[0] += 1
+        if calls[0] > max_nfev:
+            raise _Stop("work_limit",
+                        f"Stopped after max_nfev = {max_nfev} evaluations of the rule at "
+                        f"t = {last_finite[0]:.6g} of {tf:g}: pass a larger `max_nfev` (or a "
+                        "shorter `t_span`, or a stiff method such as 'LSODA' if the system "
+                        "is stiff).")
+        f = rule(t, x, p)
+        total = f.sum() if isinstance(f, np.ndarray) else sum(f)
+        if total - total != 0:                    # NaN or inf in f (cheap test, per call)
+            if np.all(np.isfinite(x)):
+                raise _Stop("non_finite",
+                            f"The rule returned a non-finite derivative at t = {t:.6g}, "
+                            f"x = {np.array2string(np.asarray(x), precision=6)}: the model "
+                            "is undefined there (a singularity, or an overflow inside it).")
+        else:
+            last_finite[:] = t, x
+        return f
 
     def escape(t, x):
         return max_amplitude - np.max(np.abs(x))
@@ -172,10 +217,35 @@ def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
         jac_rule = system.jacobian_function()
         options["jac"] = lambda t, x: jac_rule(t, x, p)
 
-    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        from scipy.integrate import solve_ivp
-        sol = solve_ivp(fun, (t0, tf), x0, method=method, t_eval=t_eval, rtol=rtol, atol=atol,
-                        max_step=max_step, events=[escape] + user_events, **options)
+    from scipy.integrate import solve_ivp
+    dense = None
+    try:
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+            sol = solve_ivp(fun, (t0, tf), x0, method=method, t_eval=t_eval, rtol=rtol,
+                            atol=atol, max_step=max_step, events=[escape] + user_events,
+                            **options)
+    except _Stop as stop:
+        dense = stop
+    if dense is not None:
+        # Rerun to the last finite time to keep the samples before the stop (cheap: it is
+        # at most the work already done), then report why the run ended.
+        t_end = float(last_finite[0])
+        keep = t_eval[(t_eval - t_end) * np.sign(tf - t0) <= 0] if t_eval.size else t_eval
+        t, x = np.array([t0]), x0[:, None]
+        if keep.size and t_end != t0 and dense.status == "non_finite":
+            calls[0] = -max_nfev                  # budget for the rerun
+            try:
+                with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+                    part = solve_ivp(fun, (t0, t_end), x0, method=method, t_eval=keep,
+                                     rtol=rtol, atol=atol, max_step=max_step, **options)
+                t, x = part.t, part.y
+            except _Stop:
+                pass
+        return Trajectory(t=np.asarray(t, dtype=float),
+                          x=np.asarray(x, dtype=float).reshape(system.n_states, -1),
+                          states=system.states, system=system, success=False,
+                          status=dense.status, message=dense.message, t_events=None,
+                          nfev=int(abs(calls[0])), extras={})
 
     t = np.asarray(sol.t, dtype=float)
     x = np.asarray(sol.y, dtype=float).reshape(system.n_states, t.size)
@@ -236,7 +306,8 @@ class Oscillation(Result):
         True when at least two maxima were found on a successful simulation, or when the
         oscillation stopped (``status="stopped"``).
     status : str
-        ``"measured"``, ``"stopped"``, ``"too_few_maxima"`` or the status of a failed
+        ``"measured"``, ``"stopped"``, ``"too_few_maxima"``, ``"at_rest"`` (the state
+        does not move: no frequency is reported) or the status of a failed
         simulation (``"escaped"``, ``"failed"``).
     message : str
         Human-readable reason.
@@ -466,6 +537,14 @@ def _adaptive_turns_until_stop(system, x0, t_span, i, t_start, stop, n_points, m
     return (full, np.array(tt), np.array(xt), np.array(is_max, dtype=bool), t_stop, x_stop)
 
 
+def _at_rest(x):
+    """True when a signal's peak-to-peak is round-off (below 1e-9 of its size, or 1e-12)."""
+    x = np.asarray(x, dtype=float)
+    if x.size == 0 or not np.all(np.isfinite(x)):
+        return False
+    return float(np.ptp(x)) <= 1e-9 * max(float(np.max(np.abs(x))), 1e-3)
+
+
 def measure_oscillation(system, x0, t_span, *, observe=0, rtol=1e-11, atol=1e-12, t_transient=0.0,
                         n_points=2001, method="DOP853", stop_amplitude=None, dt=None):
     r"""Maxima, minima, turning points, period and frequency of one state of an oscillation.
@@ -625,6 +704,11 @@ def measure_oscillation(system, x0, t_span, *, observe=0, rtol=1e-11, atol=1e-12
                    f"{system.states[i]} = {x_stop[i]:.6g} (|x| <= {stop_amplitude:g}), after "
                    f"{tt.size} turning point(s)"
                    + ("." if t_max.size >= 2 else "; too few maxima for a period."))
+    elif _at_rest(traj.x[i]):
+        success, status = False, "at_rest"
+        period = frequency = amplitude = float("nan")
+        message = (f"No oscillation: {system.states[i]!r} stays at {traj.x[i][-1]:.6g} "
+                   "(peak-to-peak below 1e-9 of its size); the extrema found are round-off.")
     elif t_max.size < 2:
         success, status = False, "too_few_maxima"
         message = (f"Only {t_max.size} maximum/maxima of {system.states[i]!r} found in "

@@ -20,7 +20,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from ._validation import check_array, check_real, check_steps_per_period
+from ._validation import check_int, check_array, check_real, check_steps_per_period
 from .results import Result
 
 __all__ = ["amplitude_spectrum", "steady_state_spectrum", "Spectrum", "HarmonicComponent",
@@ -258,7 +258,7 @@ class Spectrum(Result):
         window and d = (2 r - 1) / (1 + r) for hann; the amplitude is then A[k] divided by
         the window's normalised response at d, sinc(d) and sinc(d) / (1 - d^2).
         """
-        n = int(check_real("n", n, 1))
+        n = check_int("n", n, 1)
         rel_threshold = check_real("rel_threshold", rel_threshold, 0, 1)
         if refine and self.window not in ("boxcar", "hann"):
             raise ValueError(f"`refine` needs the 'boxcar' or 'hann' window, the spectrum "
@@ -333,8 +333,8 @@ class Spectrum(Result):
                                  "no stored forcing frequency.")
             fundamental = self.fundamental
         W = check_real("fundamental", fundamental, 0, low_open=True)
-        max_order = int(check_real("max_order", max_order, 1))
-        orders = tuple(int(check_real("subharmonic_orders", q, 2)) for q in subharmonic_orders)
+        max_order = check_int("max_order", max_order, 1)
+        orders = tuple(check_int("subharmonic_orders", q, 2) for q in subharmonic_orders)
         ratios = {Fraction(0, 1)}
         for q in (1,) + orders:
             for p in range(1, max_order * q + 1):
@@ -386,7 +386,7 @@ class Spectrum(Result):
             W = check_real("harmonics_of", harmonics_of, 0, low_open=True)
             k_max = int(self.omega[-1] // W)
             if max_harmonic is not None:
-                k_max = min(k_max, int(check_real("max_harmonic", max_harmonic, 1)))
+                k_max = min(k_max, check_int("max_harmonic", max_harmonic, 1))
             for k in range(1, k_max + 1):
                 artists.append(ax.axvline(k * W, color="0.6", ls=":", lw=0.8, zorder=0))
         ax.set_xlabel("ω (rad/s)")
@@ -574,8 +574,8 @@ def steady_state_spectrum(system, x0, *, n_transient=100, n_periods=64, steps_pe
         raise ValueError(f"`system` must be periodically forced (system.period not None); "
                          f"{system!r} is autonomous or unforced.")
     x0 = system.check_state(x0)
-    n_transient = int(check_real("n_transient", n_transient, 0))
-    n_periods = int(check_real("n_periods", n_periods, 1))
+    n_transient = check_int("n_transient", n_transient, 0)
+    n_periods = check_int("n_periods", n_periods, 1)
     spp = check_steps_per_period(steps_per_period)
     k = system.state_index(state)
     N = n_periods * spp

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import check_int, check_array, check_real
 from ._tracking import follow_equilibria
 from .equilibria import classify_eigenvalues, find_fixed_point
 from .results import Result
@@ -822,8 +822,8 @@ def lyapunov_test(V, rhs, states, equilibrium=None, *, params=None, radius=1.0, 
     x_eq = np.zeros(n) if equilibrium is None else check_array("equilibrium", equilibrium,
                                                                shape=(n,))
     radius = check_real("radius", radius, 0, low_open=True)
-    n_grid = {1: 801, 2: 201, 3: 41}[n] if n_grid is None else int(check_real("n_grid", n_grid,
-                                                                                 5, 5001))
+    n_grid = {1: 801, 2: 201, 3: 41}[n] if n_grid is None else check_int("n_grid", n_grid,
+                                                                                 5, 5001)
     if n_grid % 2 == 0:
         n_grid += 1                      # keep the equilibrium on the grid
     at_eq = dict(zip(states, (sp.Float(v) if v != int(v) else sp.Integer(int(v))

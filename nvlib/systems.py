@@ -61,6 +61,25 @@ class Param:
         return check_real(self.name, value, self.low, self.high,
                           low_open=self.low_open, high_open=self.high_open)
 
+    def validate_array(self, values, name=None):
+        """Check every value of a per-member sweep (``params=`` of an ensemble) against the
+        same range; returns a float array.  ``name`` is the argument named in the error
+        (default: the parameter's name)."""
+        name = name or self.name
+        arr = np.asarray(values)
+        if arr.dtype.kind not in "iuf":
+            raise ValueError(f"`{name}` must hold real numbers, got dtype {arr.dtype} "
+                             f"({values!r:.60}).")
+        arr = arr.astype(float)
+        lo = arr <= self.low if self.low_open else arr < self.low
+        hi = arr >= self.high if self.high_open else arr > self.high
+        bad = ~np.isfinite(arr) | lo | hi
+        if bad.any():
+            k = int(np.flatnonzero(bad.ravel())[0])
+            check_real(f"{name}[{k}]", float(arr.ravel()[k]), self.low, self.high,
+                       low_open=self.low_open, high_open=self.high_open)
+        return arr
+
 
 @lru_cache(maxsize=None)
 def _params_type(names):
@@ -268,6 +287,43 @@ class System:
         if self._jacobian_rule is not None:
             return np.asarray(self._jacobian_rule(t, x, self.p), dtype=float)
         return numerical_jacobian(self.rule, t, x, self.p)
+
+    def check_rule(self, t, x, name="x0", *, finite=True):
+        """Evaluate the rule once at ``(t, x)`` and check what it returns.
+
+        Called by the integrators before they start, so that a rule that returns the wrong
+        number of derivatives (which numpy would silently broadcast) or NaN at the start
+        fails at once with a clear message instead of sending the solver into an endless
+        step-size reduction.
+
+        Returns
+        -------
+        ndarray, shape (n_states,)
+            ``dx/dt`` at ``(t, x)``.
+
+        Raises
+        ------
+        ValueError
+            If the rule raises, returns a shape other than ``(n_states,)``, or (with
+            ``finite=True``) a NaN/inf.
+        """
+        try:
+            with np.errstate(all="ignore"):        # non-finite output is checked below
+                f = self.rule(t, np.asarray(x, dtype=float), self.p)
+            shape = np.shape(f) if isinstance(f, np.ndarray) else (len(f),)
+            f = np.asarray(f, dtype=float)
+        except Exception as exc:                   # noqa: BLE001 - re-raised with context
+            raise ValueError(f"The rule of {self.name} failed at the initial state `{name}` "
+                             f"(t = {t:g}): {type(exc).__name__}: {exc}") from exc
+        if shape != (self.n_states,) or f.shape != (self.n_states,):
+            raise ValueError(f"The rule of {self.name} must return {self.n_states} derivatives "
+                             f"(one per state {self.states}), got shape {np.shape(f)} at "
+                             f"`{name}`.")
+        if finite and not np.all(np.isfinite(f)):
+            raise ValueError(f"The rule of {self.name} is not finite at the initial state "
+                             f"`{name}` = {np.asarray(x).tolist()} (t = {t:g}): dx/dt = "
+                             f"{f.tolist()}. Check the rule and the parameters {self.params}.")
+        return f
 
     def check_state(self, x, name="x0"):
         """Validate a state vector for this system and return it as a float array."""

@@ -1,0 +1,149 @@
+"""Bad input across the public API, grouped by kind (issue 14).
+
+Each case asserts a ``ValueError`` whose message names the argument at fault; divergent or
+runaway computations must end with a status and a reason, never hang. Every test has a
+timeout (pytest-timeout), so a regression to a hang fails fast instead of stalling CI.
+"""
+import math
+import warnings
+
+import numpy as np
+import pytest
+
+import nvlib as nv
+
+pytestmark = pytest.mark.timeout(120)
+
+SDOF = nv.LinearSDOF(m=1.0, c=0.1, k=1.0)
+DUFF = nv.Duffing(delta=0.1, alpha=1.0, beta=1.0, gamma=0.3, omega=1.2)
+
+
+def _case(name, call, needle):
+    return pytest.param(call, needle, id=name)
+
+
+NON_FINITE = [
+    _case("model-param-nan", lambda: nv.LinearSDOF(m=math.nan), "`m`"),
+    _case("model-param-inf", lambda: nv.Duffing(delta=math.inf), "`delta`"),
+    _case("simulate-x0-nan", lambda: nv.simulate(SDOF, [math.nan, 0.0], 1.0), "`x0`"),
+    _case("simulate-t_span-nan", lambda: nv.simulate(SDOF, [1.0, 0.0], math.nan), "`t_span`"),
+    _case("ensemble-dt-inf", lambda: nv.integrate_ensemble(SDOF, [1, 0], (0, 1), math.inf), "`dt`"),
+    _case("ensemble-param-nan", lambda: nv.integrate_ensemble(
+        SDOF, np.zeros((2, 2)), (0, 1), 0.1, params={"k": [1.0, math.nan]}), "params['k']"),
+    _case("rule-nan-at-x0", lambda: nv.simulate(
+        nv.System(lambda t, x, p: (x[1], math.nan), ("x", "v")), [1.0, 0.0], 1.0), "`x0`"),
+    _case("spectrum-nan", lambda: nv.amplitude_spectrum(0.1 * np.arange(4), [0.0, 1.0, math.nan, 2.0]),
+          "`x`"),
+]
+
+OUT_OF_RANGE = [
+    _case("negative-mass", lambda: nv.LinearSDOF(m=-1.0), "`m`"),
+    _case("zero-stiffness", lambda: nv.LinearSDOF(k=0.0), "`k`"),
+    _case("negative-damping", lambda: nv.Duffing(delta=-0.1), "`delta`"),
+    _case("forced-vdp-zero-frequency", lambda: nv.ForcedVanDerPol(Omega=0.0), "`Omega`"),
+    _case("ensemble-negative-member-mass", lambda: nv.integrate_ensemble(
+        SDOF, np.zeros((2, 3)), (0, 1), 0.1, params={"m": [1.0, -2.0, 1.0]}), "params['m'][1]"),
+    _case("simulate-rtol", lambda: nv.simulate(SDOF, [1, 0], 1.0, rtol=0.0), "`rtol`"),
+    _case("simulate-n_points", lambda: nv.simulate(SDOF, [1, 0], 1.0, n_points=1), "`n_points`"),
+    _case("ensemble-backwards", lambda: nv.integrate_ensemble(SDOF, [1, 0], (1.0, 0.0), 0.1),
+          "`t_span`"),
+    _case("ensemble-empty-span", lambda: nv.integrate_ensemble(SDOF, [1, 0], (0.0, 0.0), 0.1),
+          "`t_span`"),
+    _case("steps_per_period", lambda: nv.StroboscopicMap(DUFF, steps_per_period=3),
+          "`steps_per_period`"),
+    _case("beam-modes", lambda: nv.beam_roots("cantilever", 0), "`n_modes`"),
+]
+
+WRONG_SHAPE = [
+    _case("x0-too-short", lambda: nv.simulate(SDOF, [1.0], 1.0), "`x0`"),
+    _case("x0-matrix", lambda: nv.simulate(SDOF, [[1.0, 0.0]], 1.0), "`x0`"),
+    _case("t_span-three", lambda: nv.simulate(SDOF, [1, 0], (0, 1, 2)), "`t_span`"),
+    _case("ensemble-rows", lambda: nv.integrate_ensemble(SDOF, np.zeros((3, 4)), (0, 1), 0.1),
+          "`x0`"),
+    _case("ensemble-param-length", lambda: nv.integrate_ensemble(
+        SDOF, np.zeros((2, 4)), (0, 1), 0.1, params={"k": [1.0, 2.0]}), "params['k']"),
+    _case("rule-too-few-derivatives", lambda: nv.simulate(
+        nv.System(lambda t, x, p: (x[1],), ("x", "v")), [1.0, 0.0], 1.0), "2 derivatives"),
+    _case("ensemble-rule-too-few", lambda: nv.integrate_ensemble(
+        nv.System(lambda t, x, p: (x[1],), ("x", "v")), [1.0, 0.0], (0, 1), 0.1,
+        backend="numpy"), "2 derivatives"),
+]
+
+WRONG_TYPE = [
+    _case("param-string", lambda: nv.LinearSDOF(m="2"), "`m`"),
+    _case("param-bool", lambda: nv.LinearSDOF(k=True), "`k`"),
+    _case("param-list", lambda: nv.LinearSDOF(c=[0.1]), "`c`"),
+    _case("param-complex", lambda: nv.Duffing(beta=1j), "`beta`"),
+    _case("with_params-string", lambda: SDOF.with_params(k="1"), "`k`"),
+    _case("count-fraction", lambda: nv.simulate(SDOF, [1, 0], 1.0, n_points=100.5), "`n_points`"),
+    _case("count-bool", lambda: nv.simulate(SDOF, [1, 0], 1.0, n_points=True), "`n_points`"),
+    _case("sample_every-fraction", lambda: nv.integrate_ensemble(
+        SDOF, [1, 0], (0, 1), 0.1, sample_every=2.5), "`sample_every`"),
+    _case("steps_per_period-fraction", lambda: nv.StroboscopicMap(DUFF, steps_per_period=50.5),
+          "`steps_per_period`"),
+    _case("ensemble-param-strings", lambda: nv.integrate_ensemble(
+        SDOF, np.zeros((2, 2)), (0, 1), 0.1, params={"k": ["1", "2"]}), "params['k']"),
+    _case("unknown-param", lambda: nv.LinearSDOF(mass=1.0), "mass"),
+]
+
+TOO_LARGE = [
+    _case("ensemble-steps", lambda: nv.integrate_ensemble(SDOF, [1, 0], (0, 1e12), 0.01),
+          "`max_work`"),
+    _case("ensemble-members-x-steps", lambda: nv.integrate_ensemble(
+        SDOF, np.zeros((2, 1000)), (0, 1e5), 0.01), "`max_work`"),
+    _case("ensemble-sample-memory", lambda: nv.integrate_ensemble(
+        SDOF, np.zeros((2, 20000)), (0, 1e3), 0.01, sample_every=1), "`sample_every`"),
+]
+
+
+@pytest.mark.parametrize("call, needle", NON_FINITE + OUT_OF_RANGE + WRONG_SHAPE + WRONG_TYPE
+                         + TOO_LARGE)
+def test_bad_input_names_the_argument(call, needle):
+    with pytest.raises(ValueError) as err:
+        call()
+    assert needle in str(err.value), str(err.value)
+
+
+# -- divergent or runaway computations: a status and a reason, no hang ---------------------
+
+def test_rule_nan_midway_stops_with_reason_and_keeps_samples():
+    sys_ = nv.System(lambda t, x, p: (x[1], -x[0] if t < 0.5 else math.nan), ("x", "v"))
+    tr = nv.simulate(sys_, [1.0, 0.0], 1.0)
+    assert tr.status == "non_finite" and not tr.success
+    assert "non-finite" in tr.message
+    assert 0.3 < tr.t[-1] <= 0.5 + 1e-9 and np.all(np.isfinite(tr.x))
+    assert np.allclose(tr.x[0], np.cos(tr.t), atol=1e-8)       # the part kept is right
+    repr(tr)
+
+
+def test_unbounded_simulation_hits_the_work_limit():
+    tr = nv.simulate(DUFF, [1.0, 0.0], 1e9, max_nfev=20_000)
+    assert tr.status == "work_limit" and not tr.success
+    assert "max_nfev" in tr.message and tr.nfev <= 20_001
+    repr(tr)
+
+
+def test_escape_is_reported_not_overflowed():
+    runaway = nv.Duffing(alpha=1.0, beta=-1.0)           # softening: escapes past x = 1
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")                    # no overflow warning escapes
+        tr = nv.simulate(runaway, [2.0, 0.0], 50.0)
+    assert tr.status == "escaped" and "escaped" in tr.message
+
+
+def test_measure_oscillation_at_rest_reports_no_frequency():
+    osc = nv.measure_oscillation(SDOF, [0.0, 0.0], 50.0)
+    assert osc.status == "at_rest" and not osc.success
+    assert math.isnan(osc.frequency) and math.isnan(osc.amplitude)
+    two_well = nv.Duffing(alpha=-1.0, beta=1.0)          # released at rest in a well bottom
+    assert nv.measure_oscillation(two_well, [1.0, 0.0], 30.0).status == "at_rest"
+    small = nv.measure_oscillation(nv.Duffing(), [1e-6, 0.0], 50.0)   # tiny but real motion
+    assert small.status == "measured" and abs(small.frequency - 1.0) < 1e-6
+
+
+def test_ensemble_escape_is_flagged_per_member():
+    runaway = nv.Duffing(alpha=1.0, beta=-1.0)
+    run = nv.integrate_ensemble(runaway, np.array([[0.1, 3.0], [0.0, 0.0]]), (0, 20), 0.01,
+                                max_amplitude=1e3)
+    assert run.escaped.tolist() == [False, True]
+    assert np.isfinite(run.final_state[:, 0]).all() and np.isnan(run.final_state[:, 1]).all()
