@@ -44,6 +44,9 @@ EXPLORERS = {
     "forced_mms": lambda w: w.forced_mms_explorer(),
     "modified_lp": lambda w: w.modified_lp_explorer(),
     "multiple_scales_free": lambda w: w.multiple_scales_free_explorer(),
+    "trace_determinant": lambda w: w.trace_determinant_explorer(),
+    "bifurcation": lambda w: w.bifurcation_explorer(),
+    "duffing_fold": lambda w: w.duffing_fold_explorer(),
 }
 
 #: The same small arguments for the figures (source text, run in a fresh interpreter).

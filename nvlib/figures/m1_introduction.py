@@ -199,6 +199,10 @@ class EquationFigure(Figure):
             span = max(2 * abs(d), 1.0)
             lo = max(spec.low, 0.0) if spec.low > -math.inf else -span
             hi = min(spec.high, lo + 2 * span if lo >= 0 else span)
+            if spec.low_open and lo <= spec.low:      # strictly positive: start a step above
+                lo = spec.low + (hi - lo) / 100
+            if spec.high_open and hi >= spec.high:
+                hi = spec.high - (hi - lo) / 100
             controls[spec.name] = slider(spec.name, d, lo, hi)
         return controls
 

@@ -6,6 +6,9 @@ the artists of the wrapped :mod:`nvlib.figures` figure) plus ``Explorer.to_png``
 PNG the widget shows).  Median of 15 redraws after one warm-up, each with a different
 control value.  The explorers are collected from the course-module files
 ``nvlib/widgets/m<M>_*.py``; each row is labelled by the explorer's lecture.
+The last column is the slowest redraw over the slider extremes of
+``tests/test_explorer_extremes.py`` plus every pairwise corner of two sliders (issue 14's
+budget: each under 200 ms, the median of these maxima under 100 ms).
 Run: ``make bench`` or ``.venv/bin/python tests/benchmarks/bench_widgets.py``.
 """
 import os
@@ -19,6 +22,10 @@ import nvlib as nv  # noqa: E402
 from nvlib import widgets  # noqa: E402
 
 BUDGET_MS = 150.0
+EXTREME_BUDGET_MS = 200.0
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
+from test_explorer_extremes import extreme_settings  # noqa: E402
 
 #: Explorers that need arguments.
 ARGS = {"energy_explorer": lambda: widgets.energy_explorer(
@@ -56,13 +63,34 @@ def time_redraws(explorer, n=15):
     return 1e3 * statistics.median(times), 1e3 * max(times)
 
 
+def time_extremes(explorer):
+    """Slowest redraw (ms) over the slider extremes and the pairwise corners."""
+    from itertools import combinations
+    defaults = {k: c.value for k, c in explorer.controls.items()}
+    sliders = {k: c for k, c in explorer.controls.items() if hasattr(c, "min")}
+    grid = extreme_settings(explorer.controls)
+    for (a, ca), (b, cb) in combinations(sliders.items(), 2):
+        grid += [{a: va, b: vb} for va in (ca.min, ca.max) for vb in (cb.min, cb.max)]
+    worst = 0.0
+    for setting in grid:
+        t0 = time.perf_counter()
+        explorer.update(**{**defaults, **setting})
+        explorer.to_png()
+        worst = max(worst, time.perf_counter() - t0)
+    return 1e3 * worst
+
+
 def main():
     worst = 0.0
-    print(f"{'explorer':36s} {'median ms':>10s} {'max ms':>8s}")
+    extremes = []
+    print(f"{'explorer':36s} {'median ms':>10s} {'max ms':>8s} {'extremes max':>13s}")
     for name, make in sorted(explorers().items()):  # keys start with the lecture number
-        med, mx = time_redraws(make())               # one explorer alive at a time
+        exp = make()                                 # one explorer alive at a time
+        med, mx = time_redraws(exp)
+        ext = time_extremes(exp)
+        extremes.append(ext)
         worst = max(worst, med)
-        print(f"{name:36s} {med:10.1f} {mx:8.1f}")
+        print(f"{name:36s} {med:10.1f} {mx:8.1f} {ext:13.1f}")
     exp = widgets.equation_explorer()
     for key in nv.COMMON_EQUATIONS:
         exp.update(equation=key)
@@ -71,7 +99,12 @@ def main():
         print(f"{'  equation ' + key[:25]:36s} {med:10.1f} {mx:8.1f}")
     verdict = "within" if worst < BUDGET_MS else "OVER"
     print(f"slowest median redraw {worst:.1f} ms: {verdict} the {BUDGET_MS:.0f} ms budget")
-    return 0 if worst < BUDGET_MS else 1
+    ext_worst, ext_median = max(extremes), statistics.median(extremes)
+    ext_ok = ext_worst < EXTREME_BUDGET_MS and ext_median < 100.0
+    print(f"slider extremes: slowest {ext_worst:.1f} ms, median of the maxima "
+          f"{ext_median:.1f} ms: {'within' if ext_ok else 'OVER'} the "
+          f"{EXTREME_BUDGET_MS:.0f} ms / 100 ms budget")
+    return 0 if worst < BUDGET_MS and ext_ok else 1
 
 
 if __name__ == "__main__":
