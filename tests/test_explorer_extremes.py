@@ -2,7 +2,8 @@
 
 Each explorer of the lectures is built once (with the small arguments of test_widgets) and
 redrawn with each slider at its minimum, middle and maximum (the others at their defaults),
-every option of each choice, and all sliders at their minima and at their maxima together.
+every option of each choice alone and with each slider at either end, and all sliders at
+their minima and at their maxima together.
 No exception, no warning, no "nan" in a title, label or text, and no line that is all NaN.
 `make bench` (bench_widgets.py) times the same grid, pairwise corners included.
 """
@@ -33,8 +34,12 @@ def extreme_settings(controls):
         mid = (c.min + c.max) / 2
         out += [{key: c.min}, {key: round(mid) if c.integer else mid}, {key: c.max}]
     for key, c in controls.items():
-        if isinstance(c, Choice):
-            out += [{key: v} for v in c.choices if v != c.value]
+        if isinstance(c, Choice):                  # each other option, alone and at the
+            for v in c.choices:                    # ends of every slider
+                if v != c.value:
+                    out.append({key: v})
+                out += [{key: v, k: s.min} for k, s in sliders.items()]
+                out += [{key: v, k: s.max} for k, s in sliders.items()]
     if len(sliders) > 1:
         out += [{k: c.min for k, c in sliders.items()}, {k: c.max for k, c in sliders.items()}]
     return out

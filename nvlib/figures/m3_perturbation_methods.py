@@ -910,9 +910,10 @@ def averaging_figure(t_max=300.0, dt=0.02):
         ax2.set_xlabel("t")
         ax2.set_ylabel("error of the averaged amplitude")
         ax2.legend(loc="lower right", fontsize="x-small", ncol=2)
-        worst_p = float(np.max(err_p)) if tp.size else float("nan")
-        ax2.set_title(f"max error {np.max(err):.2g} (ε = {eps:.3g}), at turning points "
-                      f"{worst_p:.2g}", fontsize="medium")
+        at_turns = (f"at turning points {float(np.max(err_p)):.2g}" if tp.size else
+                    "no turning point before the motion stops")   # Coulomb, small a0
+        ax2.set_title(f"max error {np.max(err):.2g} (ε = {eps:.3g}), {at_turns}",
+                      fontsize="medium")
         ax2.xaxis.set_major_locator(MaxNLocator(5))
 
     controls = {"eps": slider("ε (damping / self-excitation)", 0.1, 0.01, 0.3, 0.01),
