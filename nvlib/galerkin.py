@@ -502,6 +502,19 @@ def _axially_loaded(kind, bc, n_modes, stretching, axial_load, bending, n_quad, 
     modes = galerkin_modes(bc, n_modes, n_quad=n_quad)
     S = modes.slope_gram
     K = bending * np.diag(modes.lam**4) + axial_load * S
+    if axial_load < 0:
+        # compression: the straight state loses stability where K stops being positive
+        # definite, at the first critical load of the n-mode model (a generalised
+        # eigenvalue problem  bending Lam^4 v = P_cr S v)
+        from scipy.linalg import eigh
+        p_cr = float(eigh(bending * np.diag(modes.lam**4), S, eigvals_only=True)[0])
+        if -axial_load >= p_cr:
+            raise ValueError(
+                f"`axial_load` = {axial_load:g} is a compression beyond the first buckling "
+                f"load P_cr = {p_cr:.6g} of the {n_modes}-mode {bc} model: the straight "
+                f"{kind} is unstable there and has no real linear frequencies; allowed "
+                f"axial_load > {-p_cr:.6g} (oscillations about a buckled state are a "
+                "different model).")
     Gamma = stretching * _sym4(np.einsum("ij,kl->ijkl", S, S))
     n = modes.n_modes
     return ReducedModel(kind=kind, modes=modes, stiffness=K, cubic=Gamma,
@@ -537,7 +550,8 @@ def reduce_stretched_beam(bc, n_modes, *, stretching=0.5, axial_load=0.0, n_quad
     stretching : float
         kappa >= 0.
     axial_load : float
-        P (tension positive); the model is valid while K stays positive definite.
+        P (tension positive); compression must stay below the first buckling load
+        (K positive definite), else ``ValueError``.
     n_quad : int
         Quadrature nodes.
 

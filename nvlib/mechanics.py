@@ -219,7 +219,16 @@ def _param_values(symbols, params, *, strict=True):
                 raise ValueError(f"Unknown parameter {key!r} in `params`; the parameters are "
                                  f"{[s.name for s in symbols]}.")
             continue
-        values[sym] = check_real(f"params[{sym.name!r}]", val)
+        # the symbol's assumptions are its allowed range (a length declared positive=True
+        # must not be given 0)
+        if sym.is_positive:
+            values[sym] = check_real(f"params[{sym.name!r}]", val, 0, low_open=True)
+        elif sym.is_nonnegative:
+            values[sym] = check_real(f"params[{sym.name!r}]", val, 0)
+        elif sym.is_negative:
+            values[sym] = check_real(f"params[{sym.name!r}]", val, high=0, high_open=True)
+        else:
+            values[sym] = check_real(f"params[{sym.name!r}]", val)
         used.add(sym)
     missing = [s.name for s in symbols if s not in values]
     if missing:

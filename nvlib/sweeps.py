@@ -150,7 +150,7 @@ class Sweep(ResponseCurve):
 
 def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n_record=10,
                     observe=0, direction="up", steps_per_period=40, rtol=1e-8,
-                    progress=False, method="adaptive", jump_ratio=2.0):
+                    progress=False, method="adaptive", jump_ratio=2.0, max_nfev=500_000):
     """Step a parameter through ``values`` and record the steady amplitude at each step.
 
     Parameters
@@ -183,10 +183,16 @@ def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n
     jump_ratio : float
         A step whose amplitude changes by more than this factor (> 1) is reported as a
         jump in ``Sweep.special_points``.
+    max_nfev : int
+        Cap on the rule evaluations of one step (``method="adaptive"``): a step that needs
+        more (a forcing frequency far below the natural one makes the n_transient periods
+        very long) ends the sweep with ``status="work_limit"`` and a message.
 
     Returns
     -------
     Sweep
+        ``status`` ``"completed"``, or why the sweep stopped early (``"escaped"``,
+        ``"work_limit"``, ``"non_finite"``, ``"failed"``); the values swept until then are kept.
 
     Examples
     --------
@@ -211,17 +217,21 @@ def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n
     idx = system.state_index(observe)
     x = np.zeros(system.n_states) if x0 is None else system.check_state(x0)
     amps, states = [], []
-    success, message = True, "completed"
+    success, message, status = True, "completed", "completed"
+    max_nfev = check_int("max_nfev", max_nfev, 1)
     for val in progress_bar(values, progress, values.size, f"sweep {direction}"):
         sys_v = system.with_params(**{param: float(val)})
         T = sys_v.period
         if T is None:
-            raise ValueError(f"{sys_v!r} is not periodically forced at {param} = {val:g}.")
+            raise ValueError(f"`values`: at {param} = {val:g} {sys_v!r} has no forcing period "
+                             "(a zero forcing frequency or amplitude); sweep over values at "
+                             "which the system is periodically forced.")
         if method == "rk4":
             run = integrate_ensemble(sys_v, x, (0.0, (n_transient + n_record) * T),
                                      T / steps_per_period, sample_every=1)
             if not run.success:
                 success, message = False, f"stopped at {param} = {val:g}: {run.message}"
+                status = "escaped"
                 break
             xs = run.x[idx, n_transient * steps_per_period:, 0]
             final = run.final_state[:, 0]
@@ -229,9 +239,10 @@ def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n
             traj = simulate(sys_v, x, (0.0, (n_transient + n_record) * T),
                             t_eval=np.linspace(n_transient * T, (n_transient + n_record) * T,
                                                n_record * steps_per_period + 1), rtol=rtol,
-                            atol=rtol * 1e-3)
+                            atol=rtol * 1e-3, max_nfev=max_nfev)
             if not traj.success:
                 success, message = False, f"stopped at {param} = {val:g}: {traj.message}"
+                status = traj.status
                 break
             xs = traj.x[idx]
             final = traj.final_state
@@ -242,4 +253,4 @@ def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n
     return Sweep(param=param, values=values[:n], amplitude=np.array(amps),
                  states=np.array(states).reshape(n, system.n_states).T, direction=direction,
                  success=success, message=message,
-                 status="completed" if success else "failed", jump_ratio=jump_ratio)
+                 status=status, jump_ratio=jump_ratio)

@@ -147,3 +147,30 @@ def test_ensemble_escape_is_flagged_per_member():
                                 max_amplitude=1e3)
     assert run.escaped.tolist() == [False, True]
     assert np.isfinite(run.final_state[:, 0]).all() and np.isnan(run.final_state[:, 1]).all()
+
+
+def test_frequency_sweep_far_below_resonance_stops_at_the_work_limit():
+    sw = nv.frequency_sweep(DUFF, [1e-6, 2e-6], max_nfev=20_000)
+    assert sw.status == "work_limit" and not sw.success and sw.values.size == 0
+    assert "max_nfev" in sw.message
+    with pytest.raises(ValueError, match="`values`"):
+        nv.frequency_sweep(DUFF, [0.0, 1.0])                 # omega = 0: no forcing period
+
+
+def test_stretched_beam_beyond_buckling_is_refused_not_nan():
+    below = nv.reduce_stretched_beam("simply-supported", 2, axial_load=-0.9 * np.pi**2)
+    # one simply supported mode: omega^2 = pi^4 + P pi^2 (Galerkin is exact for it)
+    assert np.isclose(below.frequencies[0], np.sqrt(np.pi**4 - 0.9 * np.pi**4), rtol=1e-9)
+    with pytest.raises(ValueError, match="`axial_load`.*buckling load P_cr = 9.8696"):
+        nv.reduce_stretched_beam("simply-supported", 2, axial_load=-1.01 * np.pi**2)
+
+
+def test_to_system_respects_symbol_assumptions():
+    sp = pytest.importorskip("sympy")
+    t = sp.Symbol("t")
+    m, k = sp.symbols("m k", positive=True)
+    x = sp.Function("x")(t)
+    eom = nv.mechanics.lagrange_equations(m * x.diff(t) ** 2 / 2, k * x**2 / 2, [x], time=t)
+    assert eom.to_system({"m": 1.0, "k": 4.0}).params == {"k": 4.0, "m": 1.0}
+    with pytest.raises(ValueError, match=r"params\['m'\].*\(0, inf\)"):
+        eom.to_system({"m": 0.0, "k": 4.0})
