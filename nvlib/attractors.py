@@ -346,22 +346,29 @@ def _classify_record(record, escaped, x0, known, max_period, tol, merge_tol):
         labels[members] = len(known) + new_index
         attractors.append(att)
 
+    success, status, message = _summary(labels, attractors, len(known), max_period)
+    return AttractorClassification(labels=labels, attractors=tuple(attractors),
+                                   periods=periods, x0=x0, final_state=record[-1].copy(),
+                                   n_known=len(known), success=success, status=status,
+                                   message=message)
+
+
+def _summary(labels, attractors, n_known, max_period, extra=""):
+    """(success, status, message) of a classification from its labels."""
+    N = labels.size
     n_aper = int((labels == APERIODIC).sum())
-    n_esc = int(escaped.sum())
-    periods_found = ", ".join(str(a.period) for a in attractors[len(known):]) or "none"
+    n_esc = int((labels == ESCAPED).sum())
+    periods_found = ", ".join(str(a.period) for a in attractors[n_known:]) or "none"
     if n_esc == N:
         status, success = "all escaped", False
     elif n_aper:
         status, success = "aperiodic members", False
     else:
         status, success = "classified", True
-    message = (f"{len(attractors)} attractor(s) ({len(known)} given, new of period "
+    message = (f"{len(attractors)} attractor(s) ({n_known} given, new of period "
                f"{periods_found}); {n_aper} of {N} members show no period <= {max_period} "
-               f"(chaotic, quasi-periodic or not yet settled); {n_esc} escaped.")
-    return AttractorClassification(labels=labels, attractors=tuple(attractors),
-                                   periods=periods, x0=x0, final_state=record[-1].copy(),
-                                   n_known=len(known), success=success, status=status,
-                                   message=message)
+               f"(chaotic, quasi-periodic or not yet settled); {n_esc} escaped{extra}.")
+    return success, status, message
 
 
 # ---------------------------------------------------------------------------------------
@@ -479,10 +486,42 @@ def _image(step, X):
     return Y
 
 
+def _settle(smap, cls, states, n_transient, n_record, max_transient, max_period, tol,
+            merge_tol):
+    """Run the unsettled (aperiodic) members on in rounds and classify them again."""
+    import dataclasses
+    chunk = max(n_transient, 40)
+    limit = (5 * chunk if max_transient is None
+             else check_int("max_transient", max_transient, n_transient))
+    done = n_transient + n_record - 1
+    labels, periods = cls.labels.copy(), cls.periods.copy()
+    final, attractors = cls.final_state.copy(), cls.attractors
+    rounds = 0
+    while (labels == APERIODIC).any() and done + chunk + n_record - 1 <= limit + n_record - 1:
+        cols = np.flatnonzero(labels == APERIODIC)
+        orbit = smap.iterate(final[:, cols], n_record - 1, n_transient=chunk)
+        more = _classify_record(np.moveaxis(orbit.x, 0, 1), orbit.escaped.copy(),
+                                states[:, cols], attractors, max_period, tol, merge_tol)
+        labels[cols], periods[cols] = more.labels, more.periods
+        final[:, cols], attractors = more.final_state, more.attractors
+        done += chunk + n_record - 1
+        rounds += 1
+        if (more.labels != APERIODIC).sum() < 0.01 * cols.size:
+            break                      # (nearly) none settled: chaotic or quasi-periodic
+    if not rounds:
+        return cls
+    extra = (f"; unsettled members were run on to {done} periods "
+             f"(max_transient = {limit})")
+    success, status, message = _summary(labels, attractors, cls.n_known, max_period, extra)
+    return dataclasses.replace(cls, labels=labels, periods=periods, final_state=final,
+                               attractors=attractors, success=success, status=status,
+                               message=message)
+
+
 def basin_of_forced(system, xlim, ylim, *, n=(100, 100), n_transient=100, n_record=32,
                     steps_per_period=100, max_period=8, tol=1e-6, merge_tol=1e-4,
                     attractors=None, base_state=None, dims=(0, 1), period=None, t0=0.0,
-                    max_amplitude=1e6):
+                    max_amplitude=1e6, max_transient=None):
     """Basins of the periodic attractors of a forced system on a grid of initial conditions.
 
     Every grid point is a member of an ensemble iterated by the stroboscopic map
@@ -514,6 +553,15 @@ def basin_of_forced(system, xlim, ylim, *, n=(100, 100), n_transient=100, n_reco
         Phase of the stroboscopic section in s.
     max_amplitude : float
         Members leaving ``abs(x_i) <= max_amplitude`` are escaped (-2).
+    max_transient : int, optional
+        Members that have not settled after ``n_transient`` periods (weak damping, a
+        point near the basin boundary, a short ``n_transient``) are run on, in rounds of
+        ``max(n_transient, 40)`` periods, and classified again against the attractors
+        already found, until they settle or ``max_transient`` periods in all have passed
+        (default ``5 * max(n_transient, 40)``; ``max_transient=n_transient`` turns this off),
+        or until a round settles fewer than 1 % of them (members on a chaotic or
+        quasi-periodic attractor never settle).  Only the unsettled members are integrated
+        further; the message says how far.
 
     Returns
     -------
@@ -563,6 +611,8 @@ def basin_of_forced(system, xlim, ylim, *, n=(100, 100), n_transient=100, n_reco
     record = np.moveaxis(orbit.x, 0, 1)                    # (n_record, n, members)
     cls = _classify_record(record, orbit.escaped.copy(), states, known, max_period, tol,
                            merge_tol)
+    cls = _settle(smap, cls, states, n_transient, n_record, max_transient, max_period, tol,
+                  merge_tol)
     att = cls.attractors
     first = (np.array([a.points[0] for a in att]) if att
              else np.empty((0, system.n_states)))

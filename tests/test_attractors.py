@@ -279,3 +279,28 @@ def test_bad_input():
 
 def test_docstring_examples():
     assert doctest.testmod(attr_mod, optionflags=doctest.NORMALIZE_WHITESPACE).failed == 0
+
+
+def test_short_transient_is_run_on_until_the_members_settle():
+    """Issue 14: a short n_transient left every member 'aperiodic'; the unsettled members
+    are now run on and classified against the attractors found, giving the basin of a long
+    transient (cross-checked against n_transient=300 without extension)."""
+    d = nv.Duffing(delta=0.15, alpha=-1.0, beta=1.0, gamma=0.1, omega=1.4)
+    grid = dict(xlim=(-2, 2), ylim=(-2, 2), n=40, n_record=20)
+    ref = nv.basin_of_forced(d, **grid, n_transient=300, max_transient=300)
+    short = nv.basin_of_forced(d, **grid, n_transient=20)
+    off = nv.basin_of_forced(d, **grid, n_transient=20, max_transient=20)
+    assert off.classification.aperiodic_fraction > 0.9             # the old behaviour
+    assert short.classification.aperiodic_fraction == 0.0
+    assert ref.periods.tolist() == short.periods.tolist() == [1, 1]
+    assert np.mean(short.labels == ref.labels) == 1.0
+    assert "run on to" in short.classification.message
+
+
+def test_chaotic_members_are_not_run_on_forever():
+    d = nv.Duffing(delta=0.3, alpha=-1.0, beta=1.0, gamma=0.5, omega=1.2)   # chaotic
+    b = nv.basin_of_forced(d, (-1.5, 1.5), (-1, 1), n=8, n_transient=40, n_record=20,
+                           steps_per_period=60)
+    assert b.classification.aperiodic_fraction > 0.9
+    # one extra round only: 40 + 19 + 40 + 19 periods
+    assert "run on to 118 periods" in b.classification.message
