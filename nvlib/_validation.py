@@ -18,6 +18,13 @@ __all__ = ["check_real", "check_int", "check_array", "check_state", "check_steps
 #: is longer than a quarter period and RK4 is not even qualitatively right.
 MIN_STEPS_PER_PERIOD = 4
 
+#: Most points a grid of initial conditions may have (4000 x 4000): beyond it a basin or a
+#: cell map would allocate gigabytes and run for hours; the error says so up front.
+MAX_GRID_POINTS = 16_000_000
+
+#: Most output samples of one trajectory (simulate's n_points / t_eval).
+MAX_SAMPLES = 20_000_000
+
 
 def _fmt_range(low, high, low_open, high_open):
     lo = "(" if (low_open or low == -math.inf) else "["
@@ -118,6 +125,10 @@ def check_grid(xlim, ylim, n):
     """
     nx, ny = (n, n) if np.ndim(n) == 0 else n
     nx, ny = check_int("n", nx, 2), check_int("n", ny, 2)
+    if nx * ny > MAX_GRID_POINTS:
+        raise ValueError(f"`n` = {n!r} asks for {nx * ny:.3g} grid points, above the limit of "
+                         f"{MAX_GRID_POINTS:.0e} (each point is a whole trajectory): use a "
+                         "coarser grid, or tile the plane into several calls.")
     x0, x1 = check_array("xlim", xlim, shape=(2,))
     y0, y1 = check_array("ylim", ylim, shape=(2,))
     if not (x1 > x0 and y1 > y0):

@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import check_int, check_array, check_real, check_t_span
+from ._validation import MAX_SAMPLES, check_int, check_array, check_real, check_t_span
 from .results import Result
 
 __all__ = ["simulate", "Trajectory", "measure_oscillation", "Oscillation", "sampled_maxima"]
@@ -173,10 +173,12 @@ def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
     if np.any(np.abs(x0) > max_amplitude):
         raise ValueError(f"`x0` exceeds `max_amplitude` = {max_amplitude:g}.")
     if t_eval is None:
-        n_points = check_int("n_points", n_points, 2)
+        n_points = check_int("n_points", n_points, 2, MAX_SAMPLES)
         t_eval = np.linspace(t0, tf, n_points)
     else:
         t_eval = check_array("t_eval", t_eval, ndim=1)
+        if t_eval.size > MAX_SAMPLES:
+            raise ValueError(f"`t_eval` has {t_eval.size:.3g} times, above {MAX_SAMPLES:.0e}.")
         lo, hi = min(t0, tf), max(t0, tf)
         if t_eval.min() < lo - 1e-12 * abs(hi) or t_eval.max() > hi + 1e-12 * abs(hi):
             raise ValueError("`t_eval` must lie within `t_span`.")

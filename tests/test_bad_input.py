@@ -174,3 +174,18 @@ def test_to_system_respects_symbol_assumptions():
     assert eom.to_system({"m": 1.0, "k": 4.0}).params == {"k": 4.0, "m": 1.0}
     with pytest.raises(ValueError, match=r"params\['m'\].*\(0, inf\)"):
         eom.to_system({"m": 0.0, "k": 4.0})
+
+
+@pytest.mark.parametrize("call, needle", [
+    pytest.param(lambda: nv.basin_of_attraction(nv.Duffing(delta=0.2, alpha=-1.0),
+                                                (-2, 2), (-2, 2), [[1, 0], [-1, 0]], n=10**5),
+                 "`n`", id="basin-grid"),
+    pytest.param(lambda: nv.basin_of_forced(DUFF, (-2, 2), (-2, 2), n=(10**4, 10**4)), "`n`",
+                 id="forced-basin-grid"),
+    pytest.param(lambda: nv.simulate(SDOF, [1, 0], 1.0, n_points=10**9), "`n_points`",
+                 id="simulate-samples"),
+])
+def test_huge_sizes_are_refused_before_allocating(call, needle):
+    with pytest.raises(ValueError) as err:
+        call()
+    assert needle in str(err.value) and "MemoryError" not in str(err.value)
