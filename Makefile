@@ -79,7 +79,8 @@ venv: $(STAMPS)/$(EXTRAS)
 lab: $(STAMPS)/lab
 	@test -d $(LECTURES) || { echo "make lab: no $(LECTURES)/ folder" >&2; exit 1; }
 	env -u MPLBACKEND $(PY) -m jupyterlab --no-browser --ServerApp.ip=127.0.0.1 \
-	    --ServerApp.port=$(LAB_PORT) --ServerApp.root_dir="$(CURDIR)/$(LECTURES)" $(ALLOW_ROOT)
+	    --ServerApp.port=$(LAB_PORT) --ServerApp.root_dir="$(CURDIR)/$(LECTURES)" \
+	    --LabApp.default_url=/lab/tree/index.ipynb $(ALLOW_ROOT)
 
 # ---------------------------------------------------------------------------------------------
 # Tests. `make test` runs the four steps below in this order, goes on after a failing step and

@@ -51,4 +51,8 @@ parts:
       - file: modules/m6-applications
   - caption: "Reference"
     chapters:
+      - file: lectures/index
+        title: Course map
+      - file: lectures/notation
+      - file: lectures/glossary
       - file: reference

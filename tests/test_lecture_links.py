@@ -40,3 +40,21 @@ def test_mentions_are_links_and_links_resolve(path):
             dead += [f"cell {i}: {t}" for t in ll.broken_links(cell.source, path)]
     assert not plain, f"plain mentions (run python tools/lecture_links.py): {plain}"
     assert not dead, f"links to missing files: {dead}"
+
+
+PAGES = sorted([*(REPO / "lectures").glob("*.md"), REPO / "lectures" / "index.ipynb",
+                *(REPO / "book").glob("*.md"), *(REPO / "book" / "modules").glob("*.md")])
+
+
+@pytest.mark.parametrize("path", PAGES, ids=lambda p: str(p.relative_to(REPO)))
+def test_reference_pages_have_no_dead_links(path):
+    if path.suffix == ".ipynb":
+        text = "\n".join(c.source for c in nbformat.read(path, as_version=4).cells)
+    else:
+        text = path.read_text()
+    assert not ll.broken_links(text, path), ll.broken_links(text, path)
+
+
+def test_course_map_and_navigation_are_up_to_date():
+    import course_map
+    assert course_map.main(["--check"]) == 0, "run: python tools/course_map.py"
