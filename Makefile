@@ -5,6 +5,7 @@
 #   make book         build the HTML book into book/_build/html (executes every notebook)
 #   make serve-book   serve the built book on http://127.0.0.1:8000
 #   make bench        run tests/benchmarks/bench_*.py (not part of `make test`)
+#   make student      the lectures without solutions: build/student/ and build/student.zip
 #   make constraints  regenerate constraints.txt from .venv (UPGRADE=1: newest releases)
 #   make clean        remove build outputs (keeps .venv);  make distclean: also .venv
 #
@@ -53,7 +54,7 @@ export PIP_DISABLE_PIP_VERSION_CHECK := 1
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
 .PHONY: help venv lab test test-unit test-notebooks test-determinism test-browser \
-        book book-vendor serve-book bench constraints clean distclean
+        book book-vendor serve-book bench student constraints clean distclean
 
 help:
 	@sed -n '3,12p' $(firstword $(MAKEFILE_LIST)) | sed 's/^# \{0,1\}//'
@@ -155,6 +156,11 @@ serve-book:
 
 # ---------------------------------------------------------------------------------------------
 # Benchmarks: every tests/benchmarks/bench_*.py, run as a script with the venv's python.
+
+# The lectures without their worked solutions, for a class: build/student/ and build/student.zip.
+# (test-determinism runs each released notebook as its second run.)
+student: $(STAMPS)/test
+	$(PY) tools/student_release.py
 
 bench: $(STAMPS)/test
 	@status=0; for f in tests/benchmarks/bench_*.py; do \

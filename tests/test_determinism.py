@@ -11,7 +11,10 @@ dict ordering show up here.
 The two runs: when ``NVLIB_NBVAL_RECORD`` names the folder where ``make test-notebooks`` kept
 nbval's outputs (``tests/nbval_record.py``) and the notebook has not changed since, nbval's run
 is the first one and this test executes the notebook once more; otherwise it executes it twice,
-side by side in two kernels. Streams are compared per stream name after joining their chunks
+side by side in two kernels. The second run is always the **student release** of the notebook
+(``tools/student_release.py``: solution cells and solution text removed), so this test also
+proves that every released notebook runs without its solutions and prints the same checked
+numbers; checked cells that are themselves solutions are compared only when both runs have them. Streams are compared per stream name after joining their chunks
 (the kernel splits one print's text into messages differently from run to run).
 
 Marked ``slow``; ``make test`` runs it as its own step (``-n 2``: two notebooks at a time).
@@ -34,6 +37,10 @@ import pytest
 from nbclient import NotebookClient
 
 from nbval_record import notebook_sha256, record_file
+
+import sys
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
+import student_release  # noqa: E402
 
 REPO = Path(__file__).resolve().parents[1]
 LECTURES = Path(os.environ.get("NVLIB_LECTURES_DIR", REPO / "lectures")).resolve()
@@ -133,8 +140,17 @@ def _poll_in_slices(channel):
     channel.get_msg = sliced
 
 
-async def _execute(path: Path, ipython_dir: str):
+def _student_index(nb) -> dict[int, int]:
+    """{index in the full notebook: index in its student release} of the kept cells."""
+    kept = [i for i, c in enumerate(nb.cells)
+            if not (c.cell_type == "code" and student_release.is_solution_cell(c))]
+    return {i: j for j, i in enumerate(kept)}
+
+
+async def _execute(path: Path, ipython_dir: str, student: bool = False):
     nb = nbformat.read(path, as_version=4)
+    if student:
+        nb = student_release.strip(nb)
     client = NotebookClient(
         nb,
         timeout=CELL_TIMEOUT,
@@ -154,8 +170,10 @@ async def _execute(path: Path, ipython_dir: str):
 
 
 async def _execute_concurrently(path: Path, tmp: Path, runs: int):
+    """``runs`` executions side by side; the last one is the student release."""
     return await asyncio.gather(
-        *(_execute(path, str(tmp / f"ipython-{i}")) for i in range(runs))
+        *(_execute(path, str(tmp / f"ipython-{i}"), student=(i == runs - 1))
+          for i in range(runs))
     )
 
 
@@ -170,19 +188,27 @@ def test_there_are_lecture_notebooks():
 )
 def test_checked_outputs_are_reproducible(path: Path):
     name = path.relative_to(LECTURES.parent).as_posix()
-    checked = _checked_cells(nbformat.read(path, as_version=4))
+    full = nbformat.read(path, as_version=4)
+    checked = _checked_cells(full)
     assert checked, f"{name}: no code cell is marked '{CHECK_MARK}'"
+    to_student = _student_index(full)
+    both = [(i, k) for i, k in checked if i in to_student]
+    assert both, f"{name}: every '{CHECK_MARK}' cell is a solution; mark one outside them"
     recorded = _nbval_record(path, checked)
 
     with tempfile.TemporaryDirectory(prefix="nvlib-determinism-") as tmp:
         runs = asyncio.run(_execute_concurrently(path, Path(tmp), 1 if recorded else RUNS))
 
+    student = runs[-1]
+    assert not student_release.leaks(student), student_release.leaks(student)
     if recorded:
-        pairs = [(i, recorded[k], runs[0].cells[i].get("outputs", [])) for i, k in checked]
-        labels = ("nbval run", "this run")
+        pairs = [(i, recorded[k], student.cells[to_student[i]].get("outputs", []))
+                 for i, k in both]
+        labels = ("nbval run", "student release")
     else:
-        pairs = [(i, *(run.cells[i].get("outputs", []) for run in runs)) for i, _ in checked]
-        labels = ("run 1", "run 2")
+        pairs = [(i, runs[0].cells[i].get("outputs", []),
+                  student.cells[to_student[i]].get("outputs", [])) for i, _ in both]
+        labels = ("full run", "student release")
     problems = []
     for i, first, second in pairs:
         a, b = _text_outputs(first), _text_outputs(second)
