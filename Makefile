@@ -57,7 +57,7 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
         book book-vendor serve-book bench student constraints clean distclean
 
 help:
-	@sed -n '3,12p' $(firstword $(MAKEFILE_LIST)) | sed 's/^# \{0,1\}//'
+	@sed -n '3,13p' $(firstword $(MAKEFILE_LIST)) | sed 's/^# \{0,1\}//'
 
 # ---------------------------------------------------------------------------------------------
 # Environment (internal): `make venv [EXTRAS=dev]`; other targets depend on the stamp they need.
