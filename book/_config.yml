@@ -57,6 +57,10 @@ sphinx:
   extra_extensions:
     - sphinx.ext.autodoc
     - sphinx.ext.napoleon
+  # book/_ext/dedupe_scripts.py: each script once per page (sphinx-thebe adds its inline
+  # configuration twice, a JavaScript error on every page).
+  local_extensions:
+    dedupe_scripts: _ext/
   config:
     # Notebook cells: stop at the first error and fail the build; show the traceback.
     nb_execution_raise_on_error: true
