@@ -34,6 +34,11 @@ from .maps import (DiscreteMap, HenonMap, HyperplaneMap, LogisticMap, MapModel, 
                    StroboscopicMap, poincare_section)
 from .chaos import (LargestLyapunov, LyapunovSpectrum, OrbitDiagram, largest_lyapunov_exponent,
                     lyapunov_spectrum, orbit_diagram)
+from .routes import (FEIGENBAUM_DELTA, ArnoldTongues, AttractorMerging, ChaosSurvey, DevilsStaircase,
+                     IntermittencyScaling, PeriodDoublingCascade, RotationNumbers, SineCircleMap,
+                     arnold_tongues, attractor_merging, chaos_survey, devils_staircase,
+                     feigenbaum_delta, feigenbaum_ratios, intermittency_scaling,
+                     period_doubling_cascade, rotation_numbers)
 from .spectra import HarmonicContent, Spectrum, amplitude_spectrum, steady_state_spectrum
 from .floquet import (FloquetResult, VariationalSolution, classify_multipliers, monodromy,
                       simulate_variational)

@@ -404,3 +404,131 @@ def map_tangent_kernel(mapping, k=None):
 
     return _generated_kernel(key, mapping, _map_tangent_source(n, mapping.has_jacobian),
                              ("mgs",), trial, use_numba, "map tangent")
+
+
+# ---------------------------------------------------------------------------------------
+# Lecture 27 (routes to chaos): per-member-step ensemble RK4 with phase-angle accumulation
+# and/or one tangent vector (largest Lyapunov exponent).  Self-contained block.
+# ---------------------------------------------------------------------------------------
+def _phase_tangent_source(n, fields, swept, angle, tangent, i_x, i_v):
+    """Source of ``kernel(X, Qv, p, PV, H, W, k0, n_steps, n_skip, every, theta, logs,
+    max_amp, escaped)``: members in the outer loop (each with its own step ``H[j]``, so
+    members may have different forcing periods), steps inside with the state in locals.
+
+    ``angle``: accumulate into ``theta[j]`` the unwrapped increments of the phase angle
+    atan2(-x_v / W[j], x_x) of every step from ``n_skip`` on.  ``tangent``: advance the
+    tangent vector ``Qv[:, j]`` with the Jacobian ``jac`` (RK4 stages of q' = J q),
+    normalise it every ``every`` steps and add the log-norms (from ``n_skip`` on) to
+    ``logs[j]``.  Time of step s is ``(k0 + s) * H[j]``.
+    """
+    pj = _params_expr(fields, swept) if swept else "p"
+    xs = [f"x{i}" for i in range(n)]
+    L = [
+        "def kernel(X, Qv, p, PV, H, W, k0, n_steps, n_skip, every, theta, logs, max_amp, escaped):",
+        "    N = X.shape[1]",
+        "    for j in range(N):",
+        "        if escaped[j]:",
+        "            continue",
+        f"        pj = {pj}",
+        "        h = H[j]",
+        "        h2 = 0.5 * h",
+        "        h6 = h / 6.0",
+        "        w = W[j]",
+    ]
+    L += [f"        x{i} = X[{i}, j]" for i in range(n)]
+    if tangent:
+        L += [f"        q{i} = Qv[{i}, j]" for i in range(n)]
+    L += ["        ang0 = np.arctan2(-x%d / w, x%d) if n_skip == 0 else 0.0" % (i_v, i_x),
+          "        turns = 0",
+          "        lg = 0.0",
+          "        for step in range(n_steps):",
+          "            t = (k0 + step) * h",
+          "            th = t + h2",
+          "            t1 = t + h"]
+
+    def stage(label, tt, xin, qin):
+        out = [f"            {_vars(label, n)} = rule({tt}, " + _tuple_of(xin, n) + ", pj)"]
+        if tangent:
+            out += [f"            J{label} = jac({tt}, " + _tuple_of(xin, n) + ", pj)"]
+            for i in range(n):
+                terms = " + ".join(f"J{label}[{i}][{m}] * ({qin.format(i=m)})" for m in range(n))
+                out += [f"            d{label}{i} = {terms}"]
+        return out
+
+    L += stage("a", "t", "x{i}", "q{i}")
+    L += stage("b", "th", "x{i} + h2 * a{i}", "q{i} + h2 * da{i}")
+    L += stage("c", "th", "x{i} + h2 * b{i}", "q{i} + h2 * db{i}")
+    L += stage("d", "t1", "x{i} + h * c{i}", "q{i} + h * dc{i}")
+    if angle:
+        L += [f"            x_old = x{i_x}", f"            v_old = x{i_v}"]
+    L += [f"            x{i} = x{i} + h6 * (a{i} + 2.0 * b{i} + 2.0 * c{i} + d{i})" for i in range(n)]
+    if tangent:
+        L += [f"            q{i} = q{i} + h6 * (da{i} + 2.0 * db{i} + 2.0 * dc{i} + dd{i})"
+              for i in range(n)]
+    if angle:
+        # the principal angle atan2(-v/w, x) jumps by 2 pi only where v changes sign with
+        # x < 0: count those jumps (atan2 only in such steps, twice a turn), and add the
+        # principal angles at the ends -- exact, as long as a step turns by less than pi
+        L += [f"            if (x{i_v} > 0.0) != (v_old > 0.0) and step >= n_skip:",
+              f"                dth = np.arctan2(-x{i_v} / w, x{i_x}) - np.arctan2(-v_old / w, x_old)",
+              "                if dth > np.pi:",
+              "                    turns -= 1",
+              "                elif dth < -np.pi:",
+              "                    turns += 1",
+              "            if step + 1 == n_skip:",
+              f"                ang0 = np.arctan2(-x{i_v} / w, x{i_x})"]
+    if tangent:
+        L += ["            if (step + 1) % every == 0:",
+              "                nrm = np.sqrt(" + " + ".join(f"q{i} * q{i}" for i in range(n)) + ")",
+              "                if step >= n_skip:",
+              "                    lg += np.log(nrm)"]
+        L += [f"                q{i} = q{i} / nrm" for i in range(n)]
+    ok = " and ".join(f"abs({v}) <= max_amp" for v in xs)
+    L += [f"            if not ({ok}):",
+          "                escaped[j] = True",
+          "                break"]
+    L += [f"        X[{i}, j] = x{i}" for i in range(n)]
+    if tangent:
+        L += [f"        Qv[{i}, j] = q{i}" for i in range(n)]
+    L += [(f"        theta[j] += np.arctan2(-x{i_v} / w, x{i_x}) - ang0 + 2.0 * np.pi * turns"
+           if angle else "        theta[j] += 0.0"),
+          "        logs[j] += lg",
+          "    return N"]
+    return "\n".join(L)
+
+
+def phase_tangent_kernel(system, swept=(), *, angle=True, tangent=False, i_x=0, i_v=1):
+    """Compiled ensemble RK4 with a step per member, accumulating the phase angle in the
+    (x, v/w) plane and/or the stretching of one tangent vector (or None without numba,
+    for a rule numba cannot compile, or -- with ``tangent`` -- a system without an
+    analytic Jacobian).  Signature and arrays: see :func:`_phase_tangent_source`; compiled
+    with ``nogil=True`` so that chunks of members can run on threads.
+    """
+    if not numba_available() or system.rule in _UNSUPPORTED:
+        return None
+    jac = system.jacobian_function()
+    if tangent and jac is None:
+        return None
+    n, fields, swept = system.n_states, tuple(system.p._fields), tuple(swept)
+    key = ("phase-tangent", system.rule, jac if tangent else None, n, fields, swept,
+           bool(angle), bool(tangent), int(i_x), int(i_v))
+    with _LOCK:
+        if key in _CACHE:
+            return _CACHE[key]
+        try:
+            import numba
+            ns = {"np": np, "rule": _jit_inline(system.rule), "Params": type(system.p)}
+            if tangent:
+                ns["jac"] = _jit_inline(jac)
+            src = _phase_tangent_source(n, fields, swept, angle, tangent, int(i_x), int(i_v))
+            exec(compile(src, "<nvlib generated phase-tangent>", "exec"), ns)
+            kern = numba.njit(nogil=True, cache=False, error_model="numpy")(ns["kernel"])
+            m = max(len(swept), 1)
+            kern(np.zeros((n, 1)) + 0.1, np.ones((n, 1)), system.p, np.zeros((m, 1)) + 0.5,
+                 np.full(1, 1e-3), np.ones(1), 0, 1, 0, 1, np.zeros(1), np.zeros(1), 1e300,
+                 np.zeros(1, dtype=np.bool_))
+        except Exception:
+            _CACHE[key] = None
+            return None
+        _CACHE[key] = kern
+        return kern
