@@ -224,7 +224,9 @@ class _Iterate:
             return x
         from .ensemble import integrate_ensemble
         T = sys_.period
-        run = integrate_ensemble(sys_, np.asarray(x, float), (0.0, n * T), T / self.steps)
+        # the parameter as a (one-member) sweep: the kernel compiled for sweeps of it
+        run = integrate_ensemble(sys_, np.asarray(x, float), (0.0, n * T), T / self.steps,
+                                 params={self.param: [sys_.params[self.param]]})
         return run.final_state[:, 0]
 
 
@@ -656,8 +658,9 @@ def rotation_numbers(system, params, x0=None, *, n_transient=200, n_record=600,
         if X.shape != (n, N):
             raise ValueError(f"`x0` must have shape ({n},) or ({n}, {N}), got {X.shape}.")
     if is_map:
+        every_param = {k: par.get(k, np.full(N, v)) for k, v in system.params.items()}
         orbit = system.iterate(X, n_record, n_transient=n_transient, sample_every=n_record,
-                               params=par, max_amplitude=max_amplitude)
+                               params=every_param, max_amplitude=max_amplitude)
         rho = (orbit.x[int(state), -1] - orbit.x[int(state), 0]) / n_record
         return RotationNumbers(rho=np.where(orbit.escaped, np.nan, rho), params=par,
                                n_record=n_record, escaped=orbit.escaped)

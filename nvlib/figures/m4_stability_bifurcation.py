@@ -26,6 +26,7 @@ from .core import Figure, Slider, Choice
 __all__ = ["trace_determinant_figure", "bifurcation_figure", "duffing_fold_figure",
            "draw_trace_determinant", "draw_normal_form", "draw_duffing_folds",
            "linear_phase_trajectories", "normal_form_model", "NORMAL_FORM_CHOICES"]
+__all__ += ["chaos_dashboard_figure", "draw_chaos_dashboard", "default_chaos_survey"]
 
 #: Limits of the plane drawn by :func:`draw_trace_determinant` (trace, determinant).
 TAU_LIM = (-3.2, 3.2)
@@ -384,3 +385,139 @@ def duffing_fold_figure(f=0.3, mu=0.1, alpha=1.0, f_max=0.6):
                 "mu": Slider("damping μ", mu, 0.02, 0.2, 0.005)}
     return Figure(draw, controls, ncols=2, figsize=(10.0, 3.8), name="duffing_fold_figure",
                   lecture="Lecture 24 · 4.2")
+
+
+# ---- Lecture 27: routes to chaos ----
+#: The dashboard's default: the two-well Duffing x'' + 0.3x' - x + x^3 = gamma cos 1.2t
+#: from the period-1 orbit in a well to cross-well chaos (lecture 27).
+CHAOS_DASHBOARD_DEFAULTS = dict(delta=0.3, alpha=-1.0, beta=1.0, omega=1.2,
+                                gamma_range=(0.25, 0.42), n_values=171)
+
+
+def default_chaos_survey(n_values=None, n_record=96):
+    """The survey behind :func:`chaos_dashboard_figure` (about 0.5 s once compiled)."""
+    from ..models import Duffing
+    from ..routes import chaos_survey
+    d = CHAOS_DASHBOARD_DEFAULTS
+    duff = Duffing(delta=d["delta"], alpha=d["alpha"], beta=d["beta"], gamma=0.3,
+                   omega=d["omega"])
+    n = d["n_values"] if n_values is None else int(n_values)
+    return chaos_survey(duff, "gamma", np.linspace(*d["gamma_range"], n), [1.0, 0.0],
+                        n_transient=300, n_record=n_record, n_lyapunov=200)
+
+
+def _orbit_image(survey, state=0, n_bins=220):
+    """2-D histogram (n_bins, n_values) of the section points: the orbit diagram as an
+    image, drawn in a millisecond instead of a scatter of every point."""
+    y = survey.points[:, :, state]
+    lo, hi = np.nanmin(y), np.nanmax(y)
+    pad = 0.03 * (hi - lo + 1e-12)
+    edges = np.linspace(lo - pad, hi + pad, n_bins + 1)
+    img = np.zeros((n_bins, survey.values.size))
+    for j, row in enumerate(y):
+        row = row[np.isfinite(row)]
+        img[:, j] = np.histogram(row, edges)[0] > 0
+    return img, (edges[0], edges[-1])
+
+
+def draw_chaos_dashboard(axes, survey, value, image=None, n_periods=12):
+    """Six panels at the cursor ``value`` of a :class:`nvlib.ChaosSurvey`.
+
+    (a) the orbit diagram (section points against the parameter) with the cursor; (b) the
+    largest Lyapunov exponent against the parameter; (c) the Poincaré section at the
+    cursor; (d) the last ``n_periods`` forcing periods of x(t); (e) the amplitude spectrum
+    of x (log scale, forcing frequency marked); (f) the phase portrait with the section
+    points.  Nothing is computed: the cursor picks the nearest precomputed value (a
+    ``ValueError`` naming ``value`` when it lies outside the survey).
+    """
+    from matplotlib.ticker import MaxNLocator, NullLocator
+    lo, hi = float(survey.values[0]), float(survey.values[-1])
+    if not lo <= value <= hi:
+        raise ValueError(f"`value` = {value!r} is outside the precomputed range [{lo:g}, {hi:g}] "
+                         f"of {survey.param}.")
+    i = survey.index(value)
+    v = float(survey.values[i])
+    img, ylim = _orbit_image(survey) if image is None else image
+    ax = axes.ravel() if hasattr(axes, "ravel") else axes
+    a, b, c, d, e, f = ax[:6]
+    a.imshow(img, origin="lower", aspect="auto", cmap="Greys", interpolation="nearest",
+             extent=(lo, hi, ylim[0], ylim[1]), vmin=0, vmax=1)
+    a.axvline(v, color="tab:red", lw=1)
+    a.set_xlabel(survey.param)
+    a.set_ylabel(f"{survey.states[0]} (section)")
+    lam = survey.lyapunov
+    b.plot(survey.values, lam, "k-", lw=0.8)
+    b.axhline(0.0, color="0.6", lw=0.8)
+    b.axvline(v, color="tab:red", lw=1)
+    b.plot([v], [lam[i]], "o", color="tab:red", ms=4)
+    b.set_xlim(lo, hi)
+    b.set_xlabel(survey.param)
+    b.set_ylabel("λ1 (1/s)")
+    P = survey.points[i]
+    c.plot(P[:, 0], P[:, 1], ".", color="k", ms=2.5)
+    c.set_xlabel(survey.states[0])
+    c.set_ylabel(f"{survey.states[1]} (section)")
+    n_per = (survey.t.size - 1) // survey.points.shape[1]
+    k = n_periods * n_per
+    t, x = survey.t[-k - 1:], survey.x[:, -k - 1:, i]
+    d.plot(t, x[0], "k-", lw=0.8)
+    d.set_xlabel("t (s)")
+    d.set_ylabel(survey.states[0])
+    w, A = survey.frequencies, survey.spectra[:, i]
+    keep = w <= 4 * survey.forcing_frequency
+    e.semilogy(w[keep], np.maximum(A[keep], 1e-6), "k-", lw=0.8)
+    e.axvline(survey.forcing_frequency, color="tab:blue", lw=0.8, ls="--")
+    e.set_ylim(1e-4, 3.0)
+    e.set_yticks([1e-4, 1e-2, 1.0])
+    e.set_xlabel("ω (rad/s)")
+    e.set_ylabel("amplitude of x")
+    f.plot(x[0], x[1], "-", color="0.5", lw=0.6)
+    f.plot(P[-n_periods:, 0], P[-n_periods:, 1], "o", color="tab:red", ms=3)
+    f.set_xlabel(f"phase portrait, axes of {chr(ord('a') + 2)}")
+    box = (min(x[0].min(), P[:, 0].min()), max(x[0].max(), P[:, 0].max()),
+           min(x[1].min(), P[:, 1].min()), max(x[1].max(), P[:, 1].max()))
+    pad = 0.05 * max(box[1] - box[0], box[3] - box[2], 1e-9)
+    for axis in (c, f):                    # the section on the axes of the whole orbit
+        axis.set_xlim(box[0] - pad, box[1] + pad)
+        axis.set_ylim(box[2] - pad, box[3] + pad)
+    kind = "chaotic" if lam[i] > 0.01 else "periodic" if lam[i] < -0.005 else "marginal"
+    b.set_title(f"λ1 = {lam[i]:+.3f} 1/s at {survey.param} = {v:.4f}: {kind}", fontsize="medium")
+    from .core import plain_log_formatter
+    e.yaxis.set_major_formatter(plain_log_formatter())
+    f.set_xticks([])
+    f.set_yticks([])
+    for axis in ax[:5]:              # few ticks, no minor ones: text dominates a redraw
+        for which in (axis.xaxis, axis.yaxis):
+            if axis is not e or which is axis.xaxis:
+                which.set_major_locator(MaxNLocator(3, min_n_ticks=2))
+            which.set_minor_locator(NullLocator())
+        axis.tick_params(labelsize="small")
+    a.figure.subplots_adjust(left=0.07, right=0.98, bottom=0.1, top=0.93, wspace=0.32, hspace=0.5)
+    return kind
+
+
+def chaos_dashboard_figure(survey=None, value=0.32):
+    """Lecture 27 · 4.5: orbit diagram, largest Lyapunov exponent and the response at a cursor.
+
+    ``survey`` is a :class:`nvlib.ChaosSurvey` (default: :func:`default_chaos_survey`, the
+    two-well Duffing x'' + 0.3x' - x + x^3 = gamma cos 1.2t for gamma in [0.25, 0.42]),
+    computed once when the figure is built; the cursor ``value`` (within the survey's
+    range) only selects what is redrawn.  See :func:`draw_chaos_dashboard`.
+    """
+    survey = default_chaos_survey() if survey is None else survey
+    lo, hi = float(survey.values[0]), float(survey.values[-1])
+    if not lo <= value <= hi:
+        raise ValueError(f"`value` = {value!r} is outside the precomputed range [{lo:g}, {hi:g}] "
+                         f"of {survey.param}.")
+    image = _orbit_image(survey)
+    step = float(np.min(np.diff(survey.values)))
+
+    def draw(axes, value):
+        return draw_chaos_dashboard(axes, survey, value, image=image)
+
+    controls = {"value": Slider(f"cursor {survey.param}", value, lo, hi, step,
+                                readout_format=".4f")}
+    fig = Figure(draw, controls, nrows=2, ncols=3, figsize=(10.5, 5.4),
+                 name="chaos_dashboard_figure", lecture="Lecture 27 · 4.5")
+    fig.survey = survey
+    return fig

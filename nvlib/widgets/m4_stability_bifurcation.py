@@ -9,6 +9,7 @@ from .. import figures as _figures
 from .core import Explorer
 
 __all__ = ["trace_determinant_explorer", "bifurcation_explorer", "duffing_fold_explorer"]
+__all__ += ["chaos_dashboard_explorer"]
 
 
 def trace_determinant_explorer(c=0.5, k=1.0):
@@ -36,3 +37,14 @@ def duffing_fold_explorer(f=0.3, mu=0.1, alpha=1.0, f_max=0.6):
     figure and the arguments).
     """
     return Explorer(_figures.duffing_fold_figure(f=f, mu=mu, alpha=alpha, f_max=f_max))
+
+
+# ---- Lecture 27: routes to chaos ----
+def chaos_dashboard_explorer(survey=None, value=0.32):
+    """Lecture 27 · 4.5: orbit diagram, largest Lyapunov exponent and the response at a cursor.
+
+    A cursor slider over :func:`nvlib.figures.chaos_dashboard_figure` (its docstring
+    describes the figure and the arguments); the survey is computed once, a redraw only
+    draws.
+    """
+    return Explorer(_figures.chaos_dashboard_figure(survey=survey, value=value))
