@@ -40,6 +40,7 @@ parts:
       - file: modules/m4-stability-bifurcation
       - file: lectures/m4-stability-bifurcation/l23-stability-of-fixed-points
       - file: lectures/m4-stability-bifurcation/l24-bifurcation-of-fixed-points
+      - file: lectures/m4-stability-bifurcation/l27-quasi-periodic-and-chaotic-response
   - caption: "Module 5 — Numerical techniques"
     chapters:
       - file: modules/m5-numerical-techniques

@@ -183,7 +183,13 @@ class _Iterate:
         self.steps = check_steps_per_period(steps_per_period)
         if not self.is_map:
             from . import _fast
-            self.kernel = _fast.tangent_kernel(system, system.n_states)
+            # n tangent vectors never renormalised are the columns of the monodromy
+            # matrix: the one-vector ensemble kernel of the Lyapunov survey (all parameters
+            # per member) run on n copies of the state, else the tangent kernel
+            self.members = _fast.phase_tangent_kernel(system, tuple(system.p._fields),
+                                                      angle=False, tangent=True)
+            self.kernel = None if self.members is not None else \
+                _fast.tangent_kernel(system, system.n_states)
 
     def at(self, value):
         return self.system.with_params(**{self.param: float(value)})
@@ -207,11 +213,21 @@ class _Iterate:
             return x, np.atleast_2d(M)
         T = sys_.period
         h = T / self.steps
+        m = p * self.steps
+        if self.members is not None:
+            X = np.repeat(np.asarray(x, float)[:, None], n, axis=1)
+            Q = np.eye(n)
+            PV = np.repeat(np.array(sys_.p, dtype=float)[:, None], n, axis=1)
+            esc = np.zeros(n, dtype=bool)
+            self.members(X, Q, sys_.p, PV, np.full(n, h), np.ones(n), 0, m, 0, m + 1,
+                         np.zeros(n), np.zeros(n), 1e12, esc)
+            if esc.any():
+                return np.full(n, np.nan), np.full((n, n), np.nan)
+            return X[:, 0].copy(), Q
         xx = np.array(x, dtype=float)
         Q = np.eye(n)
-        done = self.kernel(xx, Q, sys_.p, 0.0, h, p * self.steps, p * self.steps + 1,
-                           np.zeros(n), 1e12)
-        if done < p * self.steps:
+        done = self.kernel(xx, Q, sys_.p, 0.0, h, m, m + 1, np.zeros(n), 1e12)
+        if done < m:
             return np.full(n, np.nan), np.full((n, n), np.nan)
         return xx, Q
 
