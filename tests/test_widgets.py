@@ -44,6 +44,8 @@ EXPLORERS = {
     "forced_mms": lambda w: w.forced_mms_explorer(),
     "modified_lp": lambda w: w.modified_lp_explorer(),
     "multiple_scales_free": lambda w: w.multiple_scales_free_explorer(),
+    "chaos_dashboard": lambda w: w.chaos_dashboard_explorer(
+        survey=nv.figures.default_chaos_survey(n_values=21, n_record=32)),
 }
 
 #: The same small arguments for the figures (source text, run in a fresh interpreter).

@@ -473,7 +473,7 @@ def draw_chaos_dashboard(axes, survey, value, image=None, n_periods=12):
     e.set_ylabel("amplitude of x")
     f.plot(x[0], x[1], "-", color="0.5", lw=0.6)
     f.plot(P[-n_periods:, 0], P[-n_periods:, 1], "o", color="tab:red", ms=3)
-    f.set_xlabel(f"phase portrait, axes of {chr(ord('a') + 2)}")
+    f.set_xlabel("phase portrait (axes of the section)")
     box = (min(x[0].min(), P[:, 0].min()), max(x[0].max(), P[:, 0].max()),
            min(x[1].min(), P[:, 1].min()), max(x[1].max(), P[:, 1].max()))
     pad = 0.05 * max(box[1] - box[0], box[3] - box[2], 1e-9)

@@ -6,7 +6,11 @@ Cases (after warm-up, this machine):
   orbit       x'' + 0.3x' - x + x^3 = gamma cos 1.2t, 400 gammas in [0.2, 0.5], 200
               transient + 100 recorded periods at 100 steps a period             budget 0.1 s
   lyapunov    Lorenz spectrum over T = 1000 (dt = 0.01)                          budget 0.05 s
+  tongues     Arnold tongues of x'' - 0.5(1 - x^2)x' + x = F cos(Omega t), 100 x 100
+              (Omega, F) in [0.3, 2.7] x [0, 1.5], 60 transient + 120 recorded forcing
+              periods at 32 RK4 steps a period, two threads                      budget 10 s
   first call  each analysis in a fresh process, compilation included             budget 2 s
+              (plus the case's own budget for the heavy tongue chart)
 The solve_ivp reference integrates a sample of the same trajectories one by one (RK45,
 rtol 1e-6) and extrapolates to the full count.
 Run: ``make bench`` or ``.venv/bin/python tests/benchmarks/bench_engine.py``.
@@ -30,6 +34,10 @@ CASES = {
               " steps_per_period=100)", 0.1),
     "lyapunov": ("nv.lyapunov_spectrum(nv.Lorenz(), [1.0, 1.0, 1.0], 1000.0, dt=0.01,"
                  " t_transient=0.0)", 0.05),
+    "tongues": ("nv.arnold_tongues(nv.ForcedVanDerPol(eps=0.5), ('Omega', 'F'),"
+                " (np.linspace(0.3, 2.7, 100), np.linspace(0.0, 1.5, 100)), n_transient=60,"
+                " n_record=120, steps_per_period=32,"
+                " executor=__import__('concurrent.futures').futures.ThreadPoolExecutor(2))", 10.0),
 }
 
 
@@ -76,7 +84,7 @@ def main():
         med = timed(expr)
         first = first_call(expr)
         results[name] = med
-        flag = "" if (med <= budget and first <= 2.0) else "  OVER"
+        flag = "" if (med <= budget and first <= 2.0 + (budget if budget > 1 else 0)) else "  OVER"
         ok &= not flag
         print(f"{name:10s} {med:9.3f} {budget:7.2f} {first:13.2f}{flag}")
     basin_ref, lorenz_100 = solve_ivp_reference()

@@ -22,7 +22,10 @@ BUDGET_MS = 150.0
 
 #: Explorers that need arguments.
 ARGS = {"energy_explorer": lambda: widgets.energy_explorer(
-    nv.ConservativeSDOF.polynomial([0, 1, 0, -0.1]), (-6, 6), (-3.5, 3.5), h=1.0)}
+    nv.ConservativeSDOF.polynomial([0, 1, 0, -0.1]), (-6, 6), (-3.5, 3.5), h=1.0),
+        # lecture 27: the survey (171 values of gamma, compiled) is built once, as in the
+        # lecture; a redraw moves the cursor only
+        "chaos_dashboard_explorer": lambda: widgets.chaos_dashboard_explorer(value=0.32)}
 
 MODULES = tuple(m for name, m in sorted(vars(widgets).items())
                 if name[:1] == "m" and name[1:2].isdigit() and name[2:3] == "_")
