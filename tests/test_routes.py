@@ -195,3 +195,14 @@ def test_chaos_survey_exponent_against_floquet():
     assert sv.lyapunov[sv.index(0.32)] > 0.05                  # cross-well chaos
     with pytest.raises(ValueError, match="gamma"):
         sv.index(0.5)
+
+
+def test_survey_numpy_fallback_matches(monkeypatch):
+    duff = nv.Duffing(gamma=0.3, **DUFFING)
+    g = np.array([0.26, 0.32])
+    kw = dict(n_transient=50, n_record=8, n_lyapunov=20, steps_per_period=32, sample_every=4)
+    fast = nv.chaos_survey(duff, "gamma", g, [1.0, 0.0], **kw)
+    monkeypatch.setenv("NVLIB_DISABLE_NUMBA", "1")
+    slow = nv.chaos_survey(duff, "gamma", g, [1.0, 0.0], **kw)
+    assert np.allclose(fast.lyapunov, slow.lyapunov, atol=1e-8)
+    assert np.allclose(fast.points, slow.points, atol=1e-8)
