@@ -450,6 +450,11 @@ class RotationNumbers(Result):
         return not bool(self.escaped.any())
 
     @property
+    def status(self):
+        """``"completed"``, or ``"escaped"`` when a member escaped."""
+        return "completed" if self.success else "escaped"
+
+    @property
     def message(self):
         n = int(self.escaped.sum())
         return "all members stayed bounded" if n == 0 else f"{n} members escaped"
