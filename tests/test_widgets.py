@@ -47,6 +47,8 @@ EXPLORERS = {
     "trace_determinant": lambda w: w.trace_determinant_explorer(),
     "bifurcation": lambda w: w.bifurcation_explorer(),
     "duffing_fold": lambda w: w.duffing_fold_explorer(),
+    "chaos_dashboard": lambda w: w.chaos_dashboard_explorer(
+        survey=nv.figures.default_chaos_survey(n_values=21, n_record=32)),
 }
 
 #: The same small arguments for the figures (source text, run in a fresh interpreter).
