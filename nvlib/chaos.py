@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import check_array, check_real, progress_bar
+from ._validation import check_int, check_array, check_real, progress_bar
 from .results import Result
 
 __all__ = ["lyapunov_spectrum", "LyapunovSpectrum", "largest_lyapunov_exponent",
@@ -120,10 +120,10 @@ def lyapunov_spectrum(system, x0, t_span, *, dt=0.01, t_transient=0.0, n_exponen
     from . import _fast
     x = system.check_state(x0).copy()
     n = system.n_states
-    k = n if n_exponents is None else int(check_real("n_exponents", n_exponents, 1, n))
+    k = n if n_exponents is None else check_int("n_exponents", n_exponents, 1, n)
     t_span = check_real("t_span", t_span, 0, low_open=True)
     t_transient = check_real("t_transient", t_transient, 0)
-    n_history = int(check_real("n_history", n_history, 1))
+    n_history = check_int("n_history", n_history, 1)
     is_map = getattr(system, "is_map", False)
     Q = np.eye(n)[:, :k].copy()
     logs = np.zeros(k)
@@ -140,7 +140,7 @@ def lyapunov_spectrum(system, x0, t_span, *, dt=0.01, t_transient=0.0, n_exponen
             return kern(x, Q, system.p, m, logs, int(t0), max_amplitude)
     else:
         dt = check_real("dt", dt, 0, low_open=True)
-        every = int(check_real("renorm_every", renorm_every, 1))
+        every = check_int("renorm_every", renorm_every, 1)
         kern = _fast.tangent_kernel(system, k)
         n_trans = int(round(t_transient / dt))
         n_total = max(1, int(round(t_span / dt)))
@@ -215,9 +215,14 @@ class LargestLyapunov(Result):
     fit_range: tuple
     embedding_dimension: int
     lag: int
+    success: bool = True
+    status: str = "fitted"
+    message: str = "Slope of the mean log divergence over fit_range."
 
     def __repr__(self):
-        return f"LargestLyapunov({self.exponent:.4f}, m={self.embedding_dimension}, lag={self.lag})"
+        flag = "" if self.success else f", status={self.status!r}"
+        return (f"LargestLyapunov({self.exponent:.4f}, m={self.embedding_dimension}, "
+                f"lag={self.lag}{flag})")
 
     def plot(self, ax=None):
         """Divergence curve with the fitted line; returns the lines."""
@@ -262,20 +267,27 @@ def largest_lyapunov_exponent(x, dt=1.0, *, embedding_dimension=3, lag=1, min_se
     """
     from scipy.spatial import cKDTree
     x = check_array("x", x, ndim=1)
-    m = int(check_real("embedding_dimension", embedding_dimension, 1))
-    lag = int(check_real("lag", lag, 1))
+    m = check_int("embedding_dimension", embedding_dimension, 1)
+    lag = check_int("lag", lag, 1)
     dt = check_real("dt", dt, 0, low_open=True)
     n_vec = x.size - (m - 1) * lag
     if n_vec < 50:
         raise ValueError(f"`x` is too short ({x.size} samples) for m={m}, lag={lag}.")
+    if np.ptp(x) <= 1e-12 * max(1.0, float(np.max(np.abs(x)))):
+        # a constant signal has no neighbours at a positive distance: no exponent
+        return LargestLyapunov(exponent=float("nan"), lags=np.empty(0), divergence=np.empty(0),
+                               fit_range=(0, 0), embedding_dimension=m, lag=lag, success=False,
+                               status="constant signal",
+                               message="The series is constant (peak-to-peak <= 1e-12 of its "
+                                       "size): it has no divergence to fit, so no exponent.")
     Y = np.column_stack([x[i * lag: i * lag + n_vec] for i in range(m)])
     if min_separation is None:
         spec = np.abs(np.fft.rfft(x - x.mean()))
         freqs = np.fft.rfftfreq(x.size)
         mean_f = (freqs[1:] * spec[1:]).sum() / spec[1:].sum()
         min_separation = int(np.ceil(1.0 / mean_f)) if mean_f > 0 else 1
-    min_separation = int(check_real("min_separation", min_separation, 0))
-    horizon = n_vec // 10 if horizon is None else int(check_real("horizon", horizon, 2))
+    min_separation = check_int("min_separation", min_separation, 0)
+    horizon = n_vec // 10 if horizon is None else check_int("horizon", horizon, 2)
     usable = n_vec - horizon
     if usable < 10:
         raise ValueError("`horizon` is too long for this series.")
@@ -299,7 +311,15 @@ def largest_lyapunov_exponent(x, dt=1.0, *, embedding_dimension=3, lag=1, min_se
     a, b = (int(v) for v in fit_range)
     if not 0 <= a < b <= horizon:
         raise ValueError(f"`fit_range` must satisfy 0 <= a < b <= horizon = {horizon}.")
-    slope = float(np.polyfit(lags[a:b], div[a:b], 1)[0])
+    fit = np.isfinite(div[a:b])
+    if fit.sum() < 2:
+        return LargestLyapunov(exponent=float("nan"), lags=lags, divergence=div,
+                               fit_range=(a, b), embedding_dimension=m, lag=lag,
+                               success=False, status="no neighbours",
+                               message="Too few neighbour pairs at a positive distance in "
+                                       "`fit_range` (a periodic or quantised series?): no "
+                                       "exponent.")
+    slope = float(np.polyfit(lags[a:b][fit], div[a:b][fit], 1)[0])
     return LargestLyapunov(exponent=slope, lags=lags, divergence=div, fit_range=(a, b),
                            embedding_dimension=m, lag=lag)
 
@@ -385,8 +405,8 @@ def orbit_diagram(system, param, values, x0=None, *, n_transient=200, n_record=1
     from .maps import StroboscopicMap
     values = check_array("values", values, ndim=1)
     system.check_param(param)
-    n_transient = int(check_real("n_transient", n_transient, 0))
-    n_record = int(check_real("n_record", n_record, 1))
+    n_transient = check_int("n_transient", n_transient, 0)
+    n_record = check_int("n_record", n_record, 1)
     n = system.n_states
     N = values.size
     is_map = getattr(system, "is_map", False)

@@ -30,7 +30,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import check_array, check_real, check_steps_per_period, progress_bar
+from ._validation import check_int, check_array, check_real, check_steps_per_period, progress_bar
 from .maps import MapModel
 from .results import Result
 from .systems import Param
@@ -324,10 +324,10 @@ def period_doubling_cascade(system, param, x0, lam_range, *, n_doublings=4, step
     lo, hi = (float(v) for v in check_array("lam_range", lam_range, shape=(2,)))
     if lo == hi:
         raise ValueError("`lam_range` must have two different ends.")
-    n_doublings = int(check_real("n_doublings", n_doublings, 1, 12))
-    n_scan = int(check_real("n_scan", n_scan, 2))
+    n_doublings = check_int("n_doublings", n_doublings, 1, 12)
+    n_scan = check_int("n_scan", n_scan, 2)
     tol = check_real("tol", tol, 0, low_open=True)
-    n_settle = int(check_real("n_settle", n_settle, 1))
+    n_settle = check_int("n_settle", n_settle, 1)
     sign = 1.0 if hi > lo else -1.0
     inside = (lambda v: lo <= v <= hi) if sign > 0 else (lambda v: hi <= v <= lo)
     found, states, mults = [], [], []
@@ -664,8 +664,8 @@ def rotation_numbers(system, params, x0=None, *, n_transient=200, n_record=600,
     [0.0, 0.5]
     """
     par, N = _member_params(system, params)
-    n_transient = int(check_real("n_transient", n_transient, 0))
-    n_record = int(check_real("n_record", n_record, 1))
+    n_transient = check_int("n_transient", n_transient, 0)
+    n_record = check_int("n_record", n_record, 1)
     max_amplitude = check_real("max_amplitude", max_amplitude, 0, low_open=True)
     n = system.n_states
     is_map = getattr(system, "is_map", False)
@@ -1031,14 +1031,14 @@ def intermittency_scaling(system, param, values, critical, x0=None, *, period=3,
     critical = check_real("critical", critical)
     if np.any(values == critical):
         raise ValueError("`values` must not contain `critical` itself.")
-    period = int(check_real("period", period, 1))
+    period = check_int("period", period, 1)
     tol = check_real("tol", tol, 0, low_open=True)
-    n_iter = int(check_real("n_iter", n_iter, 10 * period))
-    min_length = int(check_real("min_length", min_length, 1))
+    n_iter = check_int("n_iter", n_iter, 10 * period)
+    min_length = check_int("min_length", min_length, 1)
     N = values.size
     X = np.full((system.n_states, N), 0.3) if x0 is None else \
         np.repeat(check_array("x0", x0, ndim=1)[:, None], N, axis=1)
-    orbit = system.iterate(X, n_iter, n_transient=int(check_real("n_transient", n_transient, 0)),
+    orbit = system.iterate(X, n_iter, n_transient=check_int("n_transient", n_transient, 0),
                            params={param: values})
     x = orbit.x[0]                                              # (n_iter + 1, N)
     near = np.abs(x[period:] - x[:-period]) < tol
@@ -1175,10 +1175,10 @@ def attractor_merging(system, param, values, x0, *, n_transient=200, n_record=10
     X0 = X0[:, None] if X0.ndim == 1 else X0
     if X0.shape[0] != system.n_states:
         raise ValueError(f"`x0` must have {system.n_states} rows, got {X0.shape[0]}.")
-    n_transient = int(check_real("n_transient", n_transient, 0))
-    n_record = int(check_real("n_record", n_record, 1))
+    n_transient = check_int("n_transient", n_transient, 0)
+    n_record = check_int("n_record", n_record, 1)
     steps = check_steps_per_period(steps_per_period)
-    n_bisect = int(check_real("n_bisect", n_bisect, 0, 60))
+    n_bisect = check_int("n_bisect", n_bisect, 0, 60)
     state = system.state_index(state)
     threshold = check_real("threshold", threshold)
     from .sweeps import map_parameters
@@ -1333,14 +1333,14 @@ def chaos_survey(system, param, values, x0, *, n_transient=300, n_record=128,
         raise ValueError(f"`param` = {param!r} changes the forcing period; sweep another one.")
     T = periods.pop()
     steps = check_steps_per_period(steps_per_period)
-    every = int(check_real("sample_every", sample_every, 1))
+    every = check_int("sample_every", sample_every, 1)
     if steps % every or steps // every < 2:
         raise ValueError(f"`sample_every` = {every} must divide `steps_per_period` = {steps} "
                          "(at least two samples a period).")
     sp = steps // every
-    n_transient = int(check_real("n_transient", n_transient, 0))
-    n_record = int(check_real("n_record", n_record, 4))
-    n_lyapunov = int(check_real("n_lyapunov", n_lyapunov, 1))
+    n_transient = check_int("n_transient", n_transient, 0)
+    n_record = check_int("n_record", n_record, 4)
+    n_lyapunov = check_int("n_lyapunov", n_lyapunov, 1)
     N = values.size
     X = np.repeat(system.check_state(x0)[:, None], N, axis=1)
     dt = T / steps

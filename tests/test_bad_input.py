@@ -189,3 +189,11 @@ def test_huge_sizes_are_refused_before_allocating(call, needle):
     with pytest.raises(ValueError) as err:
         call()
     assert needle in str(err.value) and "MemoryError" not in str(err.value)
+
+
+def test_lyapunov_of_a_constant_series_is_flagged_not_nan():
+    res = nv.largest_lyapunov_exponent(np.ones(2000), dt=0.01)
+    assert not res.success and res.status == "constant signal" and math.isnan(res.exponent)
+    assert "constant" in repr(res)
+    with pytest.raises(ValueError, match="`lag`"):
+        nv.largest_lyapunov_exponent(np.random.default_rng(0).normal(size=500), lag=1.5)
