@@ -54,7 +54,7 @@ SOLUTION_RE = re.compile(
 WIDGET_RE = re.compile(r"\bnv\.widgets\.|\bnvlib\.widgets\b|\bipywidgets\b")
 ASSERT_RE = re.compile(r"\bassert")
 NOTEBOOK_METADATA_KEYS = {"kernelspec", "language_info"}
-CELL_METADATA_KEYS = {"tags", "jupyter", "editable", "deletable", "collapsed"}
+CELL_METADATA_KEYS = {"tags", "jupyter", "editable", "deletable", "collapsed", "slideshow"}
 CELL_JUPYTER_KEYS = {"source_hidden", "outputs_hidden"}
 
 
