@@ -39,7 +39,8 @@ from .floquet import (FloquetResult, VariationalSolution, classify_multipliers, 
                       simulate_variational)
 from .shooting import PeriodicOrbit, shoot
 from .continuation import (Branch, SpecialPoint, branch_values_at, continuation,
-                           continue_equilibria, continue_periodic_orbits)
+                           continue_equilibria, continue_periodic_orbits, continue_limit_cycles,
+                           switch_branch)
 from .attractors import (AttractorClassification, ForcedBasin, basin_of_forced,
                          classify_attractors)
 from .cellmap import CellMapping, simple_cell_mapping

@@ -33,7 +33,8 @@ from .floquet import simulate_variational
 from .results import ResponseCurve
 from .systems import System
 
-__all__ = ["continuation", "continue_equilibria", "continue_periodic_orbits", "branch_values_at", "Branch",
+__all__ = ["continuation", "continue_equilibria", "continue_periodic_orbits", "continue_limit_cycles",
+           "switch_branch", "branch_values_at", "Branch",
            "SpecialPoint"]
 
 _METHODS = ("arclength", "natural")
@@ -172,6 +173,14 @@ class Branch(ResponseCurve):
     amplitude : ndarray, shape (n_points,), optional
         The amplitude of each point; default the first unknown ``u[0]``.  For periodic
         orbits :meth:`with_orbit_amplitudes` sets it to half the peak-to-peak excursion.
+    problem : dict or None
+        How the wrapper that traced the branch built its equations, for
+        :func:`switch_branch` and :meth:`with_orbit_amplitudes`: ``{"type": "forced",
+        "t0", "period_multiple", "rtol", "atol", "max_amplitude"}``
+        (:func:`continue_periodic_orbits`) or ``{"type": "limit cycle", "phase_index",
+        "phase_value", ...}`` (:func:`continue_limit_cycles`, whose ``u`` holds the state
+        at the section and, as its last row ``u[-1]``, the period in s); None for a branch
+        of :func:`continuation` itself or of :func:`continue_equilibria`.
     """
 
     u: np.ndarray
@@ -188,6 +197,7 @@ class Branch(ResponseCurve):
     param_name: str = "λ"
     state_names: tuple | None = None
     amplitude: np.ndarray | None = None
+    problem: dict | None = None
 
     def __post_init__(self):
         u = np.asarray(self.u, dtype=float)
@@ -247,13 +257,22 @@ class Branch(ResponseCurve):
         """
         from .simulate import simulate
         k = system.state_index(component)
+        prob = self.problem or {}
+        limit_cycle = prob.get("type") == "limit cycle"
+        m = int(prob.get("period_multiple", 1))
+        t0 = float(prob.get("t0", 0.0))
+        n = system.n_states
         out = []
         for i, W in enumerate(self.lam):
             s = system.with_params(**{self.param_name: float(W)})
-            if s.period is None:
+            if limit_cycle:
+                T = float(self.u[n, i])
+            elif s.period is None:
                 raise ValueError(f"`system` is not periodically forced at {self.param_name} = "
                                  f"{W:g}: with_orbit_amplitudes needs periodic orbits.")
-            x = simulate(s, self.u[:, i], (0.0, s.period), n_points=int(n_points)).x[k]
+            else:
+                T = m * s.period
+            x = simulate(s, self.u[:n, i], (t0, t0 + T), n_points=int(n_points)).x[k]
             out.append(0.5 * (x.max() - x.min()))
         clean = tuple(replace(sp, amplitude=float("nan")) for sp in self.special_points)
         return replace(self, amplitude=np.array(out), special_points=clean)
@@ -577,7 +596,8 @@ def _refine(tr, a, b, key, method, refine):
             y_p = a.y + th * (b.y - a.y)
             y, _, Fu, Fl = tr.correct(y_p, lam_fixed=a.y[n] + s, max_dist=abs(S) + 1e-12)
         p = _make_point(tr, y, Fu, Fl, a.t)
-        if p.t @ a.t < 0.7:
+        # at a branch point the tangent is not defined (two branches cross): do not test it
+        if key != "real" and p.t @ a.t < 0.7:
             raise _Failure("the corrector left the branch segment")
         found[s] = p
         return p
@@ -601,7 +621,26 @@ def _refine(tr, a, b, key, method, refine):
             p = found.get(s) or point(s)
             return p.y, p.ev, True
         except (_Failure, ValueError, RuntimeError, np.linalg.LinAlgError):
-            pass
+            # the bordered corrector is singular at a branch point itself: accept the
+            # closest point Brent reached when its test value is tiny
+            # closest point Brent reached: interpolate linearly between two well-conditioned
+            # points on either side of it (the test function is smooth there)
+            good = [(abs(p.tests[key]), s_) for s_, p in found.items()
+                    if np.isfinite(p.tests[key])]
+            if key == "real" and good:
+                best, s_ = min(good)
+                if best <= 1e-3 * max(abs(fa), abs(fb)):
+                    try:
+                        d = 1e-3 * abs(S)
+                        lo_, hi_ = point(s_ - d), point(s_ + d)
+                        ga, gb = lo_.tests[key], hi_.tests[key]
+                        if ga * gb <= 0 and ga != gb:
+                            th = ga / (ga - gb)
+                            y = lo_.y + th * (hi_.y - lo_.y)
+                            Fu, _ = tr.jacobian(y[:n].copy(), float(y[n]))
+                            return y, tr.spectrum(y[:n].copy(), float(y[n]), Fu), True
+                    except (_Failure, ValueError, np.linalg.LinAlgError):
+                        pass
     th = fa / (fa - fb) if (np.isfinite(fa) and np.isfinite(fb) and fa != fb) else 0.5
     th = min(max(th, 0.0), 1.0)
     return a.y + th * (b.y - a.y), None, False
@@ -1064,8 +1103,8 @@ def continue_equilibria(system, param, x0, lam_range, **kw):
                         param_name=param, state_names=system.states, **kw)
 
 
-def continue_periodic_orbits(system, param, x0, lam_range, *, t0=0.0, rtol=1e-10,
-                             atol=1e-12, max_amplitude=1e6, **kw):
+def continue_periodic_orbits(system, param, x0, lam_range, *, t0=0.0, period_multiple=1,
+                             rtol=1e-10, atol=1e-12, max_amplitude=1e6, **kw):
     r"""Continue the periodic response of a periodically forced system in a parameter.
 
     A :math:`T`-periodic orbit is a fixed point of the stroboscopic map, so the branch
@@ -1108,6 +1147,11 @@ def continue_periodic_orbits(system, param, x0, lam_range, *, t0=0.0, rtol=1e-10
         Parameter window (narrowed to the parameter's allowed range).
     t0 : float
         Phase of the stroboscopic section in s.
+    period_multiple : int
+        m >= 1: continue the fixed points of the m-th iterate of the stroboscopic map
+        (:math:`T = m\,T_{\text{forcing}}`, as ``StroboscopicMap(period=m T)``), i.e. the
+        period-m (subharmonic, period-doubled) responses; their multipliers are those of
+        the mT map.
     rtol, atol : float
         Integration tolerances.
     max_amplitude : float
@@ -1119,12 +1163,15 @@ def continue_periodic_orbits(system, param, x0, lam_range, *, t0=0.0, rtol=1e-10
     Returns
     -------
     Branch
-        With ``kind="periodic"``; ``u`` holds the orbit states at ``t0``.
+        With ``kind="periodic"``; ``u`` holds the orbit states at ``t0``; ``problem``
+        records ``t0`` and ``period_multiple`` (for :func:`switch_branch`).  A start that
+        is not near an orbit gives ``status="failed"`` with the reason.
 
     Raises
     ------
     ValueError
-        For an unknown ``param``, an unforced system or malformed input.
+        For an unknown ``param``, an unforced system, ``period_multiple`` not a whole
+        number >= 1, or malformed input.
 
     Notes
     -----
@@ -1147,12 +1194,35 @@ def continue_periodic_orbits(system, param, x0, lam_range, *, t0=0.0, rtol=1e-10
     lam0, lam_range = _system_param(system, param, lam_range)
     if system.period is None:
         raise ValueError(f"{system!r} is not periodically forced (system.period is None); "
-                         "continue_periodic_orbits needs a forcing period.")
+                         "continue_periodic_orbits needs a forcing period (for a limit cycle "
+                         "of an autonomous system use continue_limit_cycles).")
     x0 = system.check_state(x0, "x0")
-    t0 = check_real("t0", t0)
-    rtol = check_real("rtol", rtol, 0, 1, low_open=True, high_open=True)
-    atol = check_real("atol", atol, 0, low_open=True)
-    max_amplitude = check_real("max_amplitude", max_amplitude, 0, low_open=True)
+    problem = _forced_settings(t0, period_multiple, rtol, atol, max_amplitude)
+    F, jac = _forced_problem(system, param, problem)
+    br = continuation(F, x0, lam0, jac=jac, lam_range=lam_range, kind="periodic",
+                      param_name=param, state_names=system.states, **kw)
+    return replace(br, problem=problem)
+
+
+def _check_multiple(period_multiple):
+    if isinstance(period_multiple, bool) or not isinstance(period_multiple, (int, np.integer, float)) \
+            or not float(period_multiple).is_integer() or period_multiple < 1:
+        raise ValueError(f"`period_multiple` must be a whole number >= 1, got {period_multiple!r}.")
+    return int(period_multiple)
+
+
+def _forced_settings(t0, period_multiple, rtol, atol, max_amplitude):
+    return {"type": "forced", "t0": check_real("t0", t0),
+            "period_multiple": _check_multiple(period_multiple),
+            "rtol": check_real("rtol", rtol, 0, 1, low_open=True, high_open=True),
+            "atol": check_real("atol", atol, 0, low_open=True),
+            "max_amplitude": check_real("max_amplitude", max_amplitude, 0, low_open=True)}
+
+
+def _forced_problem(system, param, problem):
+    """F(u, lam) = phi_{mT}(u) - u and [F_u | F_lam] for a forced system (cached runs)."""
+    t0, m = problem["t0"], problem["period_multiple"]
+    rtol, atol, max_amplitude = problem["rtol"], problem["atol"], problem["max_amplitude"]
     n = system.n_states
     at = _Variants(system, param)
     cache = OrderedDict()
@@ -1167,13 +1237,13 @@ def continue_periodic_orbits(system, param, x0, lam_range, *, t0=0.0, rtol=1e-10
         out = bad
         if s is not None and s.period is not None and a is not None \
                 and a.period is not None and b.period is not None and np.all(np.isfinite(u)):
-            T = s.period
+            T = m * s.period
             def dfdp(t, x, a=a, b=b, h=h):       # df/dlam, central difference
                 return (b.rhs(t, x) - a.rhs(t, x)) / h
             flow = simulate_variational(s, u, (t0, t0 + T), dfdp=dfdp, rtol=rtol, atol=atol,
                                         max_amplitude=max_amplitude)
             if flow.success:
-                dT = (b.period - a.period) / h
+                dT = m * (b.period - a.period) / h
                 Fl = flow.sensitivity + s.rhs(t0 + T, flow.final_state) * dT
                 out = (flow.final_state - u,
                        np.column_stack([flow.fundamental_matrix - np.eye(n), Fl]))
@@ -1182,6 +1252,301 @@ def continue_periodic_orbits(system, param, x0, lam_range, *, t0=0.0, rtol=1e-10
             cache.popitem(last=False)
         return out
 
-    return continuation(lambda u, lam: evaluate(u, lam)[0], x0, lam0,
-                        jac=lambda u, lam: evaluate(u, lam)[1], lam_range=lam_range,
-                        kind="periodic", param_name=param, state_names=system.states, **kw)
+    return (lambda u, lam: evaluate(u, lam)[0]), (lambda u, lam: evaluate(u, lam)[1])
+
+
+# ---------------------------------------------------------------------------------------
+# Limit cycles of autonomous systems
+# ---------------------------------------------------------------------------------------
+def _limit_cycle_problem(system, param, problem):
+    """F(w, lam) for w = (x, T): [phi_T(x) - x ; x_k - c], its Jacobian and multipliers."""
+    k, c = problem["phase_index"], problem["phase_value"]
+    rtol, atol, max_amplitude = problem["rtol"], problem["atol"], problem["max_amplitude"]
+    n = system.n_states
+    at = _Variants(system, param)
+    cache = OrderedDict()
+    bad = (np.full(n + 1, np.nan), np.full((n + 1, n + 2), np.nan), np.full(n - 1, np.nan + 0j))
+
+    def evaluate(w, lam):
+        w = np.asarray(w, dtype=float)
+        key = (w.tobytes(), float(lam))
+        if key in cache:
+            return cache[key]
+        s = at(lam)
+        a, b, h = at.neighbours(lam)
+        out = bad
+        x, T = w[:n], float(w[n])
+        if s is not None and a is not None and b is not None and np.all(np.isfinite(w)) and T > 0:
+            def dfdp(t, x_, a=a, b=b, h=h):
+                return (b.rhs(t, x_) - a.rhs(t, x_)) / h
+            flow = simulate_variational(s, x, (0.0, T), dfdp=dfdp, rtol=rtol, atol=atol,
+                                        max_amplitude=max_amplitude)
+            if flow.success:
+                M = flow.fundamental_matrix
+                J = np.zeros((n + 1, n + 2))
+                J[:n, :n] = M - np.eye(n)
+                J[:n, n] = s.rhs(T, flow.final_state)
+                J[n, k] = 1.0
+                J[:n, n + 1] = flow.sensitivity
+                mu = np.linalg.eigvals(M).astype(complex)
+                mu = np.delete(mu, int(np.argmin(np.abs(mu - 1.0))))      # the trivial one
+                out = (np.append(flow.final_state - x, x[k] - c), J, mu)
+        cache[key] = out
+        if len(cache) > 8:
+            cache.popitem(last=False)
+        return out
+
+    return ((lambda w, lam: evaluate(w, lam)[0]), (lambda w, lam: evaluate(w, lam)[1]),
+            (lambda w, lam: evaluate(w, lam)[2]))
+
+
+def continue_limit_cycles(system, param, x0, lam_range, *, period_guess, phase_index=0,
+                          rtol=1e-10, atol=1e-12, max_amplitude=1e6, **kw):
+    r"""Continue the limit cycles of an autonomous system in one of its parameters.
+
+    The unknowns are the state :math:`\mathbf x` where the cycle crosses the section
+    :math:`x_k = c` (``k`` = ``phase_index``, ``c`` = its value in ``x0``) and the period
+    :math:`T`; the branch solves, as :func:`nvlib.shooting.shoot` does at one parameter
+    value,
+
+    .. math::
+
+        \mathbf F(\mathbf x, T, \lambda) = egin{bmatrix}
+            oldsymbolarphi_T(\mathbf x; \lambda) - \mathbf x \ x_k - c \end{bmatrix}
+        = \mathbf 0, \qquad
+        \mathbf F_{(\mathbf x, T)} = egin{bmatrix} \mathbf M - \mathbf I &
+            \mathbf f(oldsymbolarphi_T(\mathbf x)) \ \mathbf e_k^{\mathsf T} & 0
+            \end{bmatrix},
+
+    with :math:`\mathbf M` the monodromy matrix and :math:`\mathbf F_\lambda =
+    (\mathbf s(T), 0)` from the parameter sensitivity, all from one
+    :func:`~nvlib.floquet.simulate_variational` run per point.  Stability comes from the
+    Floquet multipliers **without** the trivial one (+1, a shift along the cycle):
+    ``Branch.eigenvalues`` holds the n - 1 others, so cyclic folds (a multiplier through
+    +1 with the branch turning), branch points, period doublings and Neimark-Sacker
+    points of the cycle are detected by :func:`continuation` as for forced orbits.
+
+    Parameters
+    ----------
+    system : System
+        Autonomous (``system.period is None``).
+    param : str
+        Parameter to vary; the start is ``system.params[param]``.
+    x0 : array_like, shape (n_states,)
+        Guess of a point of the cycle on the section (e.g. ``[2, 0]`` for van der Pol with
+        ``phase_index="v"``: the turning point x = max).
+    lam_range : (float, float)
+        Parameter window (narrowed to the parameter's allowed range).
+    period_guess : float
+        Guess of the period in s (> 0).
+    phase_index : int or str
+        The state held fixed by the phase condition; choose a section the cycle crosses
+        transversally over the whole window (``v = 0`` at a turning point of an
+        oscillator).
+    rtol, atol : float
+        Integration tolerances.
+    max_amplitude : float
+        Trajectories leaving ``abs(x_i) <= max_amplitude`` make F undefined there.
+    **kw
+        Passed to :func:`continuation` (``method``, ``ds``, ``ds_max``, ``direction`` ...).
+
+    Returns
+    -------
+    Branch
+        ``kind="periodic"``; ``u`` has shape ``(n_states + 1, n_points)``: the state on
+        the section (``u[:n]``) and the period in s (``u[-1]``, named ``"T"`` in
+        ``state_names``); ``amplitude`` defaults to ``u[0]`` (use
+        :meth:`Branch.with_orbit_amplitudes` for half the peak-to-peak excursion).  A
+        start that is not near a cycle gives ``status="failed"`` with the reason.
+
+    Raises
+    ------
+    ValueError
+        For a forced system, a missing or non-positive ``period_guess``, an unknown
+        ``param`` or ``phase_index``, malformed ``x0`` or ``lam_range``.
+
+    Notes
+    -----
+    Seydel (2010), *Practical Bifurcation and Stability Analysis*, sec. 7.3-7.5;
+    Kuznetsov (2004), *Elements of Applied Bifurcation Theory*, sec. 10.3.
+
+    Examples
+    --------
+    The van der Pol cycle for eps from 1 to 1.2 (T(1) = 6.66329):
+
+    >>> import nvlib as nv
+    >>> br = nv.continue_limit_cycles(nv.VanDerPol(eps=1.0), "eps", [2.0, 0.0], (1.0, 1.2),
+    ...                               period_guess=6.6, phase_index="v")
+    >>> br.status, round(float(br.u[-1, 0]), 5), bool(br.stable.all())
+    ('lam_range reached', 6.66329, True)
+    """
+    for key in ("jac", "kind", "param_name", "state_names", "stability", "exclude_trivial"):
+        if key in kw:
+            raise ValueError(f"`{key}` is set by continue_limit_cycles; do not pass it.")
+    lam0, lam_range = _system_param(system, param, lam_range)
+    if system.period is not None:
+        raise ValueError(f"{system!r} is periodically forced (period {system.period:g} s): "
+                         "use continue_periodic_orbits for its periodic response.")
+    x0 = system.check_state(x0, "x0")
+    if period_guess is None:
+        raise ValueError("`period_guess` is required: the period of a limit cycle is an "
+                         "unknown; give a guess in s (> 0).")
+    T0 = check_real("period_guess", period_guess, 0, low_open=True)
+    k = system.state_index(phase_index)
+    problem = {"type": "limit cycle", "phase_index": k, "phase_value": float(x0[k]),
+               "t0": 0.0, "period_multiple": 1,
+               "rtol": check_real("rtol", rtol, 0, 1, low_open=True, high_open=True),
+               "atol": check_real("atol", atol, 0, low_open=True),
+               "max_amplitude": check_real("max_amplitude", max_amplitude, 0, low_open=True)}
+    F, jac, mult = _limit_cycle_problem(system, param, problem)
+    br = continuation(F, np.append(x0, T0), lam0, jac=jac, stability=mult,
+                      lam_range=lam_range, kind="periodic", param_name=param,
+                      state_names=tuple(system.states) + ("T",), **kw)
+    if br.status == "failed":
+        br = replace(br, reason=br.reason + (
+            f" x0 = {x0} with period_guess = {T0:g} is not close to a limit cycle crossing "
+            f"{system.states[k]} = {x0[k]:g} (try nvlib.shoot first)."))
+    return replace(br, problem=problem)
+
+
+# ---------------------------------------------------------------------------------------
+# Branch switching
+# ---------------------------------------------------------------------------------------
+_SWITCHABLE = ("period doubling", "branch point")
+
+
+def switch_branch(system, branch, special_point, *, h=None, side=+1, lam_range=None, **kw):
+    r"""The branch that bifurcates at a period-doubling or branch point of a forced orbit.
+
+    ``branch`` is a branch of :func:`continue_periodic_orbits` (fixed points of the
+    m-th iterate :math:`\mathbf P^m` of the stroboscopic map), ``special_point`` one of
+    its ``special_points`` at :math:`\mathbf y^* = (\mathbf u^*, \lambda^*)`:
+
+    * ``"period doubling"``: a multiplier at -1.  The old orbit is also a fixed point of
+      :math:`\mathbf P^{2m}`, whose multiplier there is :math:`(-1)^2 = +1`: a pitchfork
+      of the doubled map, from which the period-2m orbit branches;
+    * ``"branch point"``: a multiplier at +1 without a fold (e.g. the symmetry-breaking
+      pitchfork of a symmetric orbit); the new branch solves the same :math:`\mathbf P^m`.
+
+    At such a point the null space of :math:`[\mathbf F_{\mathbf u}\;\mathbf F_\lambda]`
+    is two-dimensional: it holds the old tangent and the direction :math:`\mathbf d` of
+    the new branch (the part of the null space orthogonal to the old tangent, from the
+    SVD).  The first point of the new branch solves, by Newton,
+
+    .. math::
+
+        \mathbf F(\mathbf u, \lambda) = \mathbf 0, \qquad
+        \mathbf d^{\mathsf T}(\mathbf y - \mathbf y^*) = \pm h,
+
+    and :func:`continuation` traces the new branch from there, away from the point.
+
+    Parameters
+    ----------
+    system : System
+        The system ``branch`` was traced for.
+    branch : Branch
+        A ``kind="periodic"`` branch of :func:`continue_periodic_orbits`.
+    special_point : SpecialPoint
+        Of kind ``"period doubling"`` or ``"branch point"``.
+    h : float, optional
+        Distance from the point along :math:`\mathbf d` (> 0); default
+        ``0.02 max(1, |u*|)``.
+    side : {+1, -1}
+        Which of the two halves of the new branch (for a symmetry-breaking pitchfork the
+        two mirror-image orbits; for period doubling the same orbit shifted by one period).
+    lam_range : (float, float), optional
+        Window of the new branch; default the range of ``branch``.
+    **kw
+        Passed to :func:`continuation` (``ds``, ``ds_max``, ``max_steps``, ``method`` ...).
+
+    Returns
+    -------
+    Branch
+        The new branch, ``problem["period_multiple"]`` doubled for period doubling; it
+        starts at distance ``h`` from the bifurcation point.  A failure to leave the old
+        branch is reported with ``status="failed"``.
+
+    Raises
+    ------
+    ValueError
+        For a ``special_point`` of another kind (e.g. ``"cyclic fold"``), a branch not of
+        :func:`continue_periodic_orbits`, ``h`` not > 0 or ``side`` not +1/-1.
+
+    Notes
+    -----
+    Seydel (2010), *Practical Bifurcation and Stability Analysis*, sec. 5.6 and 7.6;
+    Kuznetsov (2004), *Elements of Applied Bifurcation Theory*, sec. 10.3.2; Doedel's
+    AUTO uses the same bordered start.
+
+    Examples
+    --------
+    >>> import nvlib as nv
+    >>> duff = nv.Duffing(delta=0.3, alpha=-1.0, beta=1.0, gamma=0.2, omega=1.2)
+    >>> br = nv.continue_periodic_orbits(duff, "gamma", [1.1, 0.4], (0.2, 0.3))
+    >>> pd = br.special("period doubling")[0]
+    >>> br2 = nv.switch_branch(duff, br, pd)
+    >>> br2.problem["period_multiple"], br2.success
+    (2, True)
+    """
+    if not isinstance(branch, Branch):
+        raise ValueError(f"`branch` must be an nvlib Branch, got {type(branch).__name__}.")
+    if not isinstance(special_point, SpecialPoint):
+        raise ValueError(f"`special_point` must be a SpecialPoint of `branch`, got "
+                         f"{type(special_point).__name__}.")
+    if special_point.kind not in _SWITCHABLE:
+        raise ValueError(f"`special_point` must be of kind {_SWITCHABLE}, got "
+                         f"{special_point.kind!r}: a {special_point.kind} has no other branch "
+                         "to switch to.")
+    prob = branch.problem
+    if branch.kind != "periodic" or prob is None or prob.get("type") != "forced":
+        raise ValueError("`branch` must come from continue_periodic_orbits (forced periodic "
+                         "orbits); got a branch of kind "
+                         f"{branch.kind!r}{'' if prob is None else ' / ' + prob.get('type')}.")
+    if side not in (1, -1):
+        raise ValueError(f"`side` must be +1 or -1, got {side!r}.")
+    param = branch.param_name
+    n = system.n_states
+    u_s = np.asarray(special_point.u, dtype=float)
+    lam_s = float(special_point.lam)
+    if h is None:
+        h = 0.02 * max(1.0, float(np.max(np.abs(u_s))))
+    h = check_real("h", h, 0, low_open=True)
+    if lam_range is None:
+        lam_range = (float(branch.lam.min()), float(branch.lam.max()))
+    lo, hi = _check_range(lam_range, lam_s)
+    doubled = special_point.kind == "period doubling"
+    new = dict(prob, period_multiple=prob["period_multiple"] * (2 if doubled else 1))
+    base = system.with_params(**{param: lam_s})
+    F, jac = _forced_problem(base, param, new)
+    tr = _Tracer(F, jac, n, "periodic", None, False, kw.get("tol", 1e-10), 30)
+    y_s = np.append(u_s, lam_s)
+    Fu, Fl = tr.jacobian(u_s, lam_s)
+
+    def failed(reason):
+        empty = continuation(lambda u, lam: np.full(n, np.nan), u_s, lam_s)
+        return replace(empty, reason=reason, param_name=param, state_names=system.states,
+                       kind="periodic", problem=new)
+
+    if not (np.all(np.isfinite(Fu)) and np.all(np.isfinite(Fl))):
+        return failed(f"the orbit at the {special_point.kind} could not be integrated.")
+    V = np.linalg.svd(np.column_stack([Fu, Fl]))[2][-2:]          # 2-D null space
+    i = min(max(special_point.index, 0), branch.n_points - 1)
+    t_old = np.asarray(branch.tangents[:, i], dtype=float)
+    c = V @ t_old
+    d = V.T @ np.array([-c[1], c[0]])
+    d /= np.linalg.norm(d)
+    if d[np.argmax(np.abs(d[:n]))] < 0:
+        d = -d
+    try:
+        y1, _, _, _ = tr.correct(y_s + side * h * d, t=d, max_dist=4 * h)
+    except _Failure as exc:
+        return failed(f"no point of the new branch at distance h = {h:g} from the "
+                      f"{special_point.kind} at {param} = {lam_s:.8g}: {exc}; try a smaller h.")
+    if np.linalg.norm(y1 - y_s) < 0.5 * h:
+        return failed(f"the corrector fell back onto the old branch; try another h.")
+    lam1 = float(y1[n])
+    lam1 = min(max(lam1, lo), hi)
+    direction = 1 if lam1 >= lam_s else -1
+    br = continuation(F, y1[:n], lam1, jac=jac, lam_range=(lo, hi), kind="periodic",
+                      direction=direction, param_name=param, state_names=system.states, **kw)
+    return replace(br, problem=new)
