@@ -1276,7 +1276,10 @@ def _limit_cycle_problem(system, param, problem):
         a, b, h = at.neighbours(lam)
         out = bad
         x, T = w[:n], float(w[n])
-        if s is not None and a is not None and b is not None and np.all(np.isfinite(w)) and T > 0:
+        ok = s is not None and a is not None and b is not None and np.all(np.isfinite(w)) and T > 0
+        if ok and np.max(np.abs(s.rhs(0.0, x))) <= 1e-8 * max(1.0, float(np.max(np.abs(x)))):
+            ok = False          # an equilibrium solves the equations for every T: not a cycle
+        if ok:
             def dfdp(t, x_, a=a, b=b, h=h):
                 return (b.rhs(t, x_) - a.rhs(t, x_)) / h
             flow = simulate_variational(s, x, (0.0, T), dfdp=dfdp, rtol=rtol, atol=atol,
@@ -1405,7 +1408,7 @@ def continue_limit_cycles(system, param, x0, lam_range, *, period_guess, phase_i
     if br.status == "failed":
         br = replace(br, reason=br.reason + (
             f" x0 = {x0} with period_guess = {T0:g} is not close to a limit cycle crossing "
-            f"{system.states[k]} = {x0[k]:g} (try nvlib.shoot first)."))
+            f"{system.states[k]} = {x0[k]:g}, or is an equilibrium (try nvlib.shoot first)."))
     return replace(br, problem=problem)
 
 

@@ -384,6 +384,24 @@ class HyperplaneMap(DiscreteMap):
         Count crossings with n . x increasing (+1) or decreasing (-1).
     t_max : float
         Give up (NaN image) when no crossing happens within this time.
+    rtol : float
+        Relative tolerance of the integration (atol = rtol / 100).
+
+    A start on the plane, or within ``1e-4`` (relative) of it, does not count as a crossing:
+    its image is the next return, so the map is smooth across the plane and its Jacobian
+    at a fixed point (by finite differences, e.g. in :func:`nvlib.find_fixed_point`) has
+    the ``n - 1`` non-trivial Floquet multipliers of the periodic orbit and one zero
+    eigenvalue (the direction off the plane is projected out).
+
+    Examples
+    --------
+    The van der Pol cycle (eps = 1) crosses v = 0 downwards at its maximum x = 2.00862:
+
+    >>> import nvlib as nv
+    >>> P = nv.HyperplaneMap(nv.VanDerPol(eps=1.0), [0.0, 1.0], direction=-1)
+    >>> fp = nv.find_fixed_point(P, [1.9, 0.0])
+    >>> round(float(fp.x[0]), 5), round(float(abs(fp.eigenvalues).min()), 6)
+    (2.00862, 0.0)
     """
 
     _python_only = True
@@ -419,14 +437,22 @@ class HyperplaneMap(DiscreteMap):
 
         def section(t, x):
             return float(n @ x) - c
-        on_plane = abs(section(0.0, x0)) <= 1e-12 * max(1.0, abs(c), float(np.abs(x0).max()))
-        # a start on the plane registers as a crossing at t = 0: then stop at the second one
-        section.terminal = 2 if on_plane else 1
+        g0 = section(0.0, x0)
+        scale = max(1.0, abs(c), float(np.abs(x0).max())) * float(np.linalg.norm(n))
+        # a start on the plane, or within the band of a finite-difference step of it
+        # (derivatives of the map at its fixed point), would register an immediate crossing:
+        # skip it and stop at the next one, so that P is smooth across the plane
+        near = abs(g0) <= 1e-4 * scale
+        section.terminal = 2 if near else 1
         section.direction = self.direction
+        t_skip = 1e-9 * max(1.0, self.t_max)
+        if near and g0 != 0.0:
+            speed = abs(float(n @ flow.rhs(0.0, x0)))
+            t_skip += 10.0 * abs(g0) / speed if speed > 0 else 0.0
         traj = simulate(flow, x0, self.t_max, n_points=2, rtol=self.rtol, atol=self.rtol * 1e-2,
                         events=section)
         times, states = traj.t_events[0], traj.extras["y_events"][0]
-        keep = times > 1e-9 * max(1.0, self.t_max)
+        keep = times > t_skip
         if keep.any():
             return states[keep][0]
         return np.full(x0.shape, np.nan)
