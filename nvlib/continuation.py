@@ -1521,7 +1521,8 @@ def switch_branch(system, branch, special_point, *, h=None, side=+1, lam_range=N
     new = dict(prob, period_multiple=prob["period_multiple"] * (2 if doubled else 1))
     base = system.with_params(**{param: lam_s})
     F, jac = _forced_problem(base, param, new)
-    tr = _Tracer(F, jac, n, "periodic", None, False, kw.get("tol", 1e-10), 30)
+    kw.setdefault("tol", max(1e-10, 10 * new["rtol"]))      # Newton above the integration noise
+    tr = _Tracer(F, jac, n, "periodic", None, False, kw["tol"], 30)
     y_s = np.append(u_s, lam_s)
     Fu, Fl = tr.jacobian(u_s, lam_s)
 

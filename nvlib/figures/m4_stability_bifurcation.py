@@ -8,8 +8,14 @@ r"""Figures of Module 4 -- Stability and bifurcation (lectures 23-27).
   response with its jump points and the fold curve with its cusp in the (sigma, f) plane
   (:func:`draw_duffing_folds`).
 
-Lectures 25-27 (Floquet theory, bifurcation of periodic response, quasi-periodic and
-chaotic response) will add theirs here.  Each ``<name>_figure`` returns a
+* Lecture 25 · 4.3: :func:`floquet_response_figure` -- the Duffing response curve with a
+  frequency cursor, the Floquet multipliers of each orbit there and the orbits
+  (:func:`draw_floquet_response`).
+* Lecture 26 · 4.4: :func:`periodic_bifurcation_figure` -- the two-well Duffing orbit and
+  its period-doubled branch against the forcing, with the multipliers and orbits at a
+  cursor (:func:`draw_periodic_bifurcation`).
+
+Lecture 27 (quasi-periodic and chaotic response) will add its figures here.  Each ``<name>_figure`` returns a
 :class:`~nvlib.figures.core.Figure`; nothing here imports ipywidgets.
 """
 from __future__ import annotations
@@ -25,7 +31,9 @@ from .core import Figure, Slider, Choice
 
 __all__ = ["trace_determinant_figure", "bifurcation_figure", "duffing_fold_figure",
            "draw_trace_determinant", "draw_normal_form", "draw_duffing_folds",
-           "linear_phase_trajectories", "normal_form_model", "NORMAL_FORM_CHOICES"]
+           "linear_phase_trajectories", "normal_form_model", "NORMAL_FORM_CHOICES",
+           "floquet_response_figure", "periodic_bifurcation_figure", "draw_floquet_response",
+           "draw_periodic_bifurcation"]
 
 #: Limits of the plane drawn by :func:`draw_trace_determinant` (trace, determinant).
 TAU_LIM = (-3.2, 3.2)
@@ -384,3 +392,194 @@ def duffing_fold_figure(f=0.3, mu=0.1, alpha=1.0, f_max=0.6):
                 "mu": Slider("damping μ", mu, 0.02, 0.2, 0.005)}
     return Figure(draw, controls, ncols=2, figsize=(10.0, 3.8), name="duffing_fold_figure",
                   lecture="Lecture 24 · 4.2")
+
+
+# ---- Lectures 25-26: periodic response ----
+def _segments_at(branch, value):
+    """(k, s) for every segment k of ``branch`` crossing ``value`` (s in [0, 1] along it)."""
+    lam = branch.lam
+    out = []
+    for k in range(lam.size - 1):
+        a, b = lam[k], lam[k + 1]
+        if a != b and min(a, b) <= value <= max(a, b):
+            out.append((k, (value - a) / (b - a)))
+    return out
+
+
+def _orbit_table(system, branch, n_points=121):
+    """One period of the orbit at every point of ``branch``: array (2, n_points, n_branch)."""
+    from ..simulate import simulate
+    m = int((branch.problem or {}).get("period_multiple", 1))
+    t0 = float((branch.problem or {}).get("t0", 0.0))
+    out = np.empty((2, n_points, branch.n_points))
+    for k, lam in enumerate(branch.lam):
+        s = system.with_params(**{branch.param: float(lam)})
+        T = m * s.period
+        out[:, :, k] = simulate(s, branch.u[:, k], (t0, t0 + T), n_points=n_points,
+                                rtol=1e-8, atol=1e-10).x[:2]
+    return out
+
+
+def _orbits_at(branch, table, value, max_orbits=3):
+    """The orbits of ``branch`` at parameter ``value``, interpolated between the branch
+    points of each segment that crosses it: list of (x, v, stable, multipliers)."""
+    out = []
+    for k, th in _segments_at(branch, value)[:max_orbits]:
+        xy = table[:, :, k] + th * (table[:, :, k + 1] - table[:, :, k])
+        mu = branch.eigenvalues[:, k] + th * (branch.eigenvalues[:, k + 1] - branch.eigenvalues[:, k])
+        out.append((xy[0], xy[1], bool(branch.stable[k if th < 0.5 else k + 1]), mu))
+    return out
+
+
+def _unit_circle(ax):
+    th = np.linspace(0.0, 2 * np.pi, 241)
+    ax.plot(np.cos(th), np.sin(th), color="0.5", lw=1.0)
+    ax.axhline(0.0, color="0.85", lw=0.6)
+    ax.axvline(0.0, color="0.85", lw=0.6)
+    ax.set_xlim(-1.6, 1.6)
+    ax.set_ylim(-1.25, 1.25)
+    ax.set_aspect("equal")
+    ax.set_xlabel("Re μ")
+    ax.set_ylabel("Im μ")
+
+
+_ORBIT_COLORS = ("tab:blue", "tab:orange", "tab:green")
+
+
+def draw_floquet_response(axes, Omega, system, branch, table=None):
+    """Three panels of a forced response branch at the frequency cursor ``Omega``.
+
+    (a) the response curve (stable solid, unstable dashed) with its cyclic folds and a
+    cursor; (b) the Floquet multipliers of each orbit at ``Omega`` with the unit circle;
+    (c) the orbits in the phase plane (stable solid, unstable dashed).
+    """
+    from ..plotting import STABLE, UNSTABLE
+    ax1, ax2, ax3 = axes
+    branch.plot(ax=ax1, color="k")
+    ax1.axvline(Omega, color="tab:red", lw=0.9)
+    ax1.set_xlabel(f"forcing frequency {branch.param}")
+    ax1.set_ylabel("amplitude")
+    _unit_circle(ax2)
+    if table is None:
+        table = _orbit_table(system, branch)
+    orbits = _orbits_at(branch, table, Omega)
+    for (x, v, stable, mu), col in zip(orbits, _ORBIT_COLORS):
+        ax3.plot(x, v, color=col, **(STABLE if stable else UNSTABLE))
+        ax2.plot(mu.real, mu.imag, "x" if stable else "o", color=col, ms=8, mew=2,
+                 mfc="none")
+        a = 0.5 * (x.max() - x.min())
+        ax1.plot([Omega], [a], "o", color=col, ms=6, mfc=col if stable else "white", zorder=6)
+    ax2.set_title(f"multipliers at {branch.param} = {Omega:.3f}", fontsize="medium")
+    ax3.set_xlabel(system.states[0])
+    ax3.set_ylabel(system.states[1])
+    ax3.set_title(f"{len(orbits)} periodic orbit(s)", fontsize="medium")
+    from matplotlib.ticker import MaxNLocator, NullLocator
+    for ax in axes:
+        ax.xaxis.set_major_locator(MaxNLocator(4))
+        ax.yaxis.set_major_locator(MaxNLocator(4))
+        ax.xaxis.set_minor_locator(NullLocator())
+        ax.yaxis.set_minor_locator(NullLocator())
+
+
+def floquet_response_figure(Omega=1.2, system=None, branch=None):
+    """Lecture 25 · 4.3: the Duffing response with a frequency cursor and its multipliers.
+
+    Parameters: the cursor ``Omega`` within the range of the branch.  ``system`` defaults to
+    ``Duffing(delta=0.1, alpha=1, beta=0.3, gamma=0.2)`` and ``branch`` to its periodic
+    response continued over omega in [1.0, 1.5] (:func:`nvlib.continue_periodic_orbits`,
+    with orbit amplitudes); pass both to reuse a branch already computed.  A redraw only
+    integrates the (up to three) orbits at the cursor over one period.  See
+    :func:`draw_floquet_response`.
+    """
+    from ..continuation import continue_periodic_orbits
+    from ..models import Duffing
+    from ..shooting import shoot
+    if system is None:
+        system = Duffing(delta=0.1, alpha=1.0, beta=0.3, gamma=0.2, omega=1.0)
+    if branch is None:
+        orbit = shoot(system, [0.0, 1.0])
+        branch = continue_periodic_orbits(system, "omega", orbit.x0, (1.0, 1.5), ds=0.05,
+                                          ds_max=0.1, rtol=1e-8, atol=1e-10)
+        branch = branch.with_orbit_amplitudes(system)
+    lo, hi = float(branch.lam.min()), float(branch.lam.max())
+    if not lo <= Omega <= hi:
+        raise ValueError(f"`Omega` = {Omega!r} is outside the branch range [{lo:g}, {hi:g}].")
+    controls = {"Omega": Slider("forcing frequency Ω", Omega, lo, hi, (hi - lo) / 200)}
+    table = _orbit_table(system, branch)
+
+    def draw(axes, Omega):
+        draw_floquet_response(axes, Omega, system, branch, table)
+
+    return Figure(draw, controls, ncols=3, figsize=(12.0, 3.6), name="floquet_response_figure",
+                  lecture="Lecture 25 · 4.3")
+
+
+def draw_periodic_bifurcation(axes, gamma, system, branches, tables=None):
+    """Three panels along the branches of a forced orbit at the forcing cursor ``gamma``.
+
+    (a) the branches (amplitude of each orbit against the parameter; stable solid, unstable
+    dashed) with their special points and a cursor; (b) the multipliers of each orbit at
+    ``gamma`` (of its own map: T for the period-1 orbit, 2T for the doubled one); (c) the
+    orbits in the phase plane.
+    """
+    from ..plotting import STABLE, UNSTABLE
+    ax1, ax2, ax3 = axes
+    _unit_circle(ax2)
+    n_orbits = 0
+    if tables is None:
+        tables = [_orbit_table(system, br) for br in branches]
+    for br, tab, col in zip(branches, tables, _ORBIT_COLORS):
+        br.plot(ax=ax1, color=col, annotate=True)
+        for x, v, stable, mu in _orbits_at(br, tab, gamma, max_orbits=2):
+            n_orbits += 1
+            ax3.plot(x, v, color=col, **(STABLE if stable else UNSTABLE))
+            ax2.plot(mu.real, mu.imag, "x" if stable else "o", color=col, ms=8, mew=2,
+                     mfc="none")
+    ax1.axvline(gamma, color="tab:red", lw=0.9)
+    ax1.set_ylabel("amplitude")
+    ax2.set_title(f"multipliers at {branches[0].param} = {gamma:.4f}", fontsize="medium")
+    ax3.set_xlabel(system.states[0])
+    ax3.set_ylabel(system.states[1])
+    ax3.set_title(f"{n_orbits} periodic orbit(s)", fontsize="medium")
+    from matplotlib.ticker import MaxNLocator, NullLocator
+    for ax in axes:
+        ax.xaxis.set_major_locator(MaxNLocator(4))
+        ax.yaxis.set_major_locator(MaxNLocator(4))
+        ax.xaxis.set_minor_locator(NullLocator())
+        ax.yaxis.set_minor_locator(NullLocator())
+
+
+def periodic_bifurcation_figure(gamma=0.25, system=None, branches=None):
+    """Lecture 26 · 4.4: move the forcing of the two-well Duffing through period doubling.
+
+    Parameters: the forcing cursor ``gamma`` within the range of the branches.  ``system``
+    defaults to ``Duffing(delta=0.3, alpha=-1, beta=1, omega=1.2)`` and ``branches`` to its
+    in-well period-1 orbit continued over gamma in [0.2, 0.28] and the period-2 branch
+    switched onto at its period doubling (:func:`nvlib.switch_branch`), both with orbit
+    amplitudes; pass both to reuse branches already computed.  A redraw integrates the
+    orbits at the cursor only.  See :func:`draw_periodic_bifurcation`.
+    """
+    from ..continuation import continue_periodic_orbits, switch_branch
+    from ..models import Duffing
+    if system is None:
+        system = Duffing(delta=0.3, alpha=-1.0, beta=1.0, gamma=0.2, omega=1.2)
+    if branches is None:
+        br1 = continue_periodic_orbits(system, "gamma", [1.1, 0.4], (0.2, 0.28), ds=0.02,
+                                       ds_max=0.05, rtol=1e-8, atol=1e-10)
+        (pd,) = br1.special("period doubling")
+        br2 = switch_branch(system, br1, pd, ds=0.005, ds_max=0.02)
+        branches = (br1.with_orbit_amplitudes(system), br2.with_orbit_amplitudes(system))
+    branches = tuple(branches)
+    lo = min(float(b.lam.min()) for b in branches)
+    hi = max(float(b.lam.max()) for b in branches)
+    if not lo <= gamma <= hi:
+        raise ValueError(f"`gamma` = {gamma!r} is outside the branch range [{lo:g}, {hi:g}].")
+    controls = {"gamma": Slider(f"forcing {branches[0].param}", gamma, lo, hi, (hi - lo) / 200,
+                                readout_format=".4f")}
+    tables = [_orbit_table(system, br) for br in branches]
+
+    def draw(axes, gamma):
+        draw_periodic_bifurcation(axes, gamma, system, branches, tables)
+
+    return Figure(draw, controls, ncols=3, figsize=(12.0, 3.6),
+                  name="periodic_bifurcation_figure", lecture="Lecture 26 · 4.4")

@@ -8,7 +8,8 @@ from __future__ import annotations
 from .. import figures as _figures
 from .core import Explorer
 
-__all__ = ["trace_determinant_explorer", "bifurcation_explorer", "duffing_fold_explorer"]
+__all__ = ["trace_determinant_explorer", "bifurcation_explorer", "duffing_fold_explorer",
+           "floquet_response_explorer", "periodic_bifurcation_explorer"]
 
 
 def trace_determinant_explorer(c=0.5, k=1.0):
@@ -36,3 +37,23 @@ def duffing_fold_explorer(f=0.3, mu=0.1, alpha=1.0, f_max=0.6):
     figure and the arguments).
     """
     return Explorer(_figures.duffing_fold_figure(f=f, mu=mu, alpha=alpha, f_max=f_max))
+
+
+# ---- Lectures 25-26: periodic response ----
+def floquet_response_explorer(Omega=1.2, system=None, branch=None):
+    """Lecture 25 · 4.3: the Duffing response with a frequency cursor and its multipliers.
+
+    A slider over :func:`nvlib.figures.floquet_response_figure` (its docstring describes the
+    figure and the arguments).
+    """
+    return Explorer(_figures.floquet_response_figure(Omega=Omega, system=system, branch=branch))
+
+
+def periodic_bifurcation_explorer(gamma=0.25, system=None, branches=None):
+    """Lecture 26 · 4.4: move the forcing of the two-well Duffing through period doubling.
+
+    A slider over :func:`nvlib.figures.periodic_bifurcation_figure` (its docstring describes
+    the figure and the arguments).
+    """
+    return Explorer(_figures.periodic_bifurcation_figure(gamma=gamma, system=system,
+                                                         branches=branches))
