@@ -612,6 +612,45 @@ def _refine(tr, a, b, key, method, refine):
             raise _Failure("test function undefined")
         return v
 
+    if refine and key == "real" and np.isfinite(fa) and np.isfinite(fb) and fa * fb < 0 \
+            and S != 0:
+        # a branch point: the bordered corrector is singular at the point itself, so do
+        # not converge onto it -- bracket it by the Illinois method to 1e-3 of the segment,
+        # then interpolate linearly between the two (well-conditioned) bracketing points
+        try:
+            s_lo, g_lo, s_hi, g_hi, side = 0.0, fa, S, fb, 0
+            p_lo = p_hi = None
+            for _ in range(30):
+                if abs(s_hi - s_lo) <= 1e-3 * abs(S):
+                    break
+                s_new = s_lo - g_lo * (s_hi - s_lo) / (g_hi - g_lo)
+                s_new = min(max(s_new, min(s_lo, s_hi)), max(s_lo, s_hi))
+                q = point(s_new)
+                g = q.tests[key]
+                if not np.isfinite(g):
+                    raise _Failure("test function undefined")
+                if g * g_lo > 0:
+                    s_lo, g_lo, p_lo = s_new, g, q
+                    if side == -1:
+                        g_hi *= 0.5
+                    side = -1
+                else:
+                    s_hi, g_hi, p_hi = s_new, g, q
+                    if side == 1:
+                        g_lo *= 0.5
+                    side = 1
+            s_root = s_lo - g_lo * (s_hi - s_lo) / (g_hi - g_lo)
+            d = 1e-3 * abs(S)                  # two points well away from the singular one
+            p_lo, p_hi = point(s_root - d), point(s_root + d)
+            ga, gb = p_lo.tests[key], p_hi.tests[key]
+            if not ga * gb < 0:
+                raise _Failure("the test function has no sign change around its root")
+            th = ga / (ga - gb)
+            y = p_lo.y + th * (p_hi.y - p_lo.y)
+            Fu, _ = tr.jacobian(y[:n].copy(), float(y[n]))
+            return y, tr.spectrum(y[:n].copy(), float(y[n]), Fu), True
+        except (_Failure, ValueError, np.linalg.LinAlgError, ZeroDivisionError):
+            pass
     if refine and np.isfinite(fa) and np.isfinite(fb) and fa * fb <= 0 and S != 0:
         try:
             if fb == 0:
