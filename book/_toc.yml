@@ -40,6 +40,8 @@ parts:
       - file: modules/m4-stability-bifurcation
       - file: lectures/m4-stability-bifurcation/l23-stability-of-fixed-points
       - file: lectures/m4-stability-bifurcation/l24-bifurcation-of-fixed-points
+      - file: lectures/m4-stability-bifurcation/l25-stability-of-periodic-response
+      - file: lectures/m4-stability-bifurcation/l26-limit-cycles-and-bifurcation-of-periodic-response
   - caption: "Module 5 — Numerical techniques"
     chapters:
       - file: modules/m5-numerical-techniques
