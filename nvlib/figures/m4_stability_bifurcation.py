@@ -455,7 +455,9 @@ def draw_floquet_response(axes, Omega, system, branch, table=None):
     """
     from ..plotting import STABLE, UNSTABLE
     ax1, ax2, ax3 = axes
-    branch.plot(ax=ax1, color="k")
+    branch.plot(ax=ax1, color="k", annotate=False)
+    for sp in branch.special_points:
+        ax1.plot([sp.lam], [sp.amplitude], "o", color="k", mfc="white", ms=6, zorder=5)
     ax1.axvline(Omega, color="tab:red", lw=0.9)
     ax1.set_xlabel(f"forcing frequency {branch.param}")
     ax1.set_ylabel("amplitude")
@@ -529,7 +531,9 @@ def draw_periodic_bifurcation(axes, gamma, system, branches, tables=None):
     if tables is None:
         tables = [_orbit_table(system, br) for br in branches]
     for br, tab, col in zip(branches, tables, _ORBIT_COLORS):
-        br.plot(ax=ax1, color=col, annotate=True)
+        br.plot(ax=ax1, color=col, annotate=False)
+        for sp in br.special_points:
+            ax1.plot([sp.lam], [sp.amplitude], "o", color=col, mfc="white", ms=6, zorder=5)
         for x, v, stable, mu in _orbits_at(br, tab, gamma, max_orbits=2):
             n_orbits += 1
             ax3.plot(x, v, color=col, **(STABLE if stable else UNSTABLE))
