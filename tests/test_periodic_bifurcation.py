@@ -98,6 +98,25 @@ def test_subcritical_hopf_cycles_meet_at_a_cyclic_fold():
     assert br.u[0, -1] < 0.2                                      # back on the small cycle
 
 
+def test_limit_cycle_bad_input_raises_value_error_naming_the_argument():
+    vdp = nv.VanDerPol(eps=1.0)
+    with pytest.raises(ValueError, match="period_guess"):
+        nv.continue_limit_cycles(vdp, "eps", [2.0, 0.0], (0.5, 1.5), period_guess=None)
+    with pytest.raises(ValueError, match="period_guess"):
+        nv.continue_limit_cycles(vdp, "eps", [2.0, 0.0], (0.5, 1.5), period_guess=-1.0)
+    with pytest.raises(ValueError, match="state"):
+        nv.continue_limit_cycles(vdp, "eps", [2.0, 0.0], (0.5, 1.5), period_guess=6.6,
+                                 phase_index="w")
+    with pytest.raises(ValueError, match="continue_periodic_orbits"):
+        nv.continue_limit_cycles(nv.Duffing(gamma=0.1), "delta", [0.1, 0.0], (0.0, 1.0),
+                                 period_guess=6.3)
+    with pytest.raises(ValueError, match="continue_limit_cycles"):
+        nv.continue_periodic_orbits(vdp, "eps", [2.0, 0.0], (0.5, 1.5))
+    with pytest.raises(ValueError, match="stability"):
+        nv.continue_limit_cycles(vdp, "eps", [2.0, 0.0], (0.5, 1.5), period_guess=6.6,
+                                 stability=lambda u, lam: [0.0])
+
+
 def test_limit_cycle_start_off_the_cycle_is_reported():
     br = nv.continue_limit_cycles(nv.VanDerPol(eps=1.0), "eps", [0.0, 0.0], (0.5, 1.5),
                                   period_guess=6.6, phase_index="v")
@@ -203,9 +222,9 @@ def test_the_asymmetric_pair_are_mirror_images(symmetric_duffing):
 
 # -- Neimark-Sacker ---------------------------------------------------------------------
 def test_neimark_sacker_of_the_forced_van_der_pol_and_the_torus_frequency():
-    vdp = nv.ForcedVanDerPol(eps=0.2, F=0.4, Omega=1.05)
-    orb = nv.shoot(vdp, [-0.4, 2.5])
-    br = nv.continue_periodic_orbits(vdp, "Omega", orb.x0, (1.05, 1.2), ds=0.02, ds_max=0.05)
+    vdp = nv.ForcedVanDerPol(eps=0.2, F=0.4, Omega=1.08)
+    orb = nv.shoot(vdp, [-0.9, 2.0])
+    br = nv.continue_periodic_orbits(vdp, "Omega", orb.x0, (1.08, 1.16), ds=0.05, ds_max=0.15)
     (ns,) = br.special_points
     assert ns.kind == "neimark-sacker" and ns.refined
     mu = ns.eigenvalues
@@ -216,7 +235,8 @@ def test_neimark_sacker_of_the_forced_van_der_pol_and_the_torus_frequency():
     W = ns.lam + 0.01
     s = vdp.with_params(Omega=W)
     T = s.period
-    run = nv.simulate(s, ns.u, (0.0, 600 * T), t_eval=np.arange(200 * T, 600 * T, T / 16))
+    run = nv.simulate(s, ns.u, (0.0, 300 * T), t_eval=np.arange(1600, 4800) * (T / 16),
+                      rtol=1e-8, atol=1e-10)
     spec = nv.amplitude_spectrum(run.t, run["x"], window="hann")
     w, A = spec.omega, spec.amplitude
     away = np.abs(w - W) > 0.03
