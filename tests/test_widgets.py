@@ -47,6 +47,8 @@ EXPLORERS = {
     "trace_determinant": lambda w: w.trace_determinant_explorer(),
     "bifurcation": lambda w: w.bifurcation_explorer(),
     "duffing_fold": lambda w: w.duffing_fold_explorer(),
+    "floquet_response": lambda w: w.floquet_response_explorer(),
+    "periodic_bifurcation": lambda w: w.periodic_bifurcation_explorer(),
     "chaos_dashboard": lambda w: w.chaos_dashboard_explorer(
         survey=nv.figures.default_chaos_survey(n_values=21, n_record=32)),
 }
@@ -54,7 +56,8 @@ EXPLORERS = {
 #: The same small arguments for the figures (source text, run in a fresh interpreter).
 FIGURE_ARGS = {"energy": "nv.ConservativeSDOF.polynomial([0, 1, 0, -0.1]), (-6, 6), (-3, 3)",
                "basin": "n=30, t_span=20.0", "poincare": "n_points=100, n_transient=20",
-               "intrinsic_hb": "n_table=8", "generalized_averaging": "n_table=8"}
+               "intrinsic_hb": "n_table=8", "generalized_averaging": "n_table=8",
+               "chaos_dashboard": "survey=nv.figures.default_chaos_survey(n_values=21, n_record=32)"}
 
 
 def _widget_modules():
@@ -127,7 +130,7 @@ def test_explorers_redraw_and_render(name):
     assert box.children
 
 
-@pytest.mark.parametrize("module", [1, 2, 3, 5])
+@pytest.mark.parametrize("module", [1, 2, 3, 4, 5])
 def test_figures_render_without_ipywidgets(module):
     """Build and render every figure of a module in a fresh interpreter: no ipywidgets."""
     fmod = _figure_module(module)
