@@ -26,7 +26,7 @@ the way the critical multiplier leaves it names the bifurcation (Nayfeh & Balach
                           symmetry-breaking or transcritical bifurcation
 ``"-1"``                  a real multiplier at or beyond -1: period doubling (flip)
 ``"complex pair"``        a complex pair on or outside the circle: Neimark-Sacker (torus)
-``"unstable"``            multipliers not finite (the solution or its linearisation
+``"undefined"``           multipliers not finite (the solution or its linearisation
                           diverged), so no crossing can be named
 ========================  ==============================================================
 
@@ -48,7 +48,7 @@ __all__ = ["monodromy", "FloquetResult", "classify_multipliers", "CROSSINGS",
            "simulate_variational", "VariationalSolution"]
 
 #: The values :func:`classify_multipliers` returns.
-CROSSINGS = ("stable", "+1", "-1", "complex pair", "unstable")
+CROSSINGS = ("stable", "+1", "-1", "complex pair", "undefined")
 
 
 # ---------------------------------------------------------------------------------------
@@ -286,8 +286,8 @@ def classify_multipliers(mu, tol=1e-6, exclude_trivial=False):
         ``"stable"`` (every multiplier has :math:`\lvert\mu\rvert < 1 - \text{tol}`),
         ``"+1"`` (critical multiplier real and positive: cyclic fold, symmetry-breaking or
         transcritical bifurcation), ``"-1"`` (real and negative: period doubling),
-        ``"complex pair"`` (Neimark-Sacker) or ``"unstable"`` (a multiplier is not finite,
-        e.g. the linearisation overflowed).
+        ``"complex pair"`` (Neimark-Sacker) or ``"undefined"`` (a multiplier is NaN or
+        infinite: the linearisation failed or overflowed, so nothing can be said).
 
     Raises
     ------
@@ -312,7 +312,7 @@ def classify_multipliers(mu, tol=1e-6, exclude_trivial=False):
     mu = check_array("mu", np.atleast_1d(np.asarray(mu, dtype=complex)), ndim=1,
                      finite=False, dtype=complex)
     if not np.all(np.isfinite(mu)):
-        return "unstable"
+        return "undefined"
     if exclude_trivial:
         mu = np.delete(mu, _trivial_index(mu))
         if mu.size == 0:
@@ -364,7 +364,8 @@ class FloquetResult(Result):
     success : bool
         False when the integration escaped or failed; ``message`` says why.
     status : str
-        ``"completed"``, ``"escaped"`` or ``"failed"``.
+        ``"completed"``, ``"escaped"``, ``"failed"`` or (from :func:`monodromy`)
+        ``"not_closed"``: the start is not on a periodic orbit of a nonlinear system.
     message : str
     nfev : int
         Right-hand-side evaluations of the augmented system.
@@ -469,7 +470,7 @@ def _floquet_result(flow, autonomous, tol):
         M = np.full((n, n), np.nan)
         mu = np.full(n, np.nan + 0j)
         expo = mu.copy()
-        trivial, crossing, stable = None, "unstable", False
+        trivial, crossing, stable = None, "undefined", False
         success, status, message = False, flow.status, "no monodromy matrix: " + flow.message
     return FloquetResult(system=system, x0=np.array(x0, dtype=float), period=float(T),
                          t0=float(t0), monodromy=M, final_state=flow.final_state,
@@ -569,4 +570,30 @@ def monodromy(system, x0, period=None, *, t0=0.0, rtol=1e-10, atol=1e-12, autono
         autonomous = system.period is None
     flow = simulate_variational(system, x0, (t0, t0 + period), rtol=rtol, atol=atol,
                                 max_amplitude=max_amplitude)
-    return FloquetResult.from_solution(flow, bool(autonomous), tol)
+    result = FloquetResult.from_solution(flow, bool(autonomous), tol)
+    if result.success:
+        gap = float(np.max(np.abs(result.final_state - x0)))
+        if gap > 1e-6 * (1.0 + float(np.max(np.abs(x0)))) and \
+                not _linear_in_state(system, t0, x0, period):
+            import dataclasses
+            result = dataclasses.replace(
+                result, success=False, status="not_closed",
+                message=(f"x(t0 + T) differs from x0 by {gap:.3g}: x0 is not on a "
+                         f"{period:.6g}-periodic orbit, so these multipliers describe the "
+                         "linearisation along a transient, not an orbit's stability; start "
+                         "from a periodic state (nv.shoot, or the end of a long simulation)."))
+    return result
+
+
+def _linear_in_state(system, t0, x0, period):
+    """True when the Jacobian does not depend on the state (a linear system, e.g. Mathieu):
+    then the monodromy of the trivial orbit x = 0 comes out from any start."""
+    try:
+        for t in (t0, t0 + period / 3):
+            J1 = system.jacobian(t, x0)
+            J2 = system.jacobian(t, 2.0 * np.asarray(x0) + 1.0)
+            if not np.allclose(J1, J2, rtol=1e-8, atol=1e-10):
+                return False
+        return True
+    except Exception:                                          # noqa: BLE001 - be safe
+        return False

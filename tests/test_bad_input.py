@@ -197,3 +197,22 @@ def test_lyapunov_of_a_constant_series_is_flagged_not_nan():
     assert "constant" in repr(res)
     with pytest.raises(ValueError, match="`lag`"):
         nv.largest_lyapunov_exponent(np.random.default_rng(0).normal(size=500), lag=1.5)
+
+
+def test_monodromy_off_an_orbit_is_flagged_but_linear_systems_are_not():
+    forced = nv.Duffing(delta=0.1, gamma=0.3, omega=1.2)
+    off = nv.monodromy(forced, [5.0, 3.0])
+    assert off.status == "not_closed" and not off.success and "not on a" in off.message
+    settled = nv.simulate(forced, [0.0, 0.0], 300 * forced.period, n_points=2).final_state
+    orbit = nv.shoot(forced, settled)
+    assert orbit.status == "converged"
+    on = nv.monodromy(forced, orbit.x0)
+    assert on.success and on.status == "completed"
+    # Mathieu (linear): the monodromy of x = 0 comes out from any start, no flag
+    mathieu = nv.Hill(delta=1.0, eps1=-2.0, eps2=0.0, Omega=2.0)
+    assert nv.monodromy(mathieu, [1.0, 0.0]).success
+
+
+def test_classify_multipliers_of_nan_is_undefined_not_unstable():
+    assert nv.classify_multipliers([np.nan]) == "undefined"
+    assert nv.classify_multipliers([0.5, np.inf]) == "undefined"

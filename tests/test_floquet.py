@@ -161,8 +161,8 @@ def test_limit_cycle_multipliers_trivial_one_and_the_radial_one():
     ([1.0, 0.3], {"exclude_trivial": True}, "stable"),
     ([1.0, -1.2], {"exclude_trivial": True}, "-1"),
     ([1.0], {"exclude_trivial": True}, "stable"),
-    ([np.nan, 0.5], {}, "unstable"),
-    ([np.inf, 0.5], {}, "unstable"),
+    ([np.nan, 0.5], {}, "undefined"),
+    ([np.inf, 0.5], {}, "undefined"),
     ([0.9999999, 0.2], {}, "+1"),                        # within tol of the circle
     ([0.9999999, 0.2], {"tol": 1e-9}, "stable"),
 ])
@@ -187,7 +187,7 @@ def test_escape_is_reported_not_raised():
         warnings.simplefilter("error")
         fl = monodromy(blow_up, [1.0])
     assert not fl.success and fl.status == "escaped" and "escaped" in fl.message
-    assert fl.crossing == "unstable" and not fl.stable
+    assert fl.crossing == "undefined" and not fl.stable
     assert np.all(np.isnan(fl.multipliers))
 
 
