@@ -26,9 +26,10 @@ from .equilibria import (FIXED_POINT_GALLERY, FixedPoint, classify_eigenvalues,
                          find_fixed_point, find_fixed_points, linear_flow)
 from .linearity import SuperpositionTest, check_superposition
 from .basins import Basin, basin_of_attraction
-from .harmonic_balance import (FrequencyResponse, HarmonicBalanceResponse,
+from .harmonic_balance import (ForcedMDOF, FrequencyResponse, HarmonicBalanceResponse,
                                HarmonicBalanceSolution, duffing_frequency_response,
-                               harmonic_balance_response, solve_harmonic_balance)
+                               harmonic_balance_branch, harmonic_balance_response,
+                               solve_harmonic_balance)
 from .sweeps import Sweep, frequency_sweep, map_parameters
 from .maps import (DiscreteMap, HenonMap, HyperplaneMap, LogisticMap, MapModel, MapOrbit,
                    StroboscopicMap, poincare_section)

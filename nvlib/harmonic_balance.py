@@ -32,7 +32,7 @@ from .results import ResponseCurve, Result
 
 __all__ = ["duffing_frequency_response", "FrequencyResponse", "duffing_slow_flow_jacobian",
            "solve_harmonic_balance", "HarmonicBalanceSolution", "harmonic_balance_response",
-           "HarmonicBalanceResponse"]
+           "HarmonicBalanceResponse", "ForcedMDOF", "harmonic_balance_branch"]
 
 
 def duffing_slow_flow_jacobian(u, v, Omega, delta, alpha, beta):
@@ -277,8 +277,14 @@ _PREFERRED_FORCING = ("omega", "Omega", "Omega1", "Omega2")
 def _forcing_param(system, param):
     """Name of the forcing-frequency parameter (given, or found from ``system.period``)."""
     from .systems import System
+    if isinstance(system, ForcedMDOF):
+        if param not in (None, "Omega"):
+            raise ValueError(f"`param` of a ForcedMDOF's forcing frequency is 'Omega', got "
+                             f"{param!r}.")
+        return "Omega"
     if not isinstance(system, System):
-        raise ValueError(f"`system` must be an nvlib System, got {type(system).__name__}.")
+        raise ValueError(f"`system` must be an nvlib System or a ForcedMDOF, got "
+                         f"{type(system).__name__}.")
     params = system.params
     if param is not None:
         if param not in params:
@@ -301,143 +307,584 @@ def _forcing_param(system, param):
                      f"period {T:g} (candidates {cands}); pass `param`.")
 
 
-def _check_second_order(system):
-    """ValueError unless the system has states (u, v) with u' = v."""
-    if system.n_states != 2:
-        raise ValueError(f"`system` must be of second-order form with two states (u, v), "
-                         f"u' = v; {system.name} has {system.n_states} states.")
-    for t, x in ((0.3, (0.37, -0.61)), (1.7, (-1.3, 0.8))):
+def _square(name, A, n=None):
+    A = check_array(name, A, ndim=(0, 1, 2))
+    A = np.atleast_2d(A)
+    if A.shape[0] != A.shape[1]:
+        raise ValueError(f"`{name}` must be a square matrix, got shape {A.shape}.")
+    if n is not None and A.shape[0] != n:
+        raise ValueError(f"`{name}` has shape {A.shape} but `mass` is {n} x {n}: the "
+                         "matrices must all have the size of the number of degrees of freedom.")
+    return A
+
+
+class ForcedMDOF:
+    r"""A forced N-degree-of-freedom structure with a smooth nonlinear force,
+
+    .. math::
+
+        \mathbf M\ddot{\mathbf x} + \mathbf C\dot{\mathbf x} + \mathbf K\mathbf x
+        + \mathbf f_{nl}(\mathbf x, \dot{\mathbf x})
+        = A\,\mathrm{Re}\sum_{k=1}^{K}\mathbf F_k e^{ik\Omega t}.
+
+    Built by ``ForcedMDOF(mass, damping, stiffness, forcing, nonlinear_force=None,
+    nonlinear_jacobian=None, Omega=1.0, amplitude=1.0)``.  The frequency ``Omega`` (rad/s)
+    and the amplitude factor ``amplitude`` are its two parameters (``params``,
+    ``with_params``); harmonic balance continues in either.
+
+    Parameters
+    ----------
+    mass, damping, stiffness : array_like, shape (n, n)
+        M symmetric positive definite; C and K of the same size.
+    forcing : array_like, shape (n,) or (n, K), real or complex
+        Complex amplitude of harmonic k of Omega in column k - 1 (a real vector:
+        :math:`\mathbf F\cos\Omega t`; :math:`-i\mathbf F`: :math:`\mathbf F\sin\Omega t`).
+    nonlinear_force : callable, optional
+        ``f(x, v)`` with x, v of shape (n, N) (N time samples) returning (n, N);
+        vectorised numpy.
+    nonlinear_jacobian : callable, optional
+        ``(x, v) -> (df/dx, df/dv)``, each of shape (n, n, N) (or broadcastable);
+        central differences without it.
+    Omega : float
+        Forcing frequency in rad/s.
+    amplitude : float
+        Factor A of the forcing.
+    name : str
+
+    Examples
+    --------
+    A 2-DOF chain, cubic spring to ground at mass 1, forced at mass 1:
+
+    >>> import numpy as np, nvlib as nv
+    >>> chain = nv.ForcedMDOF(np.eye(2), 0.02 * np.eye(2), [[2, -1], [-1, 2]], [0.1, 0],
+    ...                       nonlinear_force=lambda x, v: np.array([0.5 * x[0]**3, 0 * x[1]]))
+    >>> chain.n_dof, chain.params
+    (2, {'Omega': 1.0, 'amplitude': 1.0})
+    """
+
+    def __init__(self, mass, damping, stiffness, forcing, nonlinear_force=None,
+                 nonlinear_jacobian=None, Omega=1.0, amplitude=1.0, name="ForcedMDOF"):
+        self.mass, self.damping, self.stiffness, self.forcing = mass, damping, stiffness, forcing
+        self.nonlinear_force, self.nonlinear_jacobian = nonlinear_force, nonlinear_jacobian
+        self.Omega, self.amplitude, self.name = Omega, amplitude, str(name)
+        self._validate()
+
+    def _validate(self):
+        M = _square("mass", self.mass)
+        n = M.shape[0]
+        if not np.allclose(M, M.T, rtol=1e-12, atol=1e-14 * np.max(np.abs(M))):
+            raise ValueError("`mass` must be symmetric (M = M^T).")
+        if np.any(np.linalg.eigvalsh(M) <= 0):
+            raise ValueError("`mass` must be positive definite.")
+        C = _square("damping", self.damping, n)
+        K = _square("stiffness", self.stiffness, n)
+        f = np.asarray(self.forcing)
+        if f.ndim == 1:
+            f = f[:, None]
+        if f.ndim != 2 or f.shape[0] != n or f.shape[1] < 1:
+            raise ValueError(f"`forcing` must have shape ({n},) or ({n}, K) (one column per "
+                             f"harmonic of Omega), got shape {np.shape(self.forcing)}.")
+        f = f.astype(complex)
+        if not np.all(np.isfinite(f)):
+            raise ValueError("`forcing` must be finite.")
+        for name, fn in (("nonlinear_force", self.nonlinear_force),
+                         ("nonlinear_jacobian", self.nonlinear_jacobian)):
+            if fn is not None and not callable(fn):
+                raise ValueError(f"`{name}` must be callable as {name}(x, v) or None.")
+        if self.nonlinear_force is not None:
+            x = np.zeros((n, 3))
+            q = np.asarray(self.nonlinear_force(x, x), dtype=float)
+            if np.broadcast_shapes(q.shape, (n, 3)) != (n, 3):
+                raise ValueError(f"`nonlinear_force(x, v)` must return shape (n, N) = ({n}, 3) "
+                                 f"for x of shape ({n}, 3), got {q.shape}.")
+        check_real("Omega", self.Omega, 0, low_open=True)
+        check_real("amplitude", self.amplitude)
+        self.mass, self.damping, self.stiffness, self.forcing = M, C, K, f
+        self.Omega, self.amplitude = float(self.Omega), float(self.amplitude)
+
+    def __repr__(self):
+        return (f"ForcedMDOF(n_dof={self.n_dof}, Omega={self.Omega:g}, "
+                f"amplitude={self.amplitude:g})")
+
+    @property
+    def n_dof(self):
+        """Number of degrees of freedom n."""
+        return self.mass.shape[0]
+
+    @property
+    def params(self):
+        """{"Omega": ..., "amplitude": ...}."""
+        return {"Omega": self.Omega, "amplitude": self.amplitude}
+
+    @property
+    def period(self):
+        """Forcing period 2 pi / Omega in s."""
+        return 2 * np.pi / self.Omega
+
+    @property
+    def states(self):
+        n = self.n_dof
+        return tuple(f"x{i + 1}" for i in range(n)) + tuple(f"v{i + 1}" for i in range(n))
+
+    def with_params(self, **changes):
+        """A copy with other ``Omega`` and/or ``amplitude``."""
+        bad = set(changes) - {"Omega", "amplitude"}
+        if bad:
+            raise ValueError(f"Unknown parameter(s) {sorted(bad)}; a ForcedMDOF has "
+                             "'Omega' and 'amplitude'.")
+        kw = dict(Omega=self.Omega, amplitude=self.amplitude)
+        kw.update(changes)
+        return ForcedMDOF(self.mass, self.damping, self.stiffness, self.forcing,
+                          self.nonlinear_force, self.nonlinear_jacobian, name=self.name, **kw)
+
+    def forcing_coefficients(self, H, nu=1):
+        """The forcing as (n, 2H + 1) Fourier coefficients on the harmonics of Omega / nu
+        (ValueError when ``H`` cannot represent it)."""
+        n, K = self.forcing.shape
+        used = [k for k in range(K) if np.any(self.forcing[:, k] != 0)]
+        top = (max(used) + 1) * nu if used else 0
+        if top > H:
+            raise ValueError(f"`forcing` acts on harmonic {max(used) + 1} of Omega, harmonic "
+                             f"{top} of Omega/{nu}, which `n_harmonics` = {H} cannot represent "
+                             f"(need n_harmonics >= {top}).")
+        F = np.zeros((n, 2 * H + 1))
+        for k in used:
+            j = (k + 1) * nu
+            F[:, 2 * j - 1] = self.forcing[:, k].real
+            F[:, 2 * j] = -self.forcing[:, k].imag
+        return F
+
+    def rule(self, t, x, p):
+        """First-order rule of the states (x_1..x_n, v_1..v_n) (vectorised)."""
+        n = self.n_dof
+        x = np.asarray(x, dtype=float)
+        X, V = x[:n], x[n:]
+        W, A = p.Omega, p.amplitude
+        k = np.arange(1, self.forcing.shape[1] + 1)
+        ph = np.multiply.outer(np.asarray(t, dtype=float), k * W)
+        e = np.exp(1j * ph)
+        f = A * np.real(e @ self.forcing.T)             # (..., n)
+        f = np.moveaxis(np.asarray(f), -1, 0)
+        if X.ndim > 1 and f.ndim == 1:
+            f = f[:, None]
+        rhs = f - self.stiffness @ X - self.damping @ V
+        if self.nonlinear_force is not None:
+            Xs = X if X.ndim > 1 else X[:, None]
+            Vs = V if V.ndim > 1 else V[:, None]
+            q = np.asarray(self.nonlinear_force(Xs, Vs), dtype=float)
+            q = np.broadcast_to(q, Xs.shape)
+            rhs = rhs - (q if X.ndim > 1 else q[:, 0])
+        return np.concatenate([V, np.linalg.solve(self.mass, rhs)])
+
+    def to_system(self):
+        """The same equations as an nvlib :class:`~nvlib.systems.System` with states
+        (x1..xn, v1..vn) and parameters Omega, amplitude (for shooting, simulation,
+        Floquet and continuation of periodic orbits)."""
+        from .systems import System
+        return System(self.rule, self.states, {"Omega": self.Omega, "amplitude": self.amplitude},
+                      name=self.name, period=lambda p: 2 * np.pi / p.Omega)
+
+
+def _second_order_layout(system):
+    """Position and velocity state indices (pos, vel) of a second-order system.
+
+    States come in pairs with x_i' = v_i (interleaved ``(x1, v1, x2, v2)`` or blocked
+    ``(x1, x2, v1, v2)``); ValueError otherwise."""
+    n_s = system.n_states
+    if n_s % 2 or n_s == 0:
+        raise ValueError(f"`system` must be of second-order form, states (x_i, v_i) with "
+                         f"x_i' = v_i; {system.name} has {n_s} states.")
+    rng = np.random.default_rng(7)
+    cand = None
+    for t in (0.3, 1.7):
+        x = rng.uniform(-1.3, 1.3, n_s)
         with np.errstate(all="ignore"):
-            f0 = np.asarray(system.rule(t, np.array(x), system.p)[0], dtype=float)
-        if not np.allclose(f0, x[1], rtol=1e-12, atol=1e-12):
-            raise ValueError(f"`system` must be of second-order form: the first state's rate "
-                             f"must equal the second state (u' = v), {system.name} is not.")
+            f = np.array([np.asarray(fi, dtype=float) for fi in system.rule(t, x, system.p)],
+                         dtype=float).ravel()
+        if f.shape != (n_s,):
+            break
+        pairs = {}
+        for j in range(n_s):
+            hit = [k for k in range(n_s) if k != j and abs(f[j] - x[k]) <= 1e-12]
+            if len(hit) == 1:
+                pairs[j] = hit[0]
+        cand = pairs if cand is None else {j: k for j, k in pairs.items() if cand.get(j) == k}
+    if cand is None or len(cand) != n_s // 2 or set(cand) & set(cand.values()):
+        raise ValueError(f"`system` must be of second-order form: the rate of each position "
+                         f"state must equal a velocity state (x_i' = v_i, u' = v); "
+                         f"{system.name} is not.")
+    pos = np.array(sorted(cand), dtype=int)
+    return pos, np.array([cand[j] for j in pos], dtype=int)
+
+
+def _check_second_order(system):
+    """ValueError unless the system has second-order form (kept for the 1-DOF API)."""
+    return _second_order_layout(system)
+
+
+class _RuleForce:
+    """q(t, x, v) = -g(t, x, v) of a second-order System x'' = g (the velocity rates).
+
+    When the rule depends on the forcing frequency Omega only through Omega t (checked
+    once), g on the scaled grid t_j = nu tau_j / Omega does not depend on Omega at all:
+    one system serves every frequency and dq/dOmega at fixed coefficients is zero.
+    Otherwise the system is rebuilt per frequency (a small cache) and dq/dOmega is a
+    central difference."""
+
+    def __init__(self, system, param, pos, vel, nu, N):
+        self.system, self.param, self.pos, self.vel = system, param, pos, vel
+        self.n, self.nu, self.N = len(pos), nu, N
+        self.tau = 2 * np.pi * np.arange(N) / N
+        W = float(system.params.get(param, 0.0)) if param is not None else 0.0
+        self.Omega_ref = W if W > 0 else 1.0
+        self.ref = system.with_params(**{param: self.Omega_ref}) if param is not None else system
+        self._variants = {}
+        self.jr = system.jacobian_function()
+        self.invariant = param is None or self._is_invariant()
+
+    def _is_invariant(self):
+        rng = np.random.default_rng(11)
+        X = rng.uniform(-1, 1, (self.n, self.N))
+        V = rng.uniform(-1, 1, (self.n, self.N))
+        W2 = 1.37 * self.Omega_ref
+        try:
+            a = self._g(self.ref, self.times(self.Omega_ref), X, V)
+            b = self._g(self.at(W2), self.times(W2), X, V)
+        except (ValueError, TypeError):          # a parameter range forbids W2
+            return False
+        return bool(np.allclose(a, b, rtol=1e-11, atol=1e-11 * (1 + np.max(np.abs(a)))))
+
+    def times(self, Omega):
+        return self.tau * (self.nu / Omega)
+
+    def at(self, Omega):
+        Omega = float(Omega)
+        s = self._variants.get(Omega)
+        if s is None:
+            if len(self._variants) > 16:
+                self._variants.clear()
+            s = self._variants[Omega] = self.system.with_params(**{self.param: Omega})
+        return s
+
+    def _sys_t(self, Omega):
+        if self.invariant:
+            return self.ref, self.times(self.Omega_ref)
+        return self.at(Omega), self.times(Omega)
+
+    def _state(self, X, V):
+        S = np.empty((2 * self.n, X.shape[-1]))
+        S[self.pos], S[self.vel] = X, V
+        return S
+
+    def _g(self, sys_, t, X, V):
+        S = self._state(X, V)
+        with np.errstate(all="ignore"):
+            try:
+                f = sys_.rule(t, S, sys_.p)
+                return np.array([np.broadcast_to(np.asarray(f[j], dtype=float), t.shape)
+                                 for j in self.vel])
+            except (TypeError, ValueError, IndexError):
+                out = np.empty((self.n, t.size))
+                for m in range(t.size):
+                    f = sys_.rule(t[m], S[:, m], sys_.p)
+                    out[:, m] = [float(f[j]) for j in self.vel]
+                return out
+
+    def value(self, Omega, X, V):
+        sys_, t = self._sys_t(Omega)
+        return -self._g(sys_, t, X, V)
+
+    def partials(self, Omega, X, V):
+        """(dq/dx, dq/dv), each (n, n, N)."""
+        sys_, t = self._sys_t(Omega)
+        n, N = self.n, t.size
+        if self.jr is not None:
+            try:
+                with np.errstate(all="ignore"):
+                    J = self.jr(t, self._state(X, V), sys_.p)
+                Qx, Qv = np.empty((n, n, N)), np.empty((n, n, N))
+                for i, r in enumerate(self.vel):
+                    for l in range(n):
+                        Qx[i, l] = -np.broadcast_to(np.asarray(J[r][self.pos[l]], dtype=float), (N,))
+                        Qv[i, l] = -np.broadcast_to(np.asarray(J[r][self.vel[l]], dtype=float), (N,))
+                return Qx, Qv
+            except (TypeError, ValueError, IndexError):
+                pass
+        Qx, Qv = np.empty((n, n, N)), np.empty((n, n, N))
+        for l in range(n):
+            for Y, out, which in ((X, Qx, 0), (V, Qv, 1)):
+                h = _EPS3 * np.maximum(1.0, np.abs(Y[l]))
+                Yp, Ym = Y.copy(), Y.copy()
+                Yp[l] += h
+                Ym[l] -= h
+                if which == 0:
+                    d = self._g(sys_, t, Yp, V) - self._g(sys_, t, Ym, V)
+                else:
+                    d = self._g(sys_, t, X, Yp) - self._g(sys_, t, X, Ym)
+                out[:, l] = -d / (2 * h)
+        return Qx, Qv
+
+    def explicit_dOmega(self, Omega, X, V):
+        """dq/dOmega at fixed samples (zero for an Omega t dependence), or None."""
+        if self.invariant:
+            return None
+        h = _EPS3 * max(1.0, abs(Omega))
+        return -(self._g(self.at(Omega + h), self.times(Omega + h), X, V)
+                 - self._g(self.at(Omega - h), self.times(Omega - h), X, V)) / (2 * h)
+
+
+class _MatrixForce:
+    """q = f_nl(x, v) of a :class:`ForcedMDOF` (no explicit time dependence)."""
+
+    invariant = True
+
+    def __init__(self, mdof):
+        self.mdof, self.n = mdof, mdof.n_dof
+
+    def value(self, Omega, X, V):
+        if self.mdof.nonlinear_force is None:
+            return np.zeros_like(X)
+        with np.errstate(all="ignore"):
+            q = np.asarray(self.mdof.nonlinear_force(X, V), dtype=float)
+        return np.broadcast_to(q, X.shape)
+
+    def partials(self, Omega, X, V):
+        n, N = X.shape
+        if self.mdof.nonlinear_force is None:
+            z = np.zeros((n, n, N))
+            return z, z
+        if self.mdof.nonlinear_jacobian is not None:
+            with np.errstate(all="ignore"):
+                jx, jv = self.mdof.nonlinear_jacobian(X, V)
+            return (np.broadcast_to(np.asarray(jx, dtype=float), (n, n, N)),
+                    np.broadcast_to(np.asarray(jv, dtype=float), (n, n, N)))
+        Qx, Qv = np.empty((n, n, N)), np.empty((n, n, N))
+        for l in range(n):
+            for Y, out, which in ((X, Qx, 0), (V, Qv, 1)):
+                h = _EPS3 * np.maximum(1.0, np.abs(Y[l]))
+                Yp, Ym = Y.copy(), Y.copy()
+                Yp[l] += h
+                Ym[l] -= h
+                d = (self.value(Omega, Yp, V) - self.value(Omega, Ym, V)) if which == 0 else \
+                    (self.value(Omega, X, Yp) - self.value(Omega, X, Ym))
+                out[:, l] = d / (2 * h)
+        return Qx, Qv
+
+    def explicit_dOmega(self, Omega, X, V):
+        return None
 
 
 class _AFT:
-    """Residual and Jacobian of the harmonic-balance equations of u'' = g(t, u, u')."""
+    r"""Residual, Jacobian and frequency derivative of the balance of N degrees of freedom,
+
+    .. math:: \mathbf M\ddot{\mathbf x} + \mathbf C\dot{\mathbf x} + \mathbf K\mathbf x
+              + \mathbf q(t, \mathbf x, \dot{\mathbf x}) - s\,\mathbf f(t) = \mathbf 0,
+
+    with x_i = sum_k a_ik cos k tau + b_ik sin k tau, tau = omega t, omega = Omega/nu.
+    The unknowns are DOF-major: z = [Z_0, Z_1, ...], Z_i = [c0, a1, b1, ..., aH, bH] of
+    DOF i.  The basis is sampled on tau (independent of Omega): the linear part is the
+    exact block operator omega^2 M (x) D^2 + omega C (x) D + K (x) I, the nonlinear part
+    goes through the time samples (AFT) with the projection P; the same pieces give the
+    Jacobian, d/dOmega and Hill's matrices without rebuilding anything.
+    """
 
     def __init__(self, system, param, H, nu, N):
         self.system, self.param, self.H, self.nu, self.N = system, param, H, nu, N
+        L = self.L = 2 * H + 1
+        if isinstance(system, ForcedMDOF):
+            self.force = _MatrixForce(system)
+            n = self.n = system.n_dof
+            self.mass, self.damping, self.stiffness = system.mass, system.damping, system.stiffness
+            self.fhat = system.forcing_coefficients(H, nu)
+            self.scale = system.amplitude
+            self.pos = self.vel = None
+        else:
+            self.pos, self.vel = _second_order_layout(system)
+            n = self.n = len(self.pos)
+            self.force = _RuleForce(system, param, self.pos, self.vel, nu, N)
+            self.mass, self.damping = np.eye(n), np.zeros((n, n))
+            self.stiffness = np.zeros((n, n))
+            self.fhat = np.zeros((n, L))
+            self.scale = 0.0
+        self.M = n * L                       # number of unknowns (2H + 1 for one DOF)
         self.k = np.arange(H + 1)
-        self.M = 2 * H + 1
+        tau = 2 * np.pi * np.arange(N) / N
+        ph = np.outer(tau, self.k[1:])
+        E = np.empty((N, L))
+        E[:, 0] = 1.0
+        E[:, 1::2], E[:, 2::2] = np.cos(ph), np.sin(ph)
+        D = np.zeros((L, L))                 # d/dtau on the coefficients
+        for k in range(1, H + 1):
+            D[2 * k - 1, 2 * k] = k          # a_k' = k b_k
+            D[2 * k, 2 * k - 1] = -k         # b_k' = -k a_k
+        P = (2.0 / N) * E.T
+        P[0] *= 0.5
+        self.E, self.D, self.P, self.E1 = E, D, P, E @ D
+        self.EP = (P, self.E, self.E1)
+        D2 = D @ D
+        self.Km = np.kron(self.mass, D2)
+        self.Kc = np.kron(self.damping, D)
+        self.Kk = np.kron(self.stiffness, np.eye(L))
+        self.Im = np.kron(self.mass, np.eye(L))
+        self.Km1 = np.kron(self.mass, D)
+        self.Ic = np.kron(self.damping, np.eye(L))
+        self._last = (None, None, None)
         self._variant = (None, None)
-        self._grid = (None, None)
         self.nfev = 0
 
+    # -- systems at a frequency ----------------------------------------------------------
     def at(self, Omega):
         if self._variant[0] != Omega:
             self._variant = (Omega, self.system.with_params(**{self.param: float(Omega)}))
         return self._variant[1]
 
-    def grid(self, Omega):
-        """Time samples and the basis (value, rate, acceleration) at one Omega."""
-        if self._grid[0] != Omega:
-            w = Omega / self.nu
-            t = np.arange(self.N) * (2 * np.pi / w) / self.N
-            kw = w * self.k[1:]
-            ph = np.outer(t, kw)
-            c, s = np.cos(ph), np.sin(ph)
-            E = np.empty((self.N, self.M))
-            E1 = np.zeros((self.N, self.M))
-            E[:, 0] = 1.0
-            E[:, 1::2], E[:, 2::2] = c, s
-            E1[:, 1::2], E1[:, 2::2] = -kw * s, kw * c
-            E2 = np.zeros((self.N, self.M))
-            E2[:, 1::2], E2[:, 2::2] = -kw**2 * c, -kw**2 * s
-            P = (2.0 / self.N) * E.T
-            P[0] *= 0.5
-            self._grid = (Omega, (t, w, E, E1, E2, P))
-        return self._grid[1]
-
-    def spectrum(self, z, w):
-        """Complex one-sided spectra (rfft convention) of u, u', u''."""
-        C = np.zeros(self.N // 2 + 1, dtype=complex)
-        C[0] = self.N * z[0]
-        C[1:self.H + 1] = 0.5 * self.N * (z[1::2] - 1j * z[2::2])
-        iw = 1j * w * np.arange(C.size)
-        return C, iw * C, iw**2 * C
-
-    def _acc(self, sys_, t, u, v):
-        with np.errstate(all="ignore"):
-            try:
-                g = sys_.rule(t, np.array([u, v]), sys_.p)[1]
-                return np.broadcast_to(np.asarray(g, dtype=float), u.shape).copy()
-            except (TypeError, ValueError, IndexError):
-                return np.array([float(sys_.rule(ti, np.array([ui, vi]), sys_.p)[1])
-                                 for ti, ui, vi in zip(t, u, v)])
+    # -- the balance -------------------------------------------------------------------
+    def samples(self, z, Omega):
+        w = Omega / self.nu
+        Z = z.reshape(self.n, self.L)
+        return Z, Z @ self.E.T, w * (Z @ self.E1.T), w
 
     def residual(self, z, Omega):
-        sys_ = self.at(Omega)
-        t, w, *_ = self.grid(Omega)
-        C, C1, C2 = self.spectrum(z, w)
-        u, v, acc = (np.fft.irfft(X, n=self.N) for X in (C, C1, C2))
-        r = acc - self._acc(sys_, t, u, v)
+        """(R, X, V): the balance residual and the displacement/velocity samples (n, N)."""
+        Z, X, V, w = self.samples(z, Omega)
+        Q = self.force.value(Omega, X, V)
         self.nfev += 1
-        R = np.fft.rfft(r)[:self.H + 1]
-        out = np.empty(self.M)
-        out[0] = R[0].real / self.N
-        out[1::2] = 2.0 * R[1:].real / self.N
-        out[2::2] = -2.0 * R[1:].imag / self.N
-        return out, u, v
+        R = (w * w) * (self.Km @ z) + w * (self.Kc @ z) + self.Kk @ z + (Q @ self.P.T).ravel()
+        if self.scale:
+            R -= self.scale * self.fhat.ravel()
+        return R, X, V
 
-    def partials(self, sys_, t, u, v):
-        """(dg/du, dg/dv) at the samples: analytic Jacobian if any, else differences."""
-        jr = sys_.jacobian_function()
-        if jr is not None:
-            try:
-                with np.errstate(all="ignore"):
-                    row = jr(t, np.array([u, v]), sys_.p)[1]
-                gu = np.broadcast_to(np.asarray(row[0], dtype=float), u.shape)
-                gv = np.broadcast_to(np.asarray(row[1], dtype=float), u.shape)
-                return gu, gv
-            except (TypeError, ValueError, IndexError):
-                pass
-        hu = _EPS3 * np.maximum(1.0, np.abs(u))
-        hv = _EPS3 * np.maximum(1.0, np.abs(v))
-        gu = (self._acc(sys_, t, u + hu, v) - self._acc(sys_, t, u - hu, v)) / (2 * hu)
-        gv = (self._acc(sys_, t, u, v + hv) - self._acc(sys_, t, u, v - hv)) / (2 * hv)
-        return gu, gv
+    def _galerkin(self, Qa, B):
+        """Blocks P diag(Qa[i, l]) B as one (nL, nL) matrix."""
+        n, L = self.n, self.L
+        G = (self.P[None, None] * Qa[:, :, None, :]) @ B
+        return G.transpose(0, 2, 1, 3).reshape(n * L, n * L)
 
-    def jacobian(self, z, Omega, u=None, v=None):
-        sys_ = self.at(Omega)
-        t, w, E, E1, E2, P = self.grid(Omega)
-        if u is None:
-            u, v = E @ z, E1 @ z
-        gu, gv = self.partials(sys_, t, u, v)
-        return P @ (E2 - gu[:, None] * E - gv[:, None] * E1)
+    def jacobian(self, z, Omega, X=None, V=None, with_Omega=False):
+        """R_z (and, with ``with_Omega``, [R_z | R_Omega]) at (z, Omega), analytically."""
+        w = Omega / self.nu
+        Z = z.reshape(self.n, self.L)
+        if X is None:
+            X, V = Z @ self.E.T, w * (Z @ self.E1.T)
+        Qx, Qv = self.force.partials(Omega, X, V)
+        J = (w * w) * self.Km + w * self.Kc + self.Kk
+        J = J + self._galerkin(Qx, self.E) + w * self._galerkin(Qv, self.E1)
+        self._last = (z.copy(), Omega, (Qx, Qv))
+        if not with_Omega:
+            return J
+        V1 = Z @ self.E1.T                                    # dV/domega
+        dQ = np.einsum("ilt,lt->it", Qv, V1)
+        ex = self.force.explicit_dOmega(Omega, X, V)
+        dR = ((2 * w * (self.Km @ z) + self.Kc @ z + (dQ @ self.P.T).ravel()) / self.nu)
+        if ex is not None:
+            dR = dR + (ex @ self.P.T).ravel()
+        return np.column_stack([J, dR])
 
     def fun_and_jac(self, Omega):
         def fj(z):
-            r, u, v = self.residual(z, Omega)
-            return r, self.jacobian(z, Omega, u, v)
+            r, X, V = self.residual(z, Omega)
+            return r, self.jacobian(z, Omega, X, V)
         return fj
+
+    # -- Hill's method -----------------------------------------------------------------
+    def hill(self, z, Omega, J=None):
+        r"""Floquet exponents of the balance solution by Hill's method.
+
+        Returns (exponents (2n,), all eigenvalues, centre index of each)."""
+        w = Omega / self.nu
+        Z = z.reshape(self.n, self.L)
+        X, V = Z @ self.E.T, w * (Z @ self.E1.T)
+        Qx, Qv = self.force.partials(Omega, X, V)
+        if J is None:
+            J = ((w * w) * self.Km + w * self.Kc + self.Kk + self._galerkin(Qx, self.E)
+                 + w * self._galerkin(Qv, self.E1))
+        D1 = 2 * w * self.Km1 + self.Ic + self._galerkin(Qv, self.E)
+        return _hill_exponents(J, D1, self.Im, self.n, self.H, w)
+
+
+def _hill_exponents(D0, D1, D2, n, H, w):
+    r"""Physical Floquet exponents of (lam^2 D2 + lam D1 + D0) p = 0.
+
+    The 2 n (2H + 1) eigenvalues of the truncated Hill problem are, up to truncation
+    error, the 2n Floquet exponents and their copies shifted by i k omega (the same
+    solution written with another Fourier index origin).  Of each family we keep the
+    member whose eigenvector is **centred**: the mean harmonic index
+    m = sum_k k (|p_{+k}|^2 - |p_{-k}|^2) / sum |p|^2 of its complex-exponential
+    coefficients is the smallest in magnitude (a copy shifted by i k omega has its
+    eigenvector shifted by -k).  Centred eigenvectors are the ones the truncation
+    resolves best; the criterion does not care how large the imaginary part is (a
+    Floquet exponent near i omega_0 with omega_0 > omega/2 is still picked correctly,
+    where "smallest |Im|" would pick a less accurate copy).  Exponents already picked
+    are not picked again as a copy (lam - lam' a non-zero multiple of i omega): near a
+    period doubling both members of a pair have |Im| = omega/2 and a plain ranking could
+    take one multiplier twice.
+    """
+    m = D0.shape[0]
+    Dinv = np.linalg.inv(D2)
+    A = np.zeros((2 * m, 2 * m))
+    A[:m, m:] = np.eye(m)
+    A[m:, :m] = -Dinv @ D0
+    A[m:, m:] = -Dinv @ D1
+    lam, vec = np.linalg.eig(A)
+    p = vec[:m].reshape(n, 2 * H + 1, 2 * m)
+    c0 = np.abs(p[:, 0]) ** 2
+    a, b = p[:, 1::2], p[:, 2::2]
+    wp = np.abs(a - 1j * b) ** 2 / 4
+    wm = np.abs(a + 1j * b) ** 2 / 4
+    k = np.arange(1, H + 1)[None, :, None]
+    tot = c0.sum(0) + wp.sum((0, 1)) + wm.sum((0, 1))
+    centre = (k * (wp - wm)).sum((0, 1)) / np.where(tot > 0, tot, 1.0)
+    order = np.lexsort((np.abs(lam.imag), np.abs(centre)))
+    picked = []
+    for j in order:
+        lj = lam[j]
+        dup = False
+        for q in picked:
+            s = (lj - lam[q]).imag / w
+            r = round(s)
+            if r != 0 and abs(s - r) < 1e-6 and abs((lj - lam[q]).real) < 1e-6 * (1 + abs(lj)):
+                dup = True
+                break
+        if not dup:
+            picked.append(j)
+        if len(picked) == 2 * n:
+            break
+    ex = lam[picked]
+    # fold each exponent into the strip |Im| <= omega/2 (same multiplier)
+    ex = ex - 1j * w * np.round(ex.imag / w)
+    return ex[np.lexsort((ex.imag, -ex.real))], lam, centre
 
 
 _EPS3 = np.finfo(float).eps ** (1 / 3)
 
 
-def _coefficient_vector(x0, H, nu, name="x0"):
-    """Initial coefficients of length 2H+1 from an array or a HarmonicBalanceSolution."""
-    M = 2 * H + 1
+def _coefficient_vector(x0, H, nu, name="x0", n=1):
+    """Initial coefficients, n (2H + 1) of them (DOF-major), from an array (flat or
+    (n, 2H + 1)) or a HarmonicBalanceSolution (padded/truncated, subharmonics remapped)."""
+    L = 2 * H + 1
     if x0 is None:
-        return np.zeros(M)
+        return np.zeros(n * L)
     if isinstance(x0, HarmonicBalanceSolution):
         if nu % x0.subharmonic:
             raise ValueError(f"`{name}`: a solution with subharmonic={x0.subharmonic} cannot "
                              f"seed subharmonic={nu} (it must divide it).")
+        if x0.n_dof != n:
+            raise ValueError(f"`{name}`: a solution with {x0.n_dof} degrees of freedom cannot "
+                             f"seed a system with {n}.")
         m = nu // x0.subharmonic
-        z = np.zeros(M)
-        z[0] = x0.coefficients[0]
+        C = np.asarray(x0.coefficients).reshape(n, -1)
+        Z = np.zeros((n, L))
+        Z[:, 0] = C[:, 0]
         for k in range(1, x0.n_harmonics + 1):
             if k * m <= H:
-                z[2 * k * m - 1:2 * k * m + 1] = x0.coefficients[2 * k - 1:2 * k + 1]
-        return z
-    z = check_array(name, x0, ndim=1)
-    if z.size != M:
-        raise ValueError(f"`{name}` must hold 2 n_harmonics + 1 = {M} Fourier coefficients "
-                         f"[c0, a1, b1, ..., a{H}, b{H}], got shape {z.shape}.")
-    return z.copy()
+                Z[:, 2 * k * m - 1:2 * k * m + 1] = C[:, 2 * k - 1:2 * k + 1]
+        return Z.ravel()
+    z = check_array(name, x0, ndim=(1, 2))
+    if z.size != n * L:
+        what = (f"2 n_harmonics + 1 = {L} Fourier coefficients [c0, a1, b1, ..., a{H}, b{H}]"
+                if n == 1 else f"n_dof x (2 n_harmonics + 1) = {n} x {L} Fourier coefficients")
+        raise ValueError(f"`{name}` must hold {what}, got shape {z.shape}.")
+    return z.ravel().copy()
 
 
 def _check_hb_args(n_harmonics, subharmonic, n_time):
@@ -454,9 +901,11 @@ def _check_hb_args(n_harmonics, subharmonic, n_time):
     if n_time is None:
         N = max(64, 8 * (H + 1))
     else:
-        N = check_real("n_time", n_time, 4 * H + 2)
-        if N != int(N):
-            raise ValueError(f"`n_time` must be an integer >= 4 n_harmonics + 2, got {n_time!r}.")
+        N = check_real("n_time", n_time)
+        if N != int(N) or N < 4 * H + 2:
+            raise ValueError(f"`n_time` = {n_time!r} must be an integer >= 4 n_harmonics + 2 = "
+                             f"{4 * H + 2}: fewer time samples alias the harmonics of a cubic "
+                             f"term (N > (degree + 1) H is needed).")
         N = int(N)
     return H, nu, N
 
@@ -468,11 +917,13 @@ class HarmonicBalanceSolution(Result):
     .. math::
 
         u(t) = c_0 + \sum_{k=1}^{H}\bigl[a_k\cos(k\omega t) + b_k\sin(k\omega t)\bigr],
-        \qquad \omega = \Omega/\nu.
+        \qquad \omega = \Omega/\nu,
+
+    one such series per degree of freedom.
 
     Attributes
     ----------
-    system : System
+    system : System or ForcedMDOF
         The system at the forcing frequency ``Omega``.
     Omega : float
         Forcing frequency in rad/s.
@@ -480,11 +931,11 @@ class HarmonicBalanceSolution(Result):
         H, the highest harmonic of the base frequency :math:`\omega = \Omega/\nu`.
     subharmonic : int
         :math:`\nu`: the period is :math:`\nu\,2\pi/\Omega` (1 for a harmonic response).
-    coefficients : ndarray, shape (2H + 1,)
-        :math:`[c_0, a_1, b_1, \dots, a_H, b_H]`.
-    harmonic_amplitudes : ndarray, shape (H + 1,)
+    coefficients : ndarray, shape (2H + 1,), or (n_dof, 2H + 1) for several DOFs
+        :math:`[c_0, a_1, b_1, \dots, a_H, b_H]` (of each DOF).
+    harmonic_amplitudes : ndarray, shape (H + 1,) or (n_dof, H + 1)
         :math:`\lvert c_0\rvert` and :math:`\sqrt{a_k^2 + b_k^2}`.
-    max_amplitude : float
+    max_amplitude : float, or ndarray (n_dof,)
         :math:`\max_t \lvert u(t)\rvert` (largest sample refined by Newton on u' = 0).
     success : bool
     status : str
@@ -494,11 +945,13 @@ class HarmonicBalanceSolution(Result):
     residual_norm : float
         :math:`\max_i\lvert R_i\rvert` of the balance equations at the solution.
     nfev : int
-        Residual evaluations (each one inverse FFT, one vector-field call, one FFT).
+        Residual evaluations.
     n_time : int
         Time samples per period of the AFT scheme.
     param : str
         Name of the forcing-frequency parameter.
+    n_dof : int
+        Number of degrees of freedom.
     """
 
     system: object
@@ -516,56 +969,89 @@ class HarmonicBalanceSolution(Result):
     n_time: int
     param: str
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
+    n_dof: int = 1
 
     def __repr__(self):
+        mx = np.atleast_1d(self.max_amplitude)
         return (f"HarmonicBalanceSolution({self.param}={self.Omega:.6g}, H={self.n_harmonics}"
+                + (f", {self.n_dof} DOF" if self.n_dof > 1 else "")
                 + (f", period {self.subharmonic}T" if self.subharmonic > 1 else "")
-                + f", max |u| = {self.max_amplitude:.6g}, status={self.status!r})")
+                + f", max |u| = {', '.join(f'{m:.6g}' for m in mx)}, status={self.status!r})")
 
     @property
     def period(self):
         """Period of the solution in s, :math:`\\nu\\,2\\pi/\\Omega`."""
         return self.subharmonic * 2 * np.pi / self.Omega
 
+    def _Z(self):
+        return np.asarray(self.coefficients).reshape(self.n_dof, -1)
+
+    def _out(self, a):
+        return a[0] if self.n_dof == 1 else a
+
     @property
     def constant(self):
-        """c0, the mean value."""
-        return float(self.coefficients[0])
+        """c0, the mean value (one per DOF for several)."""
+        c = self._Z()[:, 0].copy()
+        return float(c[0]) if self.n_dof == 1 else c
 
     @property
     def cos(self):
-        """a_k, k = 1..H."""
-        return self.coefficients[1::2].copy()
+        """a_k, k = 1..H (shape (n_dof, H) for several DOFs)."""
+        return self._out(self._Z()[:, 1::2].copy())
 
     @property
     def sin(self):
-        """b_k, k = 1..H."""
-        return self.coefficients[2::2].copy()
+        """b_k, k = 1..H (shape (n_dof, H) for several DOFs)."""
+        return self._out(self._Z()[:, 2::2].copy())
 
     def amplitude(self, k=1):
-        """Amplitude of harmonic k (frequency k Omega / subharmonic); k = 0 gives abs(c0)."""
+        """Amplitude of harmonic k (frequency k Omega / subharmonic); k = 0 gives abs(c0);
+        one per DOF for several."""
         k = int(check_real("k", k, 0, self.n_harmonics))
-        return float(self.harmonic_amplitudes[k])
+        a = np.asarray(self.harmonic_amplitudes).reshape(self.n_dof, -1)[:, k]
+        return float(a[0]) if self.n_dof == 1 else a.copy()
 
     def evaluate(self, t, derivative=0):
-        """u(t) (``derivative=0``), u'(t) (1) or u''(t) (2) at times ``t`` in s."""
+        """u(t) (``derivative=0``), u'(t) (1) or u''(t) (2) at times ``t`` in s; shape of
+        ``t``, with a leading DOF axis for several DOFs."""
         if derivative not in (0, 1, 2):
             raise ValueError(f"`derivative` must be 0, 1 or 2, got {derivative!r}.")
         t = np.asarray(t, dtype=float)
         w = self.Omega / self.subharmonic
         kw = w * np.arange(1, self.n_harmonics + 1)
         ph = np.multiply.outer(t, kw)
-        a, b = self.cos, self.sin
-        if derivative == 0:
-            return self.constant + np.cos(ph) @ a + np.sin(ph) @ b
-        if derivative == 1:
-            return np.cos(ph) @ (kw * b) - np.sin(ph) @ (kw * a)
-        return -(np.cos(ph) @ (kw**2 * a) + np.sin(ph) @ (kw**2 * b))
+        Z = self._Z()
+        out = []
+        for z in Z:
+            a, b = z[1::2], z[2::2]
+            if derivative == 0:
+                out.append(z[0] + np.cos(ph) @ a + np.sin(ph) @ b)
+            elif derivative == 1:
+                out.append(np.cos(ph) @ (kw * b) - np.sin(ph) @ (kw * a))
+            else:
+                out.append(-(np.cos(ph) @ (kw**2 * a) + np.sin(ph) @ (kw**2 * b)))
+        return out[0] if self.n_dof == 1 else np.array(out)
+
+    def _layout(self):
+        if isinstance(self.system, ForcedMDOF):
+            n = self.n_dof
+            return np.arange(n), np.arange(n, 2 * n)
+        return _second_order_layout(self.system)
 
     @property
     def state0(self):
-        """(u(0), u'(0)): the state at t = 0, e.g. a guess for :func:`nvlib.shoot`."""
-        return np.array([float(self.evaluate(0.0)), float(self.evaluate(0.0, 1))])
+        """The state at t = 0 in the system's state order (u(0), u'(0) for one DOF), e.g.
+        a guess for :func:`nvlib.shoot`."""
+        pos, vel = self._layout()
+        x = np.empty(2 * self.n_dof)
+        x[pos] = np.atleast_1d(self.evaluate(0.0))
+        x[vel] = np.atleast_1d(self.evaluate(0.0, 1))
+        return x
+
+    def ode_system(self):
+        """The system as an nvlib System (``to_system()`` of a ForcedMDOF)."""
+        return _ode_of(self.system)
 
     def floquet(self, rtol=1e-9, atol=1e-11):
         """Floquet multipliers of the orbit through :attr:`state0` (one period integrated).
@@ -578,20 +1064,40 @@ class HarmonicBalanceSolution(Result):
         key = (rtol, atol)
         if key not in self._cache:
             from .floquet import monodromy
-            self._cache[key] = monodromy(self.system, self.state0, self.period, rtol=rtol,
+            self._cache[key] = monodromy(self.ode_system(), self.state0, self.period, rtol=rtol,
                                          atol=atol, autonomous=False)
         return self._cache[key]
 
+    def hill(self):
+        """Floquet exponents by Hill's method from the balance Jacobian (no integration),
+        shape (2 n_dof,); see :func:`harmonic_balance_response`."""
+        if "hill" not in self._cache:
+            aft = _AFT(self.system, self.param, self.n_harmonics, self.subharmonic,
+                       self.n_time)
+            self._cache["hill"] = aft.hill(np.asarray(self.coefficients, float).ravel(),
+                                           self.Omega)[0]
+        return self._cache["hill"].copy()
+
     def plot(self, ax=None, periods=1.0, n_points=400, **kwargs):
-        """Draw u(t) over ``periods`` periods; returns the list of lines."""
+        """Draw u(t) (every DOF) over ``periods`` periods; returns the list of lines."""
         from .plotting import get_ax
         ax = get_ax(ax)
         t = np.linspace(0.0, periods * self.period, int(n_points))
         kwargs.setdefault("label", f"harmonic balance, H = {self.n_harmonics}")
-        lines = ax.plot(t, self.evaluate(t), **kwargs)
+        y = np.atleast_2d(self.evaluate(t))
+        lines = []
+        lab = kwargs.pop("label")
+        for i, yi in enumerate(y):
+            lines += ax.plot(t, yi, label=lab if self.n_dof == 1 else f"{lab}, x{i + 1}",
+                             **kwargs)
         ax.set_xlabel("t")
-        ax.set_ylabel(self.system.states[0])
+        ax.set_ylabel("x" if self.n_dof > 1 or isinstance(self.system, ForcedMDOF)
+                      else self.system.states[0])
         return lines
+
+
+def _ode_of(system):
+    return system.to_system() if isinstance(system, ForcedMDOF) else system
 
 
 def _max_abs(z, H, nu, Omega):
@@ -622,21 +1128,40 @@ def _harmonic_amplitudes(z):
     return np.concatenate([[abs(z[0])], np.hypot(z[1::2], z[2::2])])
 
 
+def _solution(aft, Omega, z, success, status, msg, res):
+    n, H, nu = aft.n, aft.H, aft.nu
+    Z = z.reshape(n, -1)
+    finite = np.all(np.isfinite(z))
+    amps = np.array([_harmonic_amplitudes(r) for r in Z])
+    mx = np.array([_max_abs(r, H, nu, Omega) if finite else np.nan for r in Z])
+    one = n == 1
+    return HarmonicBalanceSolution(
+        system=aft.at(Omega), Omega=float(Omega), n_harmonics=H, subharmonic=nu,
+        coefficients=z if one else Z, harmonic_amplitudes=amps[0] if one else amps,
+        max_amplitude=float(mx[0]) if one else mx, success=success, status=status,
+        message=msg, residual_norm=res, nfev=aft.nfev, n_time=aft.N, param=aft.param,
+        n_dof=n)
+
+
 def solve_harmonic_balance(system, Omega=None, n_harmonics=5, x0=None, *, param=None,
-                     subharmonic=1, n_time=None, tol=1e-10, max_iter=200):
+                           subharmonic=1, n_time=None, tol=1e-10, max_iter=200):
     r"""Periodic response of a forced oscillator by multi-harmonic balance (AFT).
 
-    For a periodically forced system in second-order form, states :math:`(u, v)` with
-    :math:`\dot u = v`, :math:`\dot v = g(t, u, v)` (e.g. :class:`~nvlib.models.Duffing`,
-    g = gamma cos(Omega t) - delta v - alpha u - beta u^3), the truncated Fourier series
+    For a periodically forced system in second-order form -- states :math:`(u, v)` with
+    :math:`\dot u = v`, :math:`\dot v = g(t, u, v)` (e.g. :class:`~nvlib.models.Duffing`),
+    states in pairs :math:`(x_i, v_i)` for several degrees of freedom (e.g.
+    :class:`~nvlib.models.TunedAbsorber`), or a :class:`ForcedMDOF`
+    :math:`\mathbf M\ddot{\mathbf x} + \mathbf C\dot{\mathbf x} + \mathbf K\mathbf x +
+    \mathbf f_{nl}(\mathbf x, \dot{\mathbf x}) = \mathbf f(t)` -- each coordinate is the
+    truncated Fourier series
 
     .. math::
 
         u(t) = c_0 + \sum_{k=1}^{H}\bigl[a_k\cos k\omega t + b_k\sin k\omega t\bigr],
         \qquad \omega = \Omega/\nu,
 
-    is required to make the residual :math:`r(t) = \ddot u - g(t, u, \dot u)` orthogonal to
-    the :math:`2H + 1` basis functions (Galerkin):
+    and the residual :math:`r(t)` of the equations of motion is required to be orthogonal
+    to the :math:`2H + 1` basis functions (Galerkin):
 
     .. math::
 
@@ -644,21 +1169,21 @@ def solve_harmonic_balance(system, Omega=None, n_harmonics=5, x0=None, *, param=
         R_{a_k} = \frac2{T}\int_0^{T} r\cos k\omega t\,dt = 0, \quad
         R_{b_k} = \frac2{T}\int_0^{T} r\sin k\omega t\,dt = 0,
 
-    :math:`T = 2\pi\nu/\Omega`.  **Alternating frequency-time (AFT)**: the integrals are
-    not worked out by hand; :math:`u, \dot u, \ddot u` are synthesised on N equally spaced
-    times by an inverse real FFT (:func:`numpy.fft.irfft`), g is evaluated there (one
-    vectorised call of the system's rule) and :func:`numpy.fft.rfft` of the residual gives
-    the :math:`R` exactly for a polynomial nonlinearity of degree d when
-    :math:`N > (d + 1)H` (Cameron & Griffin 1989).  The balance equations are solved by
-    :func:`scipy.optimize.root` (MINPACK ``hybr``) with the Jacobian
+    :math:`T = 2\pi\nu/\Omega`.  **Alternating frequency-time (AFT)**: the linear terms
+    are exact in the coefficients; the nonlinear force is evaluated on N equally spaced
+    times of the period (one vectorised call) and projected back, exactly for a polynomial
+    nonlinearity of degree d when :math:`N > (d + 1)H` (Cameron & Griffin 1989).  The
+    balance equations are solved by :func:`scipy.optimize.root` (MINPACK ``hybr``) with
+    the analytic Jacobian
 
     .. math::
 
-        \frac{\partial R}{\partial z_j} = \mathcal P\bigl[\ddot\phi_j
-          - g_u\,\phi_j - g_v\,\dot\phi_j\bigr],
+        \frac{\partial R}{\partial z_j} = \mathcal P\bigl[\mathbf M\ddot\phi_j
+          + (\mathbf C + \mathbf q_v)\dot\phi_j + (\mathbf K + \mathbf q_x)\phi_j\bigr],
 
     :math:`\phi_j` the basis functions and :math:`\mathcal P` the same projection
-    (:math:`g_u, g_v` from the system's analytic Jacobian, or central differences).
+    (:math:`\mathbf q_x, \mathbf q_v` from the system's analytic Jacobian, or central
+    differences).
 
     ``subharmonic=nu`` looks for a response of period :math:`\nu\,2\pi/\Omega`: the
     harmonics are multiples of :math:`\Omega/\nu` and the forcing is harmonic
@@ -667,21 +1192,22 @@ def solve_harmonic_balance(system, Omega=None, n_harmonics=5, x0=None, *, param=
 
     Parameters
     ----------
-    system : System
-        Periodically forced, two states (u, v) with u' = v.
+    system : System or ForcedMDOF
+        Periodically forced, second-order form.
     Omega : float, optional
         Forcing frequency in rad/s (> 0); default the system's current value.
     n_harmonics : int
         H >= ``subharmonic``: highest harmonic of :math:`\Omega/\nu` kept.
-    x0 : array_like of shape (2H + 1,) or HarmonicBalanceSolution, optional
-        Initial coefficients :math:`[c_0, a_1, b_1, \dots, a_H, b_H]` (default zeros:
+    x0 : array_like or HarmonicBalanceSolution, optional
+        Initial coefficients :math:`[c_0, a_1, b_1, \dots, a_H, b_H]` of each DOF (shape
+        (2H + 1,) for one DOF, (n_dof, 2H + 1) or flat for several; default zeros:
         Newton's first step is then the linear response).  A solution with other H is
         padded or truncated, one with subharmonic m dividing ``subharmonic`` is remapped.
     param : str, optional
         Name of the forcing-frequency parameter; default: the parameter whose value
         :math:`\Omega` gives ``system.period`` = :math:`2\pi/\Omega` (``"omega"`` for
-        :class:`~nvlib.models.Duffing`, ``"Omega"`` for the Nayfeh-form models and for
-        ``Oscillator.to_system`` of :mod:`nvlib.perturbation`).
+        :class:`~nvlib.models.Duffing`, ``"Omega"`` for the Nayfeh-form models, for
+        ``Oscillator.to_system`` of :mod:`nvlib.perturbation` and for a ForcedMDOF).
     subharmonic : int
         :math:`\nu` >= 1.
     n_time : int, optional
@@ -702,14 +1228,12 @@ def solve_harmonic_balance(system, Omega=None, n_harmonics=5, x0=None, *, param=
     ------
     ValueError
         For a system not of second-order form or not forced, an unknown ``param``,
-        ``n_harmonics`` < 1 or < ``subharmonic``, ``Omega`` not > 0, a wrong ``x0`` shape,
-        ``n_time`` too small or ``tol`` outside (0, 1).
+        ``n_harmonics`` < 1 or < ``subharmonic``, a ForcedMDOF ``forcing`` on a harmonic
+        that ``n_harmonics`` cannot represent, ``Omega`` not > 0, a wrong ``x0`` shape,
+        ``n_time`` too small (aliasing) or ``tol`` outside (0, 1).
 
     Notes
     -----
-    Why hand-written: there is no maintained general-purpose harmonic-balance package for
-    Python (the AFT scheme with a Newton solver is some fifty lines on top of numpy's FFT
-    and scipy's root finder, and here it reuses nvlib's systems and continuation).
     References: Nayfeh & Mook (1979), sec. 4.1.3 and 4.2 (one-term HB); Cameron & Griffin
     (1989), *J. Appl. Mech.* 56, 149-154 (AFT); Krack & Gross (2019), *Harmonic Balance
     for Nonlinear Vibration Problems*, ch. 2-4.  With H = 1 and the Duffing cubic the
@@ -725,23 +1249,22 @@ def solve_harmonic_balance(system, Omega=None, n_harmonics=5, x0=None, *, param=
     ('converged', 0.496631, 0.000775)
     """
     param = _forcing_param(system, param)
-    _check_second_order(system)
     H, nu, N = _check_hb_args(n_harmonics, subharmonic, n_time)
     if Omega is None:
         Omega = system.params[param]
     Omega = check_real("Omega", Omega, 0, low_open=True)
     tol = check_real("tol", tol, 0, 1, low_open=True, high_open=True)
     max_iter = int(check_real("max_iter", max_iter, 1))
-    z0 = _coefficient_vector(x0, H, nu)
     aft = _AFT(system, param, H, nu, N)
+    z0 = _coefficient_vector(x0, H, nu, n=aft.n)
     return _solve(aft, Omega, z0, tol, max_iter)
 
 
 def _solve(aft, Omega, z0, tol, max_iter):
     from scipy.optimize import root
-    H, nu = aft.H, aft.nu
     fj = aft.fun_and_jac(Omega)
     sol = None
+    msg = ""
     try:
         sol = root(fj, z0, jac=True, method="hybr",
                    options={"xtol": 1e-13, "maxfev": max_iter * (aft.M + 1)})
@@ -762,45 +1285,50 @@ def _solve(aft, Omega, z0, tol, max_iter):
         status, success = "not converged", False
         why = sol.message if sol is not None else msg
         msg = f"no convergence (max |R| = {res:.3g} > tol): {why}"
-    finite = np.all(np.isfinite(z))
-    return HarmonicBalanceSolution(
-        system=aft.at(Omega), Omega=float(Omega), n_harmonics=H, subharmonic=nu,
-        coefficients=z, harmonic_amplitudes=_harmonic_amplitudes(z),
-        max_amplitude=_max_abs(z, H, nu, Omega) if finite else np.nan, success=success,
-        status=status, message=msg, residual_norm=res, nfev=aft.nfev, n_time=aft.N,
-        param=aft.param)
+    return _solution(aft, Omega, z, success, status, msg, res)
 
 
 @dataclass(frozen=True, repr=False)
 class HarmonicBalanceResponse(ResponseCurve):
-    r"""A frequency response traced by :func:`harmonic_balance_response`.
+    r"""A response curve traced by :func:`harmonic_balance_response` (in the forcing
+    frequency) or :func:`harmonic_balance_branch` (in any parameter).
 
     A member of the response-curve family (:class:`nvlib.results.ResponseCurve`):
-    ``param``, ``values`` (= ``Omega``), ``amplitude`` (= ``max_amplitude``), ``stable``,
+    ``param``, ``values``, ``amplitude`` (= ``max_amplitude`` of DOF ``dof``), ``stable``,
     ``special_points``, ``amplitudes_at``, ``stable_at``, ``state_at`` (a
-    :class:`HarmonicBalanceSolution` re-solved at the frequency from the interpolated
+    :class:`HarmonicBalanceSolution` re-solved at the value from the interpolated
     coefficients), ``fold_window``, ``peak``, ``plot``.
 
     Attributes
     ----------
     Omega : ndarray, shape (n_points,)
-        Forcing frequency along the branch (branch order, folds included).
-    coefficients : ndarray, shape (2H + 1, n_points)
-        Fourier coefficients :math:`[c_0, a_1, b_1, \dots]` of each point (one column
-        per point).
-    harmonic_amplitudes : ndarray, shape (H + 1, n_points)
-    max_amplitude : ndarray, shape (n_points,)
-        :math:`\max_t\lvert u(t)\rvert` at each point (also ``amplitude``).
+        Forcing frequency at each point (branch order, folds included).
+    coefficients : ndarray, shape (2H + 1, n_points), or (n_dof, 2H + 1, n_points)
+        Fourier coefficients :math:`[c_0, a_1, b_1, \dots]` of each point.
+    harmonic_amplitudes : ndarray, shape (H + 1, n_points) or (n_dof, H + 1, n_points)
+    max_amplitude : ndarray, shape (n_points,) or (n_dof, n_points)
+        :math:`\max_t\lvert x_i(t)\rvert` at each point.
     stable : ndarray of bool, shape (n_points,)
-        From the Floquet multipliers (all False when ``stability=None``: unknown).
-    multipliers : ndarray, shape (2, n_points)
-        Floquet multipliers of the reconstructed orbits (NaN when not computed).
+        From the Floquet exponents (all False when ``stability=None``: unknown).
+    multipliers : ndarray, shape (2 n_dof, n_points)
+        Floquet multipliers, :math:`e^{\lambda T}` of Hill's exponents or from the
+        monodromy (NaN when not computed).
+    exponents : ndarray, shape (2 n_dof, n_points)
+        Hill's Floquet exponents (NaN unless ``stability="hill"``).
     special_points : tuple of SpecialPoint
         Folds (``kind="fold"``, where the balance Jacobian is singular and the branch
         turns back) and branch points of the balance equations, in branch order; ``u``
-        holds coefficients, ``amplitude`` max abs(u(t)).
+        holds the (flat) coefficients, ``amplitude`` max abs(x_dof(t)).
     n_harmonics, subharmonic, param : as passed
     success, status, message : from :func:`nvlib.continuation.continuation`
+    n_dof : int
+    dof : int
+        The DOF whose amplitude is ``amplitude`` (0-based).
+    lam : ndarray or None
+        Values of ``param`` when it is not the forcing frequency (else None and
+        ``values`` is ``Omega``).
+    forcing_param : str
+        Name of the forcing frequency parameter.
     """
 
     Omega: np.ndarray
@@ -818,63 +1346,97 @@ class HarmonicBalanceResponse(ResponseCurve):
     message: str
     system: object = None
     n_time: int = 0
+    n_dof: int = 1
+    dof: int = 0
+    exponents: np.ndarray = None
+    lam: np.ndarray = None
+    forcing_param: str = None
 
     def __post_init__(self):
         H, nu = self.n_harmonics, self.subharmonic
+        L = 2 * H + 1
+        fixed_W = None if self.lam is None or not self.Omega.size else float(self.Omega[0])
         object.__setattr__(self, "special_points", tuple(
-            replace(sp, amplitude=_max_abs(sp.u, H, nu, sp.lam)) for sp in self.special_points))
+            replace(sp, amplitude=_max_abs(np.asarray(sp.u)[self.dof * L:(self.dof + 1) * L],
+                                           H, nu, sp.lam if fixed_W is None else fixed_W))
+            for sp in self.special_points))
 
     def __repr__(self):
         f = ", ".join(f"{w:.6g}" for w in sorted(sp.value for sp in self.special("fold")))
-        return (f"HarmonicBalanceResponse(H={self.n_harmonics}, {self.Omega.size} points, "
-                f"folds at {self.param} = [{f}], status={self.status!r})")
+        return (f"HarmonicBalanceResponse(H={self.n_harmonics}, "
+                + (f"{self.n_dof} DOF, " if self.n_dof > 1 else "")
+                + f"{self.Omega.size} points, folds at {self.param} = [{f}], "
+                f"status={self.status!r})")
 
     @property
     def values(self):
-        """The forcing frequencies, ``Omega``."""
-        return self.Omega
+        """The continued parameter's values (the forcing frequencies ``Omega`` for a
+        frequency response)."""
+        return self.Omega if self.lam is None else self.lam
 
     @property
     def amplitude(self):
-        """max abs(u(t)) along the branch, ``max_amplitude``."""
-        return self.max_amplitude
+        """max abs(x(t)) of DOF ``dof`` along the branch."""
+        return self.max_amplitude if self.n_dof == 1 else self.max_amplitude[self.dof]
 
-    def harmonic(self, k=1):
-        """Amplitude of harmonic k along the branch (k = 0: abs(c0)), shape (n_points,)."""
+    def harmonic(self, k=1, dof=None):
+        """Amplitude of harmonic k of DOF ``dof`` (default ``self.dof``) along the branch
+        (k = 0: abs(c0)), shape (n_points,)."""
         k = int(check_real("k", k, 0, self.n_harmonics))
-        return self.harmonic_amplitudes[k].copy()
+        if self.n_dof == 1:
+            return self.harmonic_amplitudes[k].copy()
+        d = self.dof if dof is None else int(check_real("dof", dof, 0, self.n_dof - 1))
+        return self.harmonic_amplitudes[d, k].copy()
+
+    def _flat(self, i):
+        return np.asarray(self.coefficients).reshape(-1, self.n_points)[:, i]
+
+    def _system_at(self, i, value=None):
+        fp = self.forcing_param or self.param
+        ch = {fp: float(self.Omega[i])}
+        if self.lam is not None:
+            ch[self.param] = float(self.lam[i] if value is None else value)
+        return self.system.with_params(**ch)
 
     def solution(self, i):
         """The :class:`HarmonicBalanceSolution` at branch point i."""
         i = int(check_real("i", i, -self.n_points, self.n_points - 1))
-        z = self.coefficients[:, i]
+        z = self._flat(i).copy()
         W = float(self.Omega[i])
+        one = self.n_dof == 1
         return HarmonicBalanceSolution(
-            system=self.system.with_params(**{self.param: W}), Omega=W,
-            n_harmonics=self.n_harmonics, subharmonic=self.subharmonic, coefficients=z.copy(),
-            harmonic_amplitudes=self.harmonic_amplitudes[:, i].copy(),
-            max_amplitude=float(self.max_amplitude[i]), success=True, status="converged",
-            message="point of a continued branch.", residual_norm=np.nan, nfev=0,
-            n_time=self.n_time, param=self.param)
+            system=self._system_at(i), Omega=W,
+            n_harmonics=self.n_harmonics, subharmonic=self.subharmonic,
+            coefficients=z if one else z.reshape(self.n_dof, -1),
+            harmonic_amplitudes=self.harmonic_amplitudes[..., i].copy(),
+            max_amplitude=(float(self.max_amplitude[i]) if one
+                           else self.max_amplitude[:, i].copy()),
+            success=True, status="converged", message="point of a continued branch.",
+            residual_norm=np.nan, nfev=0, n_time=self.n_time,
+            param=self.forcing_param or self.param, n_dof=self.n_dof)
 
     def _state(self, i, s, value):
-        z = self.coefficients[:, i] + s * (self.coefficients[:, i + 1] - self.coefficients[:, i])
-        aft = _AFT(self.system, self.param, self.n_harmonics, self.subharmonic,
-                   self.n_time or max(64, 8 * (self.n_harmonics + 1)))
-        return _solve(aft, float(value), z, 1e-10, 200)
+        z = self._flat(i) + s * (self._flat(i + 1) - self._flat(i))
+        N = self.n_time or max(64, 8 * (self.n_harmonics + 1))
+        if self.lam is None:
+            aft = _AFT(self.system, self.param, self.n_harmonics, self.subharmonic, N)
+            return _solve(aft, float(value), z, 1e-10, 200)
+        sys_ = self._system_at(i, value)
+        aft = _AFT(sys_, self.forcing_param, self.n_harmonics, self.subharmonic, N)
+        return _solve(aft, float(self.Omega[i]), z, 1e-10, 200)
 
     def _y(self, y):
         if isinstance(y, str):
             if y != "max":
                 raise ValueError(f"`y` must be 'max' or a harmonic number, got {y!r}.")
-            return self.max_amplitude, "max |u(t)|"
+            return self.amplitude, "max |u(t)|" if self.n_dof == 1 else f"max |x{self.dof + 1}(t)|"
         return self.harmonic(y), f"amplitude of harmonic {int(y)}"
 
     def amplitudes_at(self, value, y="max"):
-        """All values of ``y`` on the branch at one forcing frequency (interpolated),
+        """All values of ``y`` on the branch at one parameter value (interpolated),
         ascending: ``"max"`` (max abs(u(t))) or a harmonic number k."""
         value = self._check_value(value)
-        return branch_values_at(self.Omega, self._y(y)[0], value)
+        return branch_values_at(self.values, self._y(y)[0], value)
 
     def plot(self, ax=None, y="max", color=None, label=None, annotate=True, **kwargs):
         """Draw the response: stable solid, unstable dashed; folds marked.
@@ -890,53 +1452,144 @@ class HarmonicBalanceResponse(ResponseCurve):
             label = f"harmonic balance, H = {self.n_harmonics}"
         known = self.multipliers.size and not np.all(np.isnan(self.multipliers))
         stable = self.stable if known else np.ones(self.n_points, dtype=bool)
-        artists = plot_branch(self.Omega, vals, stable, ax=ax, color=color, label=label,
+        artists = plot_branch(self.values, vals, stable, ax=ax, color=color, label=label,
                               **kwargs)
         if annotate:
             col = artists[0].get_color() if artists else color
+            L = 2 * self.n_harmonics + 1
             for sp in self.special("fold"):
-                yy = (sp.amplitude if y == "max"
-                      else float(_harmonic_amplitudes(sp.u)[int(y)]))
+                zz = np.asarray(sp.u)[self.dof * L:(self.dof + 1) * L]
+                yy = (sp.amplitude if y == "max" else float(_harmonic_amplitudes(zz)[int(y)]))
                 artists += ax.plot([sp.lam], [yy], "o", color=col, markerfacecolor="white",
                                    markersize=6, zorder=5)
-        sym = "Ω" if self.param in ("omega", "Omega") else self.param
-        ax.set_xlabel(f"forcing frequency {sym}")
+        if self.lam is None:
+            sym = "Ω" if self.param in ("omega", "Omega") else self.param
+            ax.set_xlabel(f"forcing frequency {sym}")
+        else:
+            ax.set_xlabel(self.param)
         ax.set_ylabel(ylabel)
         return artists
 
 
+def _stability_arrays(aft, Z, W, stability, frtol, fixed_sys=None):
+    """(stable, multipliers (2n, N), exponents (2n, N)) along the branch."""
+    n, npt = aft.n, W.size
+    mult = np.full((2 * n, npt), np.nan + 0j)
+    expo = np.full((2 * n, npt), np.nan + 0j)
+    stable = np.zeros(npt, dtype=bool)
+    if stability == "hill":
+        for i in range(npt):
+            ex = aft.hill(Z[:, i], W[i])[0]
+            expo[:, i] = ex
+            T = aft.nu * 2 * np.pi / W[i]
+            mult[:, i] = np.exp(ex * T)
+            stable[i] = bool(np.all(ex.real < 0))
+    elif stability == "floquet":
+        from .floquet import monodromy
+        for i in range(npt):
+            sol = _solution(aft, W[i], Z[:, i], True, "converged", "", 0.0)
+            s = sol.ode_system()
+            fl = monodromy(s, sol.state0, aft.nu * 2 * np.pi / W[i], rtol=frtol,
+                           atol=1e-3 * frtol, autonomous=False)
+            mult[:, i] = fl.multipliers
+            stable[i] = fl.stable
+    return stable, mult, expo
+
+
+def _response(aft, br, stability, frtol, system, param, dof, lam=None, Omega_fixed=None,
+              forcing_param=None):
+    n, H, nu = aft.n, aft.H, aft.nu
+    Z = br.u
+    W = br.lam if lam is None else np.full(br.lam.size, float(Omega_fixed))
+    npt = W.size
+    Zr = Z.reshape(n, 2 * H + 1, npt)
+    amps = np.array([[_harmonic_amplitudes(Zr[d, :, i]) for i in range(npt)]
+                     for d in range(n)]).reshape(n, npt, H + 1).transpose(0, 2, 1)
+    mx = np.array([[_max_abs(Zr[d, :, i], H, nu, W[i]) for i in range(npt)]
+                   for d in range(n)]).reshape(n, npt)
+    if lam is None:
+        stable, mult, expo = _stability_arrays(aft, Z, W, stability, frtol)
+    else:
+        stable = np.zeros(npt, bool)
+        mult = np.full((2 * n, npt), np.nan + 0j)
+        expo = np.full((2 * n, npt), np.nan + 0j)
+        if stability is not None:
+            for i in range(npt):
+                a_i = lam(br.lam[i])
+                s, m, e = _stability_arrays(a_i, Z[:, i:i + 1], W[i:i + 1], stability, frtol)
+                stable[i], mult[:, i], expo[:, i] = s[0], m[:, 0], e[:, 0]
+    specials = [sp for sp in br.special_points if sp.kind in ("fold", "branch point")]
+    one = n == 1
+    return HarmonicBalanceResponse(
+        Omega=W, coefficients=Z.copy() if one else Zr.copy(),
+        harmonic_amplitudes=amps[0] if one else amps, max_amplitude=mx[0] if one else mx,
+        stable=stable, multipliers=mult, special_points=specials, n_harmonics=H,
+        subharmonic=nu, param=param, success=br.success, status=br.status,
+        message=br.reason, system=system, n_time=aft.N, n_dof=n, dof=dof, exponents=expo,
+        lam=None if lam is None else br.lam.copy(), forcing_param=forcing_param)
+
+
+def _check_stability_args(stability, floquet_rtol):
+    if stability not in ("hill", "floquet", None):
+        raise ValueError(f"`stability` must be 'hill', 'floquet' or None, got {stability!r}.")
+    return check_real("floquet_rtol", floquet_rtol, 0, 1e-3, low_open=True)
+
+
 def harmonic_balance_response(system, Omega_range, n_harmonics=5, x0=None, *, param=None,
                               subharmonic=1, Omega0=None, direction=+1, n_time=None,
-                              stability="floquet", ds=0.01, ds_max=0.05, max_steps=2000,
+                              stability="hill", dof=0, ds=0.01, ds_max=0.05, max_steps=2000,
                               tol=1e-10, floquet_rtol=1e-8):
     r"""Frequency response by harmonic balance and pseudo-arclength continuation.
 
     The balance equations :math:`\mathbf R(\mathbf z, \Omega) = \mathbf 0` of
-    :func:`solve_harmonic_balance` (2H + 1 equations in the coefficients
+    :func:`solve_harmonic_balance` (n (2H + 1) equations in the coefficients
     :math:`\mathbf z`) are followed in the forcing frequency with
     :func:`nvlib.continuation.continuation` (Keller's pseudo-arclength method on
-    :math:`(\mathbf z, \Omega)`, analytic :math:`\mathbf R_{\mathbf z}`,
-    :math:`\mathbf R_\Omega` by a central difference), so the branch is followed round
-    its folds and the unstable middle branch is traced too.  Folds are located where
-    :math:`\det\mathbf R_{\mathbf z}` and :math:`d\Omega/ds` change sign together
-    (refined by Brent's method along the branch).
+    :math:`(\mathbf z, \Omega)`), with the analytic :math:`\mathbf R_{\mathbf z}` and the
+    analytic frequency derivative
 
-    **Stability** comes from Floquet theory: the orbit through the reconstructed state
-    :math:`(u(0), \dot u(0))` is integrated over one period with its variational
-    equation (:func:`nvlib.floquet.monodromy`, DOP853) and is stable when both
-    multipliers lie inside the unit circle.  This was preferred to Hill's method (the
-    eigenvalues of the quadratic eigenproblem built from the balance Jacobian), which is
-    cheaper but returns 2(2H + 1) exponents of which only 2 are physical; picking them
-    (by the smallest imaginary parts, or by the symmetry of the eigenvectors) fails
-    intermittently near folds and for small H, and a wrong pick flips the stability.  The
-    monodromy has exactly two multipliers, needs no sorting, and costs one period of
-    integration (a few ms).  For a poorly converged balance (H too small) the Floquet
-    stability change lies slightly off the balance fold: that mismatch is a measure of
-    the truncation error.
+    .. math::
+
+        \mathbf R_\Omega = \frac1\nu\Bigl[2\omega\,(\mathbf M\otimes\mathbf D^2)\mathbf z
+          + (\mathbf C\otimes\mathbf D)\mathbf z
+          + \mathcal P\bigl(\mathbf q_v\,\mathbf x_\tau\bigr)\Bigr]
+
+    (D the derivative in :math:`\tau = \omega t` on the coefficients): on the grid
+    :math:`\tau_j` the nonlinear force does not depend on :math:`\Omega` when the system's
+    rule depends on it only through :math:`\Omega t` (checked once; otherwise a central
+    difference of that term).  The branch is followed round its folds and the unstable
+    middle branch is traced too; folds are located where :math:`\det\mathbf R_{\mathbf
+    z}` and :math:`d\Omega/ds` change sign together (refined by Brent's method along the
+    branch, exact to the corrector tolerance).
+
+    **Stability by Hill's method** (``stability="hill"``, default): with
+    :math:`\mathbf y = e^{\lambda t}\mathbf p(t)` in the variational equation
+    :math:`\mathbf M\ddot{\mathbf y} + (\mathbf C + \mathbf q_v)\dot{\mathbf y}
+    + (\mathbf K + \mathbf q_x)\mathbf y = \mathbf 0` and :math:`\mathbf p` expanded in
+    the same harmonics, the Galerkin projection gives the quadratic eigenproblem
+
+    .. math::
+
+        \bigl[\mathbf R_{\mathbf z} + \lambda\,\boldsymbol\Delta_1
+          + \lambda^2\,\mathbf M\otimes\mathbf I\bigr]\mathbf p = \mathbf 0,\qquad
+        \boldsymbol\Delta_1 = 2\omega\,\mathbf M\otimes\mathbf D + \mathbf C\otimes\mathbf I
+          + \mathcal P[\mathbf q_v\,\cdot\,],
+
+    whose matrices are pieces of the Jacobian the solver already has (no integration).
+    Of its 2n(2H + 1) eigenvalues, 2n are the Floquet exponents; the others are copies
+    :math:`\lambda + ik\omega` with eigenvectors shifted by k harmonics.  The 2n kept are
+    those whose eigenvectors are **most centred** on the harmonic index 0 (smallest mean
+    index of the complex Fourier coefficients, Lazarus & Thomas 2010), each family once;
+    this is where the truncation is most accurate and, unlike "smallest imaginary part",
+    it does not hesitate between two copies with :math:`|\mathrm{Im}\,\lambda| = \omega/2`
+    near a period doubling.  Stable when every kept exponent has a negative real part;
+    ``multipliers`` are :math:`e^{\lambda T}`.  ``stability="floquet"`` integrates the
+    monodromy of each point instead (:func:`nvlib.floquet.monodromy`, slower; the
+    cross-check), ``None`` skips stability.
 
     Parameters
     ----------
-    system : System
+    system : System or ForcedMDOF
         As for :func:`solve_harmonic_balance`.
     Omega_range : (float, float)
         Window of forcing frequencies, 0 < low < high (rad/s).
@@ -950,14 +1603,15 @@ def harmonic_balance_response(system, Omega_range, n_harmonics=5, x0=None, *, pa
         Starting frequency inside ``Omega_range``; default its low end.
     direction : {+1, -1}
         Start towards increasing (+1) or decreasing (-1) Omega.
-    stability : {"floquet", None}
-        Compute the Floquet multipliers of every point, or skip them.
+    stability : {"hill", "floquet", None}
+    dof : int
+        Degree of freedom (0-based) whose amplitude is the curve's ``amplitude``.
     ds, ds_max : float
         Initial and largest arclength step in :math:`(\mathbf z, \Omega)`.
     max_steps : int
         Largest number of continuation steps.
     floquet_rtol : float
-        Relative tolerance of the monodromy integration (multipliers to about 10 rtol).
+        Relative tolerance of the monodromy integration (``stability="floquet"``).
 
     Returns
     -------
@@ -969,7 +1623,8 @@ def harmonic_balance_response(system, Omega_range, n_harmonics=5, x0=None, *, pa
     ------
     ValueError
         For an empty, NaN or reversed ``Omega_range``, ``Omega0`` outside it, an unknown
-        ``stability`` and the errors of :func:`solve_harmonic_balance`.
+        ``stability``, a ``dof`` out of range and the errors of
+        :func:`solve_harmonic_balance`.
 
     Examples
     --------
@@ -983,7 +1638,6 @@ def harmonic_balance_response(system, Omega_range, n_harmonics=5, x0=None, *, pa
     """
     from .continuation import continuation
     param = _forcing_param(system, param)
-    _check_second_order(system)
     H, nu, N = _check_hb_args(n_harmonics, subharmonic, n_time)
     rng = check_array("Omega_range", Omega_range, ndim=1, finite=False)
     if rng.shape != (2,) or not np.all(np.isfinite(rng)) or not 0 < rng[0] < rng[1]:
@@ -993,15 +1647,14 @@ def harmonic_balance_response(system, Omega_range, n_harmonics=5, x0=None, *, pa
     Omega0 = lo if Omega0 is None else check_real("Omega0", Omega0, lo, hi)
     if direction not in (1, -1):
         raise ValueError(f"`direction` must be +1 or -1, got {direction!r}.")
-    if stability not in ("floquet", None):
-        raise ValueError(f"`stability` must be 'floquet' or None, got {stability!r}.")
+    frtol = _check_stability_args(stability, floquet_rtol)
     tol = check_real("tol", tol, 0, 1, low_open=True, high_open=True)
-    frtol = check_real("floquet_rtol", floquet_rtol, 0, 1e-3, low_open=True)
-    z0 = _coefficient_vector(x0, H, nu)
     aft = _AFT(system, param, H, nu, N)
+    dof = int(check_real("dof", dof, 0, aft.n - 1))
+    z0 = _coefficient_vector(x0, H, nu, n=aft.n)
     start = _solve(aft, Omega0, z0, tol, 200)
     if not start.success:
-        return _empty_response(system, H, nu, param, N,
+        return _empty_response(system, H, nu, param, N, aft.n,
                                f"no balance solution at the start {param} = {Omega0:g}: "
                                f"{start.message}")
 
@@ -1009,41 +1662,120 @@ def harmonic_balance_response(system, Omega_range, n_harmonics=5, x0=None, *, pa
         return aft.residual(z, lam)[0]
 
     def jac(z, lam):
-        return aft.jacobian(z, lam)
+        return aft.jacobian(z, lam, with_Omega=True)
 
-    br = continuation(F, start.coefficients, Omega0, jac=jac, lam_range=(lo, hi),
+    z_start = np.asarray(start.coefficients, float).ravel()
+    br = continuation(F, z_start, Omega0, jac=jac, lam_range=(lo, hi),
                       kind="equilibrium", ds=ds, ds_min=min(1e-7, ds), ds_max=ds_max,
-                      max_steps=max_steps, direction=direction, tol=tol * max(1.0, float(
-                          np.max(np.abs(start.coefficients)))),
-                      param_name=param)
-    Z, W = br.u.T, br.lam
-    amps = np.array([_harmonic_amplitudes(z) for z in Z]).reshape(W.size, H + 1)
-    mx = np.array([_max_abs(z, H, nu, w) for z, w in zip(Z, W)])
-    mult = np.full((W.size, 2), np.nan + 0j)
-    stable = np.zeros(W.size, dtype=bool)
-    if stability == "floquet":
-        from .floquet import monodromy
-        for i, (z, w) in enumerate(zip(Z, W)):
-            s = aft.at(w)
-            x0_ = np.array([z[0] + z[1::2].sum(), (w / nu) * (np.arange(1, H + 1) @ z[2::2])])
-            fl = monodromy(s, x0_, nu * 2 * np.pi / w, rtol=frtol, atol=1e-3 * frtol,
-                           autonomous=False)
-            mult[i] = fl.multipliers
-            stable[i] = fl.stable
-    specials = [sp for sp in br.special_points if sp.kind in ("fold", "branch point")]
-    return HarmonicBalanceResponse(Omega=W, coefficients=br.u.copy(),
-                                   harmonic_amplitudes=amps.T, max_amplitude=mx,
-                                   stable=stable, multipliers=mult.T,
-                                   special_points=specials, n_harmonics=H, subharmonic=nu,
-                                   param=param, success=br.success, status=br.status,
-                                   message=br.reason, system=system, n_time=N)
+                      max_steps=max_steps, direction=direction,
+                      tol=tol * max(1.0, float(np.max(np.abs(z_start)))), param_name=param)
+    return _response(aft, br, stability, frtol, system, param, dof)
 
 
-def _empty_response(system, H, nu, param, N, message):
+def harmonic_balance_branch(system, param, lam_range, x0=None, *, Omega=None, n_harmonics=5,
+                            subharmonic=1, lam0=None, direction=+1, n_time=None,
+                            stability="hill", dof=0, ds=0.01, ds_max=0.05, max_steps=2000,
+                            tol=1e-10, floquet_rtol=1e-8):
+    r"""Harmonic-balance solutions continued in any parameter at a fixed forcing frequency.
+
+    The forcing-amplitude response (``param="amplitude"`` of a :class:`ForcedMDOF`,
+    ``"gamma"`` of a :class:`~nvlib.models.Duffing`, ...) by the same continuation and
+    stability as :func:`harmonic_balance_response` (a frequency ``param`` is passed on
+    to it).  For a ForcedMDOF the derivative in ``amplitude`` is the forcing vector
+    itself (exact); for a System's parameter it is a central difference.
+
+    Parameters
+    ----------
+    system : System or ForcedMDOF
+    param : str
+        The continued parameter.
+    lam_range : (float, float)
+        Its interval; the continuation starts at ``lam0`` (default the low end).
+    x0 : array_like or HarmonicBalanceSolution, optional
+    Omega : float, optional
+        Forcing frequency (default the system's).
+    n_harmonics, subharmonic, n_time, stability, dof, ds, ds_max, max_steps, tol,
+    floquet_rtol : as for :func:`harmonic_balance_response`
+    lam0 : float, optional
+    direction : {+1, -1}
+
+    Returns
+    -------
+    HarmonicBalanceResponse
+        ``values`` (= ``lam``) are the parameter values, ``Omega`` constant.
+
+    Examples
+    --------
+    >>> import nvlib as nv
+    >>> duff = nv.Duffing(delta=0.1, alpha=1.0, beta=0.3, gamma=0.05, omega=1.2)
+    >>> br = nv.harmonic_balance_branch(duff, "gamma", (0.05, 0.4), n_harmonics=3)
+    >>> len(br.special("fold"))
+    2
+    """
+    from .continuation import continuation
+    fp = _forcing_param(system, None)
+    if param == fp:
+        return harmonic_balance_response(
+            system, lam_range, n_harmonics, x0, param=fp, subharmonic=subharmonic,
+            Omega0=lam0, direction=direction, n_time=n_time, stability=stability, dof=dof,
+            ds=ds, ds_max=ds_max, max_steps=max_steps, tol=tol, floquet_rtol=floquet_rtol)
+    if param not in system.params:
+        raise ValueError(f"Unknown parameter `param` = {param!r}; parameters are "
+                         f"{tuple(system.params)}.")
+    H, nu, N = _check_hb_args(n_harmonics, subharmonic, n_time)
+    lo, hi = (float(v) for v in check_array("lam_range", lam_range, ndim=1))
+    if not lo < hi:
+        raise ValueError(f"`lam_range` must be (low, high) with low < high, got {lam_range!r}.")
+    lam0 = lo if lam0 is None else check_real("lam0", lam0, lo, hi)
+    W = float(system.params[fp] if Omega is None else check_real("Omega", Omega, 0,
+                                                                  low_open=True))
+    frtol = _check_stability_args(stability, floquet_rtol)
+    tol = check_real("tol", tol, 0, 1, low_open=True, high_open=True)
+    cache = {}
+
+    def engine(lam):
+        lam = float(lam)
+        a = cache.get(lam)
+        if a is None:
+            if len(cache) > 8:
+                cache.clear()
+            a = cache[lam] = _AFT(system.with_params(**{param: lam, fp: W}), fp, H, nu, N)
+        return a
+
+    a0 = engine(lam0)
+    dof = int(check_real("dof", dof, 0, a0.n - 1))
+    start = _solve(a0, W, _coefficient_vector(x0, H, nu, n=a0.n), tol, 200)
+    if not start.success:
+        return _empty_response(system, H, nu, param, N, a0.n,
+                               f"no balance solution at {param} = {lam0:g}: {start.message}")
+    analytic = isinstance(system, ForcedMDOF) and param == "amplitude"
+
+    def F(z, lam):
+        return engine(lam).residual(z, W)[0]
+
+    def jac(z, lam):
+        a = engine(lam)
+        J = a.jacobian(z, W)
+        if analytic:
+            return np.column_stack([J, -a.fhat.ravel()])
+        return J
+
+    z_start = np.asarray(start.coefficients, float).ravel()
+    br = continuation(F, z_start, lam0, jac=jac, lam_range=(lo, hi), kind="equilibrium",
+                      ds=ds, ds_min=min(1e-7, ds), ds_max=ds_max, max_steps=max_steps,
+                      direction=direction,
+                      tol=tol * max(1.0, float(np.max(np.abs(z_start)))), param_name=param)
+    return _response(a0, br, stability, frtol, system, param, dof, lam=engine,
+                     Omega_fixed=W, forcing_param=fp)
+
+
+def _empty_response(system, H, nu, param, N, n, message):
     e = np.zeros(0)
-    return HarmonicBalanceResponse(Omega=e, coefficients=np.zeros((2 * H + 1, 0)),
-                                   harmonic_amplitudes=np.zeros((H + 1, 0)), max_amplitude=e,
-                                   stable=np.zeros(0, bool), multipliers=np.zeros((2, 0), complex),
-                                   special_points=[], n_harmonics=H, subharmonic=nu,
-                                   param=param, success=False, status="failed", message=message,
-                                   system=system, n_time=N)
+    one = n == 1
+    return HarmonicBalanceResponse(
+        Omega=e, coefficients=np.zeros((2 * H + 1, 0) if one else (n, 2 * H + 1, 0)),
+        harmonic_amplitudes=np.zeros((H + 1, 0) if one else (n, H + 1, 0)),
+        max_amplitude=e if one else np.zeros((n, 0)), stable=np.zeros(0, bool),
+        multipliers=np.zeros((2 * n, 0), complex), special_points=[], n_harmonics=H,
+        subharmonic=nu, param=param, success=False, status="failed", message=message,
+        system=system, n_time=N, n_dof=n, exponents=np.zeros((2 * n, 0), complex))

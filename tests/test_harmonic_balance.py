@@ -168,8 +168,10 @@ def test_bad_inputs_raise_value_errors_naming_the_argument():
             harmonic_balance_response(DUFF, bad, n_harmonics=3)
     with pytest.raises(ValueError, match="param"):
         solve_harmonic_balance(DUFF, 1.2, param="Omega")
+    first_order = nv.System(lambda t, x, p: (-x[0] + np.cos(p.omega * t), -x[1] + x[0]),
+                            ("a", "b"), {"omega": 1.0}, period=lambda p: 2 * np.pi / p.omega)
     with pytest.raises(ValueError, match="second-order"):
-        solve_harmonic_balance(nv.TunedAbsorber(F=1.0), 1.0)
+        solve_harmonic_balance(first_order, 1.0)
     with pytest.raises(ValueError, match="periodically forced"):
         solve_harmonic_balance(nv.Duffing(gamma=0.0), 1.0)
 
