@@ -27,9 +27,10 @@ from .equilibria import (FIXED_POINT_GALLERY, FixedPoint, classify_eigenvalues,
 from .linearity import SuperpositionTest, check_superposition
 from .basins import Basin, basin_of_attraction
 from .harmonic_balance import (ForcedMDOF, FrequencyResponse, HarmonicBalanceResponse,
-                               HarmonicBalanceSolution, duffing_frequency_response,
-                               harmonic_balance_branch, harmonic_balance_response,
-                               solve_harmonic_balance)
+                               HarmonicBalanceSolution, IncrementalHarmonicBalance,
+                               duffing_frequency_response, harmonic_balance_branch,
+                               harmonic_balance_residual, harmonic_balance_response,
+                               incremental_harmonic_balance, solve_harmonic_balance)
 from .sweeps import Sweep, frequency_sweep, map_parameters
 from .maps import (DiscreteMap, HenonMap, HyperplaneMap, LogisticMap, MapModel, MapOrbit,
                    StroboscopicMap, poincare_section)

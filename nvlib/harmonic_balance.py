@@ -32,7 +32,9 @@ from .results import ResponseCurve, Result
 
 __all__ = ["duffing_frequency_response", "FrequencyResponse", "duffing_slow_flow_jacobian",
            "solve_harmonic_balance", "HarmonicBalanceSolution", "harmonic_balance_response",
-           "HarmonicBalanceResponse", "ForcedMDOF", "harmonic_balance_branch"]
+           "HarmonicBalanceResponse", "ForcedMDOF", "harmonic_balance_branch",
+           "harmonic_balance_residual", "incremental_harmonic_balance",
+           "IncrementalHarmonicBalance"]
 
 
 def duffing_slow_flow_jacobian(u, v, Omega, delta, alpha, beta):
@@ -402,6 +404,56 @@ class ForcedMDOF:
         self.mass, self.damping, self.stiffness, self.forcing = M, C, K, f
         self.Omega, self.amplitude = float(self.Omega), float(self.amplitude)
 
+    @classmethod
+    def chain(cls, masses, springs, dampers, cubic=0.0, forcing=None, *, Omega=1.0,
+              amplitude=1.0, name="chain"):
+        r"""A chain of masses fixed at the left: spring (and damper) i joins mass i - 1
+        (the wall for i = 0) and mass i, with the restoring force
+        :math:`k_i s + k_{3,i} s^3` of its stretch :math:`s = x_i - x_{i-1}`.
+
+        Parameters
+        ----------
+        masses, springs, dampers : array_like, shape (n,)
+        cubic : float or array_like, shape (n,)
+            Cubic coefficients :math:`k_{3,i}` of the springs (exact Jacobian).
+        forcing : array_like, shape (n,) or (n, K), optional
+            As for :class:`ForcedMDOF`; default a unit force cos(Omega t) on mass 1.
+
+        Examples
+        --------
+        >>> import nvlib as nv
+        >>> ch = nv.ForcedMDOF.chain([1, 1], [1, 1], [0.02, 0.02], cubic=[0.5, 0])
+        >>> ch.stiffness.tolist()
+        [[2.0, -1.0], [-1.0, 1.0]]
+        """
+        m = check_array("masses", masses, ndim=1)
+        n = m.size
+        k = check_array("springs", springs, ndim=1)
+        c = check_array("dampers", dampers, ndim=1)
+        k3 = np.broadcast_to(np.asarray(cubic, dtype=float), (n,)).copy() if np.ndim(cubic) == 0 \
+            else check_array("cubic", cubic, ndim=1)
+        for name_, v in (("springs", k), ("dampers", c), ("cubic", k3)):
+            if v.size != n:
+                raise ValueError(f"`{name_}` must have one entry per mass ({n}), got {v.size}.")
+        B = np.eye(n) - np.eye(n, k=-1)          # stretches s = B x
+        K, C = B.T @ np.diag(k) @ B, B.T @ np.diag(c) @ B
+        if forcing is None:
+            forcing = np.eye(n)[0]
+        nl = bool(np.any(k3 != 0))
+
+        def force(x, v):
+            s = np.tensordot(B, x, axes=1)
+            return np.tensordot(B.T, k3.reshape((n,) + (1,) * (s.ndim - 1)) * s**3, axes=1)
+
+        def jac(x, v):
+            s = np.tensordot(B, x, axes=1)
+            d = 3 * k3.reshape((n,) + (1,) * (s.ndim - 1)) * s**2      # (n, N)
+            Jx = np.einsum("ai,a...,aj->ij...", B, d, B)
+            return Jx, np.zeros_like(Jx)
+
+        return cls(np.diag(m), C, K, forcing, force if nl else None, jac if nl else None,
+                   Omega=Omega, amplitude=amplitude, name=name)
+
     def __repr__(self):
         return (f"ForcedMDOF(n_dof={self.n_dof}, Omega={self.Omega:g}, "
                 f"amplitude={self.amplitude:g})")
@@ -604,10 +656,11 @@ class _RuleForce:
                     J = self.jr(t, self._state(X, V), sys_.p)
                 Qx, Qv = np.empty((n, n, N)), np.empty((n, n, N))
                 for i, r in enumerate(self.vel):
+                    row = J[r]
                     for l in range(n):
-                        Qx[i, l] = -np.broadcast_to(np.asarray(J[r][self.pos[l]], dtype=float), (N,))
-                        Qv[i, l] = -np.broadcast_to(np.asarray(J[r][self.vel[l]], dtype=float), (N,))
-                return Qx, Qv
+                        Qx[i, l] = row[self.pos[l]]
+                        Qv[i, l] = row[self.vel[l]]
+                return -Qx, -Qv
             except (TypeError, ValueError, IndexError):
                 pass
         Qx, Qv = np.empty((n, n, N)), np.empty((n, n, N))
@@ -757,6 +810,8 @@ class _AFT:
     def _galerkin(self, Qa, B):
         """Blocks P diag(Qa[i, l]) B as one (nL, nL) matrix."""
         n, L = self.n, self.L
+        if n == 1:
+            return (self.P * Qa[0, 0]) @ B
         G = (self.P[None, None] * Qa[:, :, None, :]) @ B
         return G.transpose(0, 2, 1, 3).reshape(n * L, n * L)
 
@@ -1779,3 +1834,259 @@ def _empty_response(system, H, nu, param, N, n, message):
         multipliers=np.zeros((2 * n, 0), complex), special_points=[], n_harmonics=H,
         subharmonic=nu, param=param, success=False, status="failed", message=message,
         system=system, n_time=N, n_dof=n, exponents=np.zeros((2 * n, 0), complex))
+
+
+# ---------------------------------------------------------------------------------------
+# Incremental harmonic balance (Lau & Cheung)
+# ---------------------------------------------------------------------------------------
+def harmonic_balance_residual(system, Omega, x, n_harmonics=5, *, param=None, subharmonic=1,
+                              n_time=None):
+    r"""The balance residual :math:`\mathbf R(\mathbf z, \Omega)` of
+    :func:`solve_harmonic_balance` at the coefficients ``x`` (flat, DOF-major), for
+    checks and teaching (e.g. a Jacobian by differences).
+
+    Returns
+    -------
+    ndarray, shape (n_dof (2H + 1),)
+
+    Examples
+    --------
+    >>> import nvlib as nv
+    >>> duff = nv.Duffing(delta=0.1, alpha=1.0, beta=0.3, gamma=0.2, omega=1.2)
+    >>> sol = nv.solve_harmonic_balance(duff, 1.2, n_harmonics=3)
+    >>> bool(abs(nv.harmonic_balance_residual(duff, 1.2, sol.coefficients, 3)).max() < 1e-10)
+    True
+    """
+    param = _forcing_param(system, param)
+    H, nu, N = _check_hb_args(n_harmonics, subharmonic, n_time)
+    Omega = check_real("Omega", Omega, 0, low_open=True)
+    aft = _AFT(system, param, H, nu, N)
+    z = _coefficient_vector(x, H, nu, name="x", n=aft.n)
+    return aft.residual(z, Omega)[0]
+
+
+@dataclass(frozen=True, repr=False)
+class IncrementalHarmonicBalance(Result):
+    r"""The outcome of :func:`incremental_harmonic_balance`: the converged solution and
+    the record of the incremental (Newton) iterations.
+
+    Attributes
+    ----------
+    solution : HarmonicBalanceSolution
+        At the converged frequency.
+    Omega : float
+        Converged forcing frequency (moved by the arclength form).
+    history : ndarray, shape (3, n_iterations + 1)
+        Per iterate: max abs(R) (the corrective vector), max abs of the increment
+        (0 for the start), the frequency.
+    iterates : ndarray, shape (n_unknowns + 1, n_iterations + 1)
+        The coefficients and the frequency of every iterate.
+    jacobian : ndarray, shape (n_unknowns, n_unknowns)
+        Lau and Cheung's incremental stiffness :math:`\mathbf K_{mc}` at the solution,
+        assembled by quadrature of the incremental equation in time.
+    dR_dOmega : ndarray, shape (n_unknowns,)
+        :math:`\mathbf R_{mc}`, the derivative of the residual in Omega (so that the
+        increments satisfy :math:`\mathbf K_{mc}\Delta\mathbf a = -\mathbf R -
+        \mathbf R_{mc}\Delta\Omega`).
+    arclength : float or None
+        The arc length of the step (None for the frequency-incremental form).
+    success, status, message : convergence of the iterations.
+    """
+
+    solution: object
+    Omega: float
+    history: np.ndarray
+    iterates: np.ndarray
+    jacobian: np.ndarray
+    dR_dOmega: np.ndarray
+    arclength: object
+    success: bool
+    status: str
+    message: str
+
+    def __repr__(self):
+        return (f"IncrementalHarmonicBalance(Omega={self.Omega:.6g}, "
+                f"{self.history.shape[1] - 1} iterations, status={self.status!r})")
+
+    @property
+    def n_iterations(self):
+        return self.history.shape[1] - 1
+
+    def plot(self, ax=None, **kwargs):
+        """Residual of each iterate on a log scale (quadratic convergence); returns lines."""
+        from .plotting import get_ax
+        ax = get_ax(ax)
+        r = np.maximum(self.history[0], 1e-17)
+        kwargs.setdefault("marker", "o")
+        lines = ax.semilogy(np.arange(r.size), r, **kwargs)
+        ax.set_xlabel("iteration")
+        ax.set_ylabel("max |R|")
+        return lines
+
+
+def _ihb_matrices(aft, z, Omega):
+    r"""Lau-Cheung's K_mc, R and R_mc by quadrature of the incremental equation.
+
+    With x = Phi a (Phi the harmonics sampled on tau), x' = omega Phi_tau a,
+    x'' = omega^2 Phi_tautau a, the incremental equation
+    omega^2 M dx'' + omega (C + q_v) dx' + (K + q_x) dx = -r - r_Omega dOmega
+    is multiplied by each weight function and summed over the samples."""
+    n, L = aft.n, aft.L
+    w = Omega / aft.nu
+    Phi, Phi1 = aft.E, aft.E1                  # (N, L)
+    Phi2 = aft.E1 @ aft.D
+    Wt = aft.P                                 # (L, N) quadrature weights of the Galerkin sums
+    Z = z.reshape(n, L)
+    X, V, A = Z @ Phi.T, w * (Z @ Phi1.T), w * w * (Z @ Phi2.T)
+    Qx, Qv = aft.force.partials(Omega, X, V)
+    q = aft.force.value(Omega, X, V)
+    f = aft.scale * (aft.fhat @ Phi.T) if aft.scale else 0.0
+    r = aft.mass @ A + aft.damping @ V + aft.stiffness @ X + q - f      # (n, N)
+    K = np.zeros((n * L, n * L))
+    for i in range(n):
+        for l in range(n):
+            op = (w * w * aft.mass[i, l] * Phi2 + w * (aft.damping[i, l] + Qv[i, l][:, None])
+                  * Phi1 + (aft.stiffness[i, l] + Qx[i, l][:, None]) * Phi)
+            K[i * L:(i + 1) * L, l * L:(l + 1) * L] = Wt @ op
+    dr = (2 * w * (aft.mass @ (Z @ Phi2.T)) + aft.damping @ (Z @ Phi1.T)
+          + np.einsum("ilt,lt->it", Qv, Z @ Phi1.T)) / aft.nu
+    ex = aft.force.explicit_dOmega(Omega, X, V)
+    if ex is not None:
+        dr = dr + ex
+    return K, (r @ Wt.T).ravel(), (dr @ Wt.T).ravel()
+
+
+def incremental_harmonic_balance(system, Omega=None, n_harmonics=5, x0=None, *, param=None,
+                                 subharmonic=1, n_time=None, previous=None, ds=None,
+                                 direction=+1, tol=1e-10, max_iter=30):
+    r"""Incremental harmonic balance (Lau & Cheung 1981): Newton increments on the Fourier
+    coefficients, at a fixed frequency or with arclength control.
+
+    The equations of motion, written in :math:`\tau = \omega t` (:math:`\omega = \Omega/\nu`),
+    are linearised about the current iterate :math:`(\mathbf x_0 = \Phi\mathbf a_0,
+    \Omega_0)`: with :math:`\mathbf x = \mathbf x_0 + \Delta\mathbf x`,
+    :math:`\Omega = \Omega_0 + \Delta\Omega`,
+
+    .. math::
+
+        \omega^2\mathbf M\Delta\mathbf x'' + \omega(\mathbf C + \mathbf q_v)\Delta\mathbf x'
+        + (\mathbf K + \mathbf q_x)\Delta\mathbf x = -\mathbf r - \mathbf r_\Omega\Delta\Omega,
+
+    ( ' = d/dtau, r the residual of the iterate).  The Galerkin (Ritz) average of this
+    equation over the harmonics gives Lau and Cheung's incremental relation
+
+    .. math:: \mathbf K_{mc}\,\Delta\mathbf a = -\mathbf R - \mathbf R_{mc}\,\Delta\Omega .
+
+    **Frequency-incremental form** (default): :math:`\Delta\Omega = 0`, iterate
+    :math:`\Delta\mathbf a = -\mathbf K_{mc}^{-1}\mathbf R` at the fixed ``Omega``.
+    **Arclength form** (``previous`` and ``ds`` given): :math:`\Omega` is an unknown too,
+    with the arc-length constraint :math:`\lVert\mathbf a - \mathbf a_p\rVert^2 +
+    (\Omega - \Omega_p)^2 = \Delta s^2` from the previous point p, linearised in each
+    iteration: this is what passes a fold, where :math:`\mathbf K_{mc}` is singular.
+
+    :math:`\mathbf K_{mc}` is the Jacobian :math:`\partial\mathbf R/\partial\mathbf a` of
+    the harmonic-balance residual and :math:`\mathbf R_{mc} = \partial\mathbf
+    R/\partial\Omega`: the incremental method *is* Newton's method on the balance
+    equations (here assembled independently, by quadrature in time; the lecture checks
+    both against differences of :func:`harmonic_balance_residual`).
+
+    Parameters
+    ----------
+    system : System or ForcedMDOF
+    Omega : float, optional
+        The frequency (default the system's, or the starting guess of the arclength form).
+    n_harmonics, param, subharmonic, n_time : as for :func:`solve_harmonic_balance`
+    x0 : array_like or HarmonicBalanceSolution, optional
+        Starting coefficients (the predictor of the arclength form, with ``Omega``: e.g.
+        the secant through the last two points); default zeros, or in the arclength
+        form the tangent predictor :math:`\mathbf K_{mc}\mathbf t_a = -\mathbf
+        R_{mc}t_\Omega` from ``previous``.
+    previous : HarmonicBalanceSolution, optional
+        The last point of the curve (arclength form).
+    ds : float, optional
+        Arc length from ``previous`` (with ``previous``), > 0.
+    direction : {+1, -1}
+        Sense of the tangent predictor (increasing or decreasing Omega at the start).
+    tol : float
+        Convergence on max abs(R) (relative to max(1, max abs(a))).
+    max_iter : int
+
+    Returns
+    -------
+    IncrementalHarmonicBalance
+
+    Examples
+    --------
+    >>> import nvlib as nv
+    >>> duff = nv.Duffing(delta=0.1, alpha=1.0, beta=0.3, gamma=0.2, omega=1.2)
+    >>> ihb = nv.incremental_harmonic_balance(duff, 1.2, n_harmonics=3)
+    >>> ihb.status, round(ihb.solution.amplitude(1), 6)
+    ('converged', 0.496623)
+    """
+    param = _forcing_param(system, param)
+    H, nu, N = _check_hb_args(n_harmonics, subharmonic, n_time)
+    if Omega is None:
+        Omega = previous.Omega if previous is not None else system.params[param]
+    Omega = check_real("Omega", Omega, 0, low_open=True)
+    tol = check_real("tol", tol, 0, 1, low_open=True, high_open=True)
+    max_iter = int(check_real("max_iter", max_iter, 1))
+    aft = _AFT(system, param, H, nu, N)
+    arc = previous is not None or ds is not None
+    if arc:
+        if previous is None or ds is None:
+            raise ValueError("the arclength form needs both `previous` and `ds`.")
+        if not isinstance(previous, HarmonicBalanceSolution):
+            raise ValueError("`previous` must be a HarmonicBalanceSolution.")
+        ds = check_real("ds", ds, 0, low_open=True)
+        zp = _coefficient_vector(previous, H, nu, name="previous", n=aft.n)
+        Wp = previous.Omega
+    W = float(Omega)
+    if x0 is not None:
+        z = _coefficient_vector(x0, H, nu, n=aft.n)
+    elif arc:
+        # tangent predictor from the previous point: K_mc t_a = -R_mc t_W, towards +Omega
+        K, _, Rw = _ihb_matrices(aft, zp, Wp)
+        t = np.append(np.linalg.lstsq(K, -Rw, rcond=None)[0], 1.0)
+        t *= np.sign(direction) / np.linalg.norm(t)
+        z, W = zp + ds * t[:-1], Wp + ds * t[-1]
+    else:
+        z = np.zeros(aft.M)
+    its, hist = [np.append(z, W)], []
+    status, msg = "not converged", f"no convergence in {max_iter} iterations."
+    step = 0.0
+    for it in range(max_iter + 1):
+        K, R, Rw = _ihb_matrices(aft, z, W)
+        g = (float((z - zp) @ (z - zp) + (W - Wp) ** 2 - ds**2)) if arc else 0.0
+        res = float(np.max(np.abs(R))) if np.all(np.isfinite(R)) else np.inf
+        hist.append((res, step, W))
+        if not np.isfinite(res):
+            status, msg = "failed", "the residual is not finite (the iterates diverged)."
+            break
+        conv = res <= tol * max(1.0, float(np.max(np.abs(z))))
+        if arc:
+            conv = conv and abs(g) <= tol * ds
+        if conv:
+            status, msg = "converged", f"converged in {it} iterations, max |R| = {res:.3g}."
+            break
+        if it == max_iter:
+            break
+        try:
+            if arc:
+                A = np.block([[K, Rw[:, None]], [2 * (z - zp)[None, :],
+                                                 np.array([[2 * (W - Wp)]])]])
+                d = np.linalg.solve(A, -np.append(R, g))
+                dz, dW = d[:-1], float(d[-1])
+            else:
+                dz, dW = np.linalg.solve(K, -R), 0.0
+        except np.linalg.LinAlgError:
+            status, msg = "failed", "singular incremental stiffness K_mc (a fold: use ds)."
+            break
+        z, W = z + dz, W + dW
+        step = float(max(np.max(np.abs(dz)), abs(dW)))
+        its.append(np.append(z, W))
+    sol = _solution(aft, W, z, status == "converged", status, msg, hist[-1][0])
+    return IncrementalHarmonicBalance(
+        solution=sol, Omega=float(W), history=np.array(hist).T,
+        iterates=np.array(its[:len(hist)]).T, jacobian=K, dR_dOmega=Rw,
+        arclength=ds if arc else None, success=status == "converged", status=status,
+        message=msg)

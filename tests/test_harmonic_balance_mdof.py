@@ -1,0 +1,186 @@
+"""Harmonic balance for N degrees of freedom (lecture 3.10): the linear 2-DOF response in
+closed form, the matrix form against a System's rule, the analytic Jacobian and frequency
+derivative against differences, agreement with shooting at converged harmonics, Hill's
+exponents against the monodromy on stable and unstable branches, folds against the
+continuation of periodic orbits, continuation in the forcing amplitude, bad input."""
+import numpy as np
+import pytest
+
+import nvlib as nv
+from nvlib.harmonic_balance import _AFT
+
+DUFF = nv.Duffing(delta=0.1, alpha=1.0, beta=0.3, gamma=0.2, omega=0.8)
+CHAIN = nv.ForcedMDOF.chain([1, 1], [1, 1], [0.02, 0.02], cubic=[0.5, 0], forcing=[0.1, 0],
+                            Omega=0.3)
+
+
+def test_linear_two_dof_is_exact_with_one_harmonic():
+    """[K - W^2 M + i W C] X = F: the balance of a linear structure is its closed form."""
+    M = np.diag([1.0, 2.0])
+    K = np.array([[3.0, -1.0], [-1.0, 1.0]])
+    C = 0.05 * K
+    F = np.array([1.0, 0.5 - 0.2j])             # complex amplitudes of e^{i W t}
+    lin = nv.ForcedMDOF(M, C, K, F, Omega=0.9)
+    X = np.linalg.solve(K - 0.9**2 * M + 1j * 0.9 * C, F)
+    for H in (1, 4):
+        hb = nv.solve_harmonic_balance(lin, n_harmonics=H)
+        assert hb.success and hb.coefficients.shape == (2, 2 * H + 1)
+        np.testing.assert_allclose(hb.cos[:, 0], X.real, rtol=1e-12)
+        np.testing.assert_allclose(hb.sin[:, 0], -X.imag, rtol=1e-12)
+        np.testing.assert_allclose(hb.amplitude(1), np.abs(X), rtol=1e-12)
+        assert np.all(hb.harmonic_amplitudes[:, 2:] < 1e-14)
+    # Hill's exponents of a linear structure are its damped eigenvalues
+    ev = np.linalg.eigvals(np.block([[np.zeros((2, 2)), np.eye(2)],
+                                     [-np.linalg.solve(M, K), -np.linalg.solve(M, C)]]))
+    ex = hb.hill()
+    w = 0.9
+    fold = lambda z: z - 1j * w * np.round(z.imag / w)          # same multiplier
+    np.testing.assert_allclose(np.sort_complex(fold(ex)), np.sort_complex(fold(ev)), atol=1e-10)
+
+
+def test_matrix_form_equals_the_rule_of_a_system():
+    """TunedAbsorber (cubic coupling spring, F sin W t) as a System's rule and as matrices."""
+    ta = nv.TunedAbsorber(m1=1, k1=1, c1=0.03, m2=0.5, k2=0.6, c2=0.02, k3=0.4, F=0.1,
+                          omega=0.9)
+    K = np.array([[1.6, -0.6], [-0.6, 0.6]])
+    C = np.array([[0.05, -0.02], [-0.02, 0.02]])
+
+    def fnl(x, v):
+        s = x[0] - x[1]
+        return np.array([0.4 * s**3, -0.4 * s**3])
+
+    md = nv.ForcedMDOF(np.diag([1.0, 0.5]), C, K, [-0.1j, 0], nonlinear_force=fnl,
+                       Omega=0.9)
+    a = nv.solve_harmonic_balance(ta, n_harmonics=7)
+    b = nv.solve_harmonic_balance(md, n_harmonics=7)
+    assert a.success and b.success and a.n_dof == b.n_dof == 2
+    np.testing.assert_allclose(a.coefficients, b.coefficients, atol=1e-12)
+    # the state layouts differ (x1, v1, x2, v2) vs (x1, x2, v1, v2): same orbit
+    np.testing.assert_allclose(a.state0[[0, 2, 1, 3]], b.state0, atol=1e-12)
+    np.testing.assert_allclose(np.sort_complex(a.hill()), np.sort_complex(b.hill()), atol=1e-9)
+
+
+@pytest.mark.parametrize("system", [DUFF, CHAIN], ids=["duffing", "chain"])
+def test_analytic_jacobian_and_frequency_derivative(system):
+    param = "omega" if system is DUFF else "Omega"
+    aft = _AFT(system, param, 5, 1, 64)
+    rng = np.random.default_rng(3)
+    z = 0.3 * rng.standard_normal(aft.M)
+    W = 1.1
+    J = aft.jacobian(z, W, with_Omega=True)
+    h = 1e-6
+    num = np.column_stack([(aft.residual(z + h * e, W)[0] - aft.residual(z - h * e, W)[0])
+                           / (2 * h) for e in np.eye(aft.M)])
+    np.testing.assert_allclose(J[:, :-1], num, atol=1e-7)
+    dW = (aft.residual(z, W + h)[0] - aft.residual(z, W - h)[0]) / (2 * h)
+    np.testing.assert_allclose(J[:, -1], dW, atol=1e-7)
+
+
+def test_two_dof_balance_agrees_with_shooting_at_converged_harmonics():
+    """Upper branch of the first resonance (strongly nonlinear, max x1 ~ 1.7) and the
+    second resonance: the balance with H = 13 is the periodic orbit to 1e-6, and the
+    error falls geometrically with H."""
+    fr = nv.harmonic_balance_response(CHAIN, (0.3, 2.4), n_harmonics=3, stability=None,
+                                      ds_max=0.05)
+    ode = CHAIN.to_system()
+    for W in (0.72, 1.68):
+        errs = []
+        for H in (5, 9, 13):
+            sol = nv.solve_harmonic_balance(CHAIN, W, n_harmonics=H, x0=fr.state_at(W)[-1])
+            orbit = nv.shoot(ode.with_params(Omega=W), sol.state0)
+            assert sol.success and orbit.success
+            traj = orbit.trajectory(401)
+            errs.append(float(np.max(np.abs(sol.evaluate(traj.t) - traj.x[:2]))))
+        assert errs[-1] < 1e-6, errs
+        assert errs[0] > errs[1] > errs[2] or errs[0] < 1e-8
+        # Hill's multipliers are the monodromy's of the exact orbit
+        mu = np.sort(np.abs(np.exp(sol.hill() * 2 * np.pi / W)))
+        np.testing.assert_allclose(mu, np.sort(np.abs(orbit.floquet.multipliers)), atol=1e-7)
+
+
+def _stability_changes(fr):
+    return fr.values[np.flatnonzero(np.diff(fr.stable.astype(int)))]
+
+
+def test_hill_and_monodromy_agree_on_every_point_of_a_duffing_branch():
+    hill = nv.harmonic_balance_response(DUFF, (0.8, 2.0), n_harmonics=9)
+    mono = nv.harmonic_balance_response(DUFF, (0.8, 2.0), n_harmonics=9, stability="floquet",
+                                        floquet_rtol=1e-10)
+    assert hill.n_points == mono.n_points
+    assert (~hill.stable).sum() > 10                    # the unstable middle branch
+    np.testing.assert_array_equal(hill.stable, mono.stable)
+    np.testing.assert_allclose(np.sort(np.abs(hill.multipliers), 0),
+                               np.sort(np.abs(mono.multipliers), 0), atol=1e-5)
+    # the stability changes exactly at the balance folds: Hill's exponent 0 is det R_z = 0
+    for sp in hill.special("fold"):
+        ex = nv.solve_harmonic_balance(DUFF, sp.value, n_harmonics=9,
+                                       x0=sp.u).hill()
+        assert np.min(np.abs(ex)) < 1e-6
+
+
+def test_hill_and_monodromy_agree_on_a_two_dof_branch_and_folds_match_orbits():
+    """First resonance of the chain, H = 11: same stability at every point; the folds are
+    the cyclic folds of the continuation of periodic orbits (shooting)."""
+    W0 = 0.62
+    hill = nv.harmonic_balance_response(CHAIN, (W0, 0.82), n_harmonics=11, ds_max=0.08)
+    mono = nv.harmonic_balance_response(CHAIN, (W0, 0.82), n_harmonics=11, ds_max=0.08,
+                                        stability="floquet", floquet_rtol=1e-10)
+    assert len(hill.special("fold")) == 2 and (~hill.stable).sum() > 5
+    np.testing.assert_array_equal(hill.stable, mono.stable)
+    ode = CHAIN.to_system().with_params(Omega=W0)
+    orbit = nv.shoot(ode, hill.solution(0).state0)
+    br = nv.continue_periodic_orbits(ode, "Omega", orbit.x0, (W0, 0.82), ds_max=0.1)
+    ref = sorted(sp.lam for sp in br.special("cyclic fold"))
+    np.testing.assert_allclose(sorted(sp.value for sp in hill.special("fold")), ref, atol=1e-6)
+
+
+def test_amplitude_continuation_folds_match_the_one_term_closed_form():
+    """H = 1, Duffing at fixed Omega: gamma^2 = a^2 [(W^2 - alpha - 3 beta a^2/4)^2 +
+    (delta W)^2]; the folds in gamma are where d(gamma^2)/d(a^2) = 0 (a quadratic)."""
+    W, d, al, be = 1.3, 0.1, 1.0, 0.3
+    duff = nv.Duffing(delta=d, alpha=al, beta=be, gamma=0.02, omega=W)
+    br = nv.harmonic_balance_branch(duff, "gamma", (0.02, 0.5), n_harmonics=1)
+    assert br.success and br.param == "gamma" and np.all(br.Omega == W)
+    k = W**2 - al
+    # g2(A) = A [(k - c A)^2 + e], c = 3 be / 4, e = (d W)^2; g2'(A) = 0:
+    c, e = 0.75 * be, (d * W) ** 2
+    A = np.roots([3 * c**2, -4 * c * k, k**2 + e])
+    g_fold = sorted(np.sqrt(a * ((k - c * a) ** 2 + e)) for a in A.real)
+    np.testing.assert_allclose(sorted(sp.value for sp in br.special("fold")), g_fold,
+                               atol=1e-8)
+    # the middle branch is unstable
+    assert not br.stable_at(0.2).all() and br.stable_at(0.2).sum() == 2
+    # a ForcedMDOF in its amplitude factor: exact derivative, same folds
+    md = nv.ForcedMDOF([[1.0]], [[d]], [[al]], [1.0], lambda x, v: be * x**3, Omega=W,
+                       amplitude=0.02)
+    br2 = nv.harmonic_balance_branch(md, "amplitude", (0.02, 0.5), n_harmonics=1)
+    np.testing.assert_allclose(sorted(sp.value for sp in br2.special("fold")), g_fold,
+                               atol=1e-8)
+
+
+def test_bad_input_names_the_argument():
+    I2 = np.eye(2)
+    with pytest.raises(ValueError, match="stiffness"):
+        nv.ForcedMDOF(I2, I2, np.eye(3), [1, 0])
+    with pytest.raises(ValueError, match="damping"):
+        nv.ForcedMDOF(I2, np.ones((2, 3)), I2, [1, 0])
+    with pytest.raises(ValueError, match="mass"):
+        nv.ForcedMDOF([[1.0, 0.2], [0.0, 1.0]], I2, I2, [1, 0])        # not symmetric
+    with pytest.raises(ValueError, match="mass"):
+        nv.ForcedMDOF([[1.0, 0.0], [0.0, -1.0]], I2, I2, [1, 0])       # not definite
+    with pytest.raises(ValueError, match="forcing"):
+        nv.ForcedMDOF(I2, I2, I2, [1, 0, 0])
+    lin = nv.ForcedMDOF(I2, 0.1 * I2, 2 * I2, [1, 0])
+    with pytest.raises(ValueError, match="n_harmonics"):
+        nv.solve_harmonic_balance(lin, 1.0, n_harmonics=0)
+    with pytest.raises(ValueError, match="n_time"):
+        nv.solve_harmonic_balance(lin, 1.0, n_harmonics=5, n_time=16)   # aliasing
+    two = nv.ForcedMDOF(I2, 0.1 * I2, 2 * I2, [[1, 0, 0.5], [0, 0, 0]])  # harmonic 3
+    with pytest.raises(ValueError, match="forcing"):
+        nv.solve_harmonic_balance(two, 1.0, n_harmonics=2)
+    with pytest.raises(ValueError, match="x0"):
+        nv.solve_harmonic_balance(lin, 1.0, n_harmonics=3, x0=np.zeros(7))
+    with pytest.raises(ValueError, match="dof"):
+        nv.harmonic_balance_response(lin, (0.5, 1.0), n_harmonics=1, dof=2)
+    with pytest.raises(ValueError, match="param"):
+        nv.harmonic_balance_branch(lin, "gamma", (0.0, 1.0))
