@@ -33,6 +33,7 @@ parts:
       - file: lectures/m3-perturbation-methods/l17-averaging
       - file: lectures/m3-perturbation-methods/l18-generalized-averaging
       - file: lectures/m3-perturbation-methods/l19-normal-forms
+      - file: lectures/m3-perturbation-methods/l20-incremental-harmonic-balance
       - file: lectures/m3-perturbation-methods/l21-intrinsic-multiple-scale-harmonic-balance
       - file: lectures/m3-perturbation-methods/l22-higher-order-multiple-scales
   - caption: "Module 4 — Stability and bifurcation"

@@ -369,6 +369,7 @@ class ForcedMDOF:
         self.mass, self.damping, self.stiffness, self.forcing = mass, damping, stiffness, forcing
         self.nonlinear_force, self.nonlinear_jacobian = nonlinear_force, nonlinear_jacobian
         self.Omega, self.amplitude, self.name = Omega, amplitude, str(name)
+        self._fo = None
         self._validate()
 
     def _validate(self):
@@ -506,35 +507,75 @@ class ForcedMDOF:
             F[:, 2 * j] = -self.forcing[:, k].imag
         return F
 
+    def _first_order(self):
+        if getattr(self, "_fo", None) is None:
+            Mi = np.linalg.inv(self.mass)
+            k = np.arange(1, self.forcing.shape[1] + 1)
+            self._fo = (Mi, Mi @ self.stiffness, Mi @ self.damping, k,
+                        Mi @ self.forcing.real, Mi @ self.forcing.imag)
+        return self._fo
+
     def rule(self, t, x, p):
         """First-order rule of the states (x_1..x_n, v_1..v_n) (vectorised)."""
         n = self.n_dof
+        Mi, MK, MC, k, Fr, Fi = self._first_order()
         x = np.asarray(x, dtype=float)
         X, V = x[:n], x[n:]
-        W, A = p.Omega, p.amplitude
-        k = np.arange(1, self.forcing.shape[1] + 1)
-        ph = np.multiply.outer(np.asarray(t, dtype=float), k * W)
-        e = np.exp(1j * ph)
-        f = A * np.real(e @ self.forcing.T)             # (..., n)
+        ph = np.multiply.outer(np.asarray(t, dtype=float), k * p.Omega)
+        # Re(F e^{i ph}) = Re F cos ph - Im F sin ph, premultiplied by M^-1
+        f = p.amplitude * (np.cos(ph) @ Fr.T - np.sin(ph) @ Fi.T)          # (..., n)
         f = np.moveaxis(np.asarray(f), -1, 0)
         if X.ndim > 1 and f.ndim == 1:
             f = f[:, None]
-        rhs = f - self.stiffness @ X - self.damping @ V
+        acc = f - MK @ X - MC @ V
         if self.nonlinear_force is not None:
             Xs = X if X.ndim > 1 else X[:, None]
             Vs = V if V.ndim > 1 else V[:, None]
-            q = np.asarray(self.nonlinear_force(Xs, Vs), dtype=float)
-            q = np.broadcast_to(q, Xs.shape)
-            rhs = rhs - (q if X.ndim > 1 else q[:, 0])
-        return np.concatenate([V, np.linalg.solve(self.mass, rhs)])
+            q = np.broadcast_to(np.asarray(self.nonlinear_force(Xs, Vs), dtype=float), Xs.shape)
+            acc = acc - Mi @ (q if X.ndim > 1 else q[:, 0])
+        return np.concatenate([V, acc])
+
+    def jacobian_rule(self, t, x, p):
+        """Jacobian of :meth:`rule`: (2n, 2n) at one state, (2n, 2n, N) for states of
+        shape (2n, N); from ``nonlinear_jacobian`` (or differences of the force)."""
+        n = self.n_dof
+        Mi, MK, MC, *_ = self._first_order()
+        x = np.asarray(x, dtype=float)
+        single = x.ndim == 1
+        X, V = x[:n].reshape(n, -1), x[n:].reshape(n, -1)
+        N = X.shape[1]
+        if self.nonlinear_force is None:
+            jx = jv = np.zeros((n, n, N))
+        elif self.nonlinear_jacobian is not None:
+            a, b = self.nonlinear_jacobian(X, V)
+            jx = np.broadcast_to(np.asarray(a, dtype=float), (n, n, N))
+            jv = np.broadcast_to(np.asarray(b, dtype=float), (n, n, N))
+        else:
+            q = self.nonlinear_force
+            jx, jv = np.zeros((n, n, N)), np.zeros((n, n, N))
+            for l in range(n):
+                for Y, out, first in ((X, jx, True), (V, jv, False)):
+                    h = _EPS3 * np.maximum(1.0, np.abs(Y[l]))
+                    Yp, Ym = Y.copy(), Y.copy()
+                    Yp[l] += h
+                    Ym[l] -= h
+                    d = (np.asarray(q(Yp, V), float) - np.asarray(q(Ym, V), float)) if first \
+                        else (np.asarray(q(X, Yp), float) - np.asarray(q(X, Ym), float))
+                    out[:, l] = d / (2 * h)
+        J = np.zeros((2 * n, 2 * n, N))
+        J[:n, n:] = np.eye(n)[:, :, None]
+        J[n:, :n] = -MK[:, :, None] - np.einsum("ij,jlN->ilN", Mi, jx)
+        J[n:, n:] = -MC[:, :, None] - np.einsum("ij,jlN->ilN", Mi, jv)
+        return J[:, :, 0] if single else J
 
     def to_system(self):
         """The same equations as an nvlib :class:`~nvlib.systems.System` with states
-        (x1..xn, v1..vn) and parameters Omega, amplitude (for shooting, simulation,
-        Floquet and continuation of periodic orbits)."""
+        (x1..xn, v1..vn), parameters Omega and amplitude and an analytic Jacobian (for
+        shooting, simulation, Floquet and continuation of periodic orbits)."""
         from .systems import System
         return System(self.rule, self.states, {"Omega": self.Omega, "amplitude": self.amplitude},
-                      name=self.name, period=lambda p: 2 * np.pi / p.Omega)
+                      jacobian=self.jacobian_rule, name=self.name,
+                      period=lambda p: 2 * np.pi / p.Omega)
 
 
 def _second_order_layout(system):

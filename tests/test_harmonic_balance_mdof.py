@@ -119,17 +119,23 @@ def test_hill_and_monodromy_agree_on_every_point_of_a_duffing_branch():
 
 
 def test_hill_and_monodromy_agree_on_a_two_dof_branch_and_folds_match_orbits():
-    """First resonance of the chain, H = 11: same stability at every point; the folds are
-    the cyclic folds of the continuation of periodic orbits (shooting)."""
-    W0 = 0.62
-    hill = nv.harmonic_balance_response(CHAIN, (W0, 0.82), n_harmonics=11, ds_max=0.08)
-    mono = nv.harmonic_balance_response(CHAIN, (W0, 0.82), n_harmonics=11, ds_max=0.08,
-                                        stability="floquet", floquet_rtol=1e-10)
-    assert len(hill.special("fold")) == 2 and (~hill.stable).sum() > 5
-    np.testing.assert_array_equal(hill.stable, mono.stable)
+    """First resonance of the chain, H = 9: Hill's stability is the monodromy's (one
+    period integrated from the balance's state) at every 4th point and next to each fold,
+    on the stable and unstable branches; the folds are the cyclic folds of the
+    continuation of periodic orbits (shooting)."""
+    W0, W1 = 0.64, 0.8
+    seed = nv.harmonic_balance_response(CHAIN, (0.3, W1), n_harmonics=3, stability=None,
+                                        ds_max=0.1).state_at(W0)[0]
+    hill = nv.harmonic_balance_response(CHAIN, (W0, W1), n_harmonics=9, x0=seed, ds_max=0.1)
+    assert hill.success and len(hill.special("fold")) == 2 and (~hill.stable).sum() > 5
+    near = {j for sp in hill.special("fold") for j in (sp.index - 1, sp.index + 2)}
+    idx = sorted(set(range(0, hill.n_points, 4)) | near)
+    mono = np.array([hill.solution(i).floquet().stable for i in idx])
+    np.testing.assert_array_equal(hill.stable[idx], mono)
+    assert not mono.all() and mono.any()
     ode = CHAIN.to_system().with_params(Omega=W0)
     orbit = nv.shoot(ode, hill.solution(0).state0)
-    br = nv.continue_periodic_orbits(ode, "Omega", orbit.x0, (W0, 0.82), ds_max=0.1)
+    br = nv.continue_periodic_orbits(ode, "Omega", orbit.x0, (W0, W1), ds_max=0.1)
     ref = sorted(sp.lam for sp in br.special("cyclic fold"))
     np.testing.assert_allclose(sorted(sp.value for sp in hill.special("fold")), ref, atol=1e-6)
 

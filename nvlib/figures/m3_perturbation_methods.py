@@ -21,7 +21,7 @@ __all__ = ["hopf_normal_form_figure", "modified_lp_figure", "multiple_scales_fre
            "straightforward_expansion_figure", "lindstedt_poincare_figure",
            "forced_mms_figure", "higher_order_mms_figure", "averaging_figure",
            "generalized_averaging_figure", "harmonic_balance_figure",
-           "intrinsic_hb_figure"]
+           "intrinsic_hb_figure", "incremental_hb_figure"]
 
 
 def _phase_model_breakdown(order, level=0.1):
@@ -1264,3 +1264,103 @@ def intrinsic_hb_figure(q=0.5, mu_max=0.3, n_table=10):
                                          description="IMSHB")}
     return Figure(draw, controls, ncols=2, figsize=(10.0, 4.2),
                   name="intrinsic_hb_figure", lecture="Lecture 21 · 3.11")
+
+
+def incremental_hb_figure(masses=(1.0, 1.0), damping=0.02, cubic=0.5, H_curve=3, H_ref=9):
+    """Lecture 20 · 3.10: the 2-DOF chain by harmonic balance, against the number of harmonics.
+
+    A chain wall - k1 (cubic k3) - m1 - kc - m2 driven by F cos(Omega t) on m1
+    (:meth:`nvlib.ForcedMDOF.chain`), dampers ``damping`` in both links.  Controls: the
+    forcing frequency Omega, the number of harmonics H, the forcing F and the coupling
+    spring kc (F and kc from short lists).  Left: the frequency response of m1 (max
+    abs(x1(t)); stable solid, unstable dashed by Hill's method) with ``H_curve``
+    harmonics, both resonances and their folds, and at Omega every coexisting solution
+    with H harmonics (circles, filled when stable by Hill) and with ``H_ref`` (crosses).
+    Right: one period of x1 and x2 of each solution with H harmonics (colour) against
+    ``H_ref`` (black dashed); the title gives the largest difference.
+
+    Each (F, kc) response is one continuation (about half a second), computed the first
+    time it is shown and kept; a redraw solves at most six small balance problems (a few
+    ms each) started from the curve's solutions at Omega, and nothing is integrated.
+    """
+    from matplotlib.ticker import MaxNLocator
+    from ..harmonic_balance import ForcedMDOF, harmonic_balance_response, solve_harmonic_balance
+    m = tuple(float(v) for v in masses)
+    if len(m) != 2 or min(m) <= 0:
+        raise ValueError(f"`masses` must be two positive masses, got {masses!r}.")
+    if not 0.005 <= damping <= 0.2:
+        raise ValueError(f"`damping` = {damping!r} is outside the allowed range [0.005, 0.2].")
+    if not 0 <= cubic <= 2:
+        raise ValueError(f"`cubic` = {cubic!r} is outside the allowed range [0, 2].")
+    H_curve, H_ref = int(H_curve), int(H_ref)
+    if not (1 <= H_curve <= 7 and 9 <= H_ref <= 21):
+        raise ValueError("need 1 <= H_curve <= 7 and 9 <= H_ref <= 21, got "
+                         f"{H_curve!r}, {H_ref!r}.")
+    window = (0.4, 2.2)
+    curves = {}
+
+    def chain(F, kc, Omega):
+        return ForcedMDOF.chain(m, [1.0, kc], [damping, damping], cubic=[cubic, 0.0],
+                                forcing=[F, 0.0], Omega=Omega)
+
+    def curve(F, kc):
+        key = (float(F), float(kc))
+        if key not in curves:
+            curves[key] = harmonic_balance_response(chain(F, kc, window[0]), window,
+                                                    n_harmonics=H_curve, ds_max=0.1)
+        return curves[key]
+
+    colours = ("tab:blue", "tab:red", "tab:green")
+
+    def draw(axes, Omega, H, forcing, coupling):
+        ax1, ax2 = axes
+        H = int(round(H))
+        fr = curve(forcing, coupling)
+        fr.plot(ax=ax1, color="0.55", label=f"H = {H_curve}, Hill stability")
+        ax1.axvline(Omega, color="0.7", lw=0.8, ls=":")
+        sysW = chain(forcing, coupling, Omega)
+        t = np.linspace(0.0, 2 * np.pi / Omega, 161)
+        worst, n_found = 0.0, 0
+        for k, seed in enumerate(fr.state_at(Omega)):
+            ref = solve_harmonic_balance(sysW, Omega, n_harmonics=H_ref, x0=seed)
+            sol = solve_harmonic_balance(sysW, Omega, n_harmonics=H, x0=ref)
+            if not (ref.success and sol.success):
+                continue
+            n_found += 1
+            col = colours[k % 3]
+            stable = bool(np.all(sol.hill().real < 0))
+            x_ref, x_H = ref.evaluate(t), sol.evaluate(t)
+            worst = max(worst, float(np.max(np.abs(x_H - x_ref))))
+            ax1.plot([Omega], [sol.max_amplitude[0]], "o", color=col,
+                     mfc=col if stable else "white", ms=7, zorder=5)
+            ax1.plot([Omega], [ref.max_amplitude[0]], "x", color="k", ms=6, zorder=6)
+            for i, ls in ((0, "-"), (1, ":")):
+                ax2.plot(t * Omega / (2 * np.pi), x_H[i], ls, color=col, lw=1.5,
+                         label=f"x{i + 1}, H = {H}" if k == 0 else None)
+                ax2.plot(t * Omega / (2 * np.pi), x_ref[i], "--", color="k", lw=0.8,
+                         label=f"H = {H_ref}" if (k == 0 and i == 0) else None)
+        ax1.set_xlim(*window)
+        ax1.set_ylim(0.0, 1.15 * max(float(fr.amplitude.max()), 1e-6))
+        ax1.set_ylabel("max |x1(t)|")
+        ax1.legend(loc="upper right", fontsize="x-small")
+        ax1.set_title(f"F = {forcing:.3g}, kc = {coupling:.3g}, Ω = {Omega:.3g}: "
+                      f"{n_found} solution(s)", fontsize="medium")
+        ax2.set_xlabel("t / T")
+        ax2.set_ylabel("x1 (solid), x2 (dotted)")
+        if n_found:
+            ax2.legend(loc="upper right", fontsize="x-small")
+        ax2.set_title(f"H = {H}: max |x_H − x_{H_ref}| = {worst:.1e}", fontsize="medium")
+        for ax in axes:
+            ax.xaxis.set_major_locator(MaxNLocator(5))
+            ax.yaxis.set_major_locator(MaxNLocator(5))
+
+    curve(0.1, 1.0)                                  # the default, built with the figure
+    controls = {"Omega": slider("frequency Ω", 0.72, window[0], window[1], 0.005),
+                "H": int_slider(value=1, min=1, max=9, description="harmonics H",
+                                 continuous_update=False, width="260px"),
+                "forcing": dropdown(options=(0.05, 0.1, 0.15), value=0.1,
+                                    description="forcing F"),
+                "coupling": dropdown(options=(0.5, 1.0, 1.5), value=1.0,
+                                     description="coupling kc")}
+    return Figure(draw, controls, ncols=2, figsize=(9.4, 3.5),
+                  name="incremental_hb_figure", lecture="Lecture 20 · 3.10")

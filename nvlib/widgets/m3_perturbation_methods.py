@@ -12,7 +12,7 @@ __all__ = ["hopf_normal_form_explorer", "modified_lp_explorer", "multiple_scales
            "straightforward_expansion_explorer", "lindstedt_poincare_explorer",
            "forced_mms_explorer", "higher_order_mms_explorer", "averaging_explorer",
            "generalized_averaging_explorer", "harmonic_balance_explorer",
-           "intrinsic_hb_explorer"]
+           "intrinsic_hb_explorer", "incremental_hb_explorer"]
 
 
 def hopf_normal_form_explorer(t_span=150.0, mu=0.05, c=-1.0):
@@ -118,3 +118,13 @@ def intrinsic_hb_explorer(q=0.5, mu_max=0.3, n_table=10):
     figure and the arguments).
     """
     return Explorer(_figures.intrinsic_hb_figure(q=q, mu_max=mu_max, n_table=n_table))
+
+
+def incremental_hb_explorer(masses=(1.0, 1.0), damping=0.02, cubic=0.5, H_curve=3, H_ref=9):
+    """Lecture 20 · 3.10: the 2-DOF chain by harmonic balance, against the number of harmonics.
+
+    Sliders over :func:`nvlib.figures.incremental_hb_figure` (its docstring describes the
+    figure and the arguments).
+    """
+    return Explorer(_figures.incremental_hb_figure(masses=masses, damping=damping, cubic=cubic,
+                                                   H_curve=H_curve, H_ref=H_ref))
