@@ -976,6 +976,11 @@ def _coefficient_vector(x0, H, nu, name="x0", n=1):
                 Z[:, 2 * k * m - 1:2 * k * m + 1] = C[:, 2 * k - 1:2 * k + 1]
         return Z.ravel()
     z = check_array(name, x0, ndim=(1, 2))
+    if z.ndim == 2 and z.shape[0] == n and z.shape[1] % 2 == 1 and z.shape[1] != L:
+        Z = np.zeros((n, L))                  # another number of harmonics: pad / truncate
+        m = min(L, z.shape[1])
+        Z[:, :m] = z[:, :m]
+        return Z.ravel()
     if z.size != n * L:
         what = (f"2 n_harmonics + 1 = {L} Fourier coefficients [c0, a1, b1, ..., a{H}, b{H}]"
                 if n == 1 else f"n_dof x (2 n_harmonics + 1) = {n} x {L} Fourier coefficients")
@@ -1521,12 +1526,15 @@ class HarmonicBalanceResponse(ResponseCurve):
         aft = _AFT(sys_, self.forcing_param, self.n_harmonics, self.subharmonic, N)
         return _solve(aft, float(self.Omega[i]), z, 1e-10, 200)
 
-    def _y(self, y):
+    def _y(self, y, dof=None):
+        d = self.dof if dof is None else int(check_real("dof", dof, 0, self.n_dof - 1))
         if isinstance(y, str):
             if y != "max":
                 raise ValueError(f"`y` must be 'max' or a harmonic number, got {y!r}.")
-            return self.amplitude, "max |u(t)|" if self.n_dof == 1 else f"max |x{self.dof + 1}(t)|"
-        return self.harmonic(y), f"amplitude of harmonic {int(y)}"
+            if self.n_dof == 1:
+                return self.max_amplitude, "max |u(t)|"
+            return self.max_amplitude[d], f"max |x{d + 1}(t)|"
+        return self.harmonic(y, dof=d), f"amplitude of harmonic {int(y)}"
 
     def amplitudes_at(self, value, y="max"):
         """All values of ``y`` on the branch at one parameter value (interpolated),
@@ -1534,16 +1542,18 @@ class HarmonicBalanceResponse(ResponseCurve):
         value = self._check_value(value)
         return branch_values_at(self.values, self._y(y)[0], value)
 
-    def plot(self, ax=None, y="max", color=None, label=None, annotate=True, **kwargs):
+    def plot(self, ax=None, y="max", color=None, label=None, annotate=True, dof=None,
+             **kwargs):
         """Draw the response: stable solid, unstable dashed; folds marked.
 
-        ``y``: ``"max"`` (max abs(u(t))) or a harmonic number k (its amplitude).  Without
-        stability (``stability=None``) the whole branch is drawn solid.
-        Returns the list of artists.
+        ``y``: ``"max"`` (max abs(u(t))) or a harmonic number k (its amplitude), of DOF
+        ``dof`` (default ``self.dof``).  Without stability (``stability=None``) the whole
+        branch is drawn solid.  Returns the list of artists.
         """
         from .plotting import get_ax, plot_branch
         ax = get_ax(ax)
-        vals, ylabel = self._y(y)
+        vals, ylabel = self._y(y, dof)
+        d = self.dof if dof is None else int(dof)
         if label is None:
             label = f"harmonic balance, H = {self.n_harmonics}"
         known = self.multipliers.size and not np.all(np.isnan(self.multipliers))
@@ -1554,8 +1564,10 @@ class HarmonicBalanceResponse(ResponseCurve):
             col = artists[0].get_color() if artists else color
             L = 2 * self.n_harmonics + 1
             for sp in self.special("fold"):
-                zz = np.asarray(sp.u)[self.dof * L:(self.dof + 1) * L]
-                yy = (sp.amplitude if y == "max" else float(_harmonic_amplitudes(zz)[int(y)]))
+                zz = np.asarray(sp.u)[d * L:(d + 1) * L]
+                W = sp.lam if self.lam is None else float(self.Omega[0])
+                yy = (_max_abs(zz, self.n_harmonics, self.subharmonic, W) if y == "max"
+                      else float(_harmonic_amplitudes(zz)[int(y)]))
                 artists += ax.plot([sp.lam], [yy], "o", color=col, markerfacecolor="white",
                                    markersize=6, zorder=5)
         if self.lam is None:

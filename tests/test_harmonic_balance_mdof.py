@@ -190,3 +190,43 @@ def test_bad_input_names_the_argument():
         nv.harmonic_balance_response(lin, (0.5, 1.0), n_harmonics=1, dof=2)
     with pytest.raises(ValueError, match="param"):
         nv.harmonic_balance_branch(lin, "gamma", (0.0, 1.0))
+
+
+def test_incremental_harmonic_balance_is_newton_on_the_balance_residual():
+    """Lau-Cheung's K_mc and R_mc (assembled by quadrature in time) are the derivatives
+    of the balance residual; the fixed-frequency iterates are Newton's; the arclength
+    form passes the upper fold onto the unstable branch and stays on the curve."""
+    duff = DUFF.with_params(omega=1.2)
+    H = 5
+    ihb = nv.incremental_harmonic_balance(duff, 1.2, n_harmonics=H)
+    assert ihb.success and ihb.n_iterations <= 6
+    z = ihb.solution.coefficients
+    res = lambda x, W=1.2: nv.harmonic_balance_residual(duff, W, x, n_harmonics=H)
+    h = 1e-6
+    J = np.column_stack([(res(z + h * e) - res(z - h * e)) / (2 * h) for e in np.eye(z.size)])
+    np.testing.assert_allclose(ihb.jacobian, J, atol=1e-8)
+    np.testing.assert_allclose(ihb.dR_dOmega, (res(z, 1.2 + h) - res(z, 1.2 - h)) / (2 * h),
+                               atol=1e-8)
+    ref = nv.solve_harmonic_balance(duff, 1.2, n_harmonics=H)
+    np.testing.assert_allclose(z, ref.coefficients, atol=1e-10)
+    # quadratic convergence: each residual below the square of the one before (scaled)
+    r = ihb.history[0]
+    assert np.all(r[2:-1] < 10 * r[1:-2] ** 2 / r[0])
+    # arclength steps from the upper branch round the fold at 1.2579
+    curve = nv.harmonic_balance_response(DUFF, (0.8, 2.0), n_harmonics=H)
+    fold = max(sp.value for sp in curve.special("fold"))
+    prev = nv.solve_harmonic_balance(duff, 1.2, n_harmonics=H, x0=curve.state_at(1.2)[-1])
+    before, Ws, stab = None, [], []
+    for _ in range(14):
+        kw = {} if before is None else dict(x0=2 * prev.coefficients - before.coefficients)
+        W0 = None if before is None else 2 * prev.Omega - before.Omega
+        st = nv.incremental_harmonic_balance(duff, W0, H, previous=prev, ds=0.1, **kw)
+        assert st.success
+        before, prev = prev, st.solution
+        Ws.append(st.Omega)
+        stab.append(bool(np.all(prev.hill().real < 0)))
+        assert np.min(np.abs(curve.amplitudes_at(st.Omega) - prev.max_amplitude)) < 1e-3
+    assert fold - 1e-3 < max(Ws) < fold + 1e-12 and Ws[-1] < max(Ws) - 0.005
+    assert stab[0] and not stab[-1]
+    with pytest.raises(ValueError, match="ds"):
+        nv.incremental_harmonic_balance(duff, 1.2, H, previous=prev)
