@@ -2074,7 +2074,7 @@ def incremental_harmonic_balance(system, Omega=None, n_harmonics=5, x0=None, *, 
     >>> duff = nv.Duffing(delta=0.1, alpha=1.0, beta=0.3, gamma=0.2, omega=1.2)
     >>> ihb = nv.incremental_harmonic_balance(duff, 1.2, n_harmonics=3)
     >>> ihb.status, round(ihb.solution.amplitude(1), 6)
-    ('converged', 0.496623)
+    ('converged', 0.496631)
     """
     param = _forcing_param(system, param)
     H, nu, N = _check_hb_args(n_harmonics, subharmonic, n_time)

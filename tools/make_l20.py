@@ -358,7 +358,7 @@ code(r"""
 fig = nv.figures.incremental_hb_figure().render(Omega=0.72, H=1)
 """)
 md(r"""
-**Fig. 20.4.** The chain (20.6) at $\Omega = 0.72$, $F = 0.1$, $k_c = 1$: three coexisting solutions, each with one harmonic (colour) against nine (black dashed). The one-term balance misses the large-amplitude solution by a few percent.
+**Fig. 20.4.** The chain (20.6) at $\Omega = 0.72$, $F = 0.1$, $k_c = 1$: three coexisting solutions, each with one harmonic (colour) against nine (black dashed). On the two large-amplitude solutions the one-term balance is off by up to 0.3 in displacement, mostly on the second mass.
 """)
 code(r"""
 nv.widgets.incremental_hb_explorer()

@@ -1266,6 +1266,10 @@ def intrinsic_hb_figure(q=0.5, mu_max=0.3, n_table=10):
                   name="intrinsic_hb_figure", lecture="Lecture 21 · 3.11")
 
 
+#: Response curves of the lecture-20 chain, shared by the static figure and the explorer.
+_CHAIN_CURVES = {}
+
+
 def incremental_hb_figure(masses=(1.0, 1.0), damping=0.02, cubic=0.5, H_curve=3, H_ref=9):
     """Lecture 20 · 3.10: the 2-DOF chain by harmonic balance, against the number of harmonics.
 
@@ -1280,7 +1284,8 @@ def incremental_hb_figure(masses=(1.0, 1.0), damping=0.02, cubic=0.5, H_curve=3,
     ``H_ref`` (black dashed); the title gives the largest difference.
 
     Each (F, kc) response is one continuation (about half a second), computed the first
-    time it is shown and kept; a redraw solves at most six small balance problems (a few
+    time it is shown and kept for the session (shared by figures with the same
+    arguments); a redraw solves at most six small balance problems (a few
     ms each) started from the curve's solutions at Omega, and nothing is integrated.
     """
     from matplotlib.ticker import MaxNLocator
@@ -1297,7 +1302,7 @@ def incremental_hb_figure(masses=(1.0, 1.0), damping=0.02, cubic=0.5, H_curve=3,
         raise ValueError("need 1 <= H_curve <= 7 and 9 <= H_ref <= 21, got "
                          f"{H_curve!r}, {H_ref!r}.")
     window = (0.4, 2.2)
-    curves = {}
+    curves = _CHAIN_CURVES.setdefault((m, float(damping), float(cubic), H_curve), {})
 
     def chain(F, kc, Omega):
         return ForcedMDOF.chain(m, [1.0, kc], [damping, damping], cubic=[cubic, 0.0],
