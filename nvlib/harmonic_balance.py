@@ -1,10 +1,15 @@
 """Harmonic balance: one-term closed form for the Duffing oscillator, multi-harmonic by AFT.
 
 :func:`duffing_frequency_response` is the classical one-term balance of the forced Duffing
-oscillator, below; :func:`solve_harmonic_balance` and :func:`harmonic_balance_response` solve
-the balance with any number of harmonics for any forced oscillator in second-order form
-by the alternating frequency-time (FFT) scheme, with pseudo-arclength continuation in the
-forcing frequency, Floquet stability and subharmonic (period nu T) responses.
+oscillator, below; :func:`solve_harmonic_balance`, :func:`harmonic_balance_response` and
+:func:`harmonic_balance_branch` solve the balance with any number of harmonics for forced
+structures of one or N degrees of freedom (a second-order :class:`~nvlib.systems.System`,
+or a :class:`ForcedMDOF` given by its matrices and a nonlinear force) by one alternating
+frequency-time engine with an analytic Jacobian and frequency derivative, with
+pseudo-arclength continuation in the forcing frequency or any other parameter (the forcing
+amplitude), stability by Hill's method (or the monodromy) and subharmonic (period nu T)
+responses.  :func:`incremental_harmonic_balance` is Lau and Cheung's incremental form
+(lecture 3.10).
 
 For x'' + delta x' + alpha x + beta x^3 = gamma cos(Omega t) and x ~ u cos(Omega t) +
 v sin(Omega t) with slowly varying (u, v), averaging gives the slow flow
@@ -821,6 +826,9 @@ class _AFT:
         self.Kk = np.kron(self.stiffness, np.eye(L))
         self.Im = np.kron(self.mass, np.eye(L))
         self.Km1 = np.kron(self.mass, D)
+        self.EE1 = np.vstack([E, self.E1])
+        self.Im_inv = None if np.array_equal(self.mass, np.eye(n)) else np.kron(
+            np.linalg.inv(self.mass), np.eye(L))
         self.Ic = np.kron(self.damping, np.eye(L))
         self._last = (None, None, None)
         self._variant = (None, None)
@@ -864,12 +872,19 @@ class _AFT:
             X, V = Z @ self.E.T, w * (Z @ self.E1.T)
         Qx, Qv = self.force.partials(Omega, X, V)
         J = (w * w) * self.Km + w * self.Kc + self.Kk
-        J = J + self._galerkin(Qx, self.E) + w * self._galerkin(Qv, self.E1)
-        self._last = (z.copy(), Omega, (Qx, Qv))
+        n, L = self.n, self.L
+        if n == 1:
+            qx, qv = Qx[0, 0], Qv[0, 0]
+            J = J + self.P @ (qx[:, None] * self.E + (w * qv)[:, None] * self.E1)
+        else:                                 # [P qx | P w qv] @ [E; E1], one product
+            PQ = np.concatenate([self.P[None, None] * Qx[:, :, None, :],
+                                 self.P[None, None] * (w * Qv)[:, :, None, :]], axis=-1)
+            G = PQ @ self.EE1
+            J = J + G.transpose(0, 2, 1, 3).reshape(n * L, n * L)
         if not with_Omega:
             return J
         V1 = Z @ self.E1.T                                    # dV/domega
-        dQ = np.einsum("ilt,lt->it", Qv, V1)
+        dQ = (Qv[0, 0] * V1) if n == 1 else np.einsum("ilt,lt->it", Qv, V1)
         ex = self.force.explicit_dOmega(Omega, X, V)
         dR = ((2 * w * (self.Km @ z) + self.Kc @ z + (dQ @ self.P.T).ravel()) / self.nu)
         if ex is not None:
@@ -895,11 +910,12 @@ class _AFT:
             J = ((w * w) * self.Km + w * self.Kc + self.Kk + self._galerkin(Qx, self.E)
                  + w * self._galerkin(Qv, self.E1))
         D1 = 2 * w * self.Km1 + self.Ic + self._galerkin(Qv, self.E)
-        return _hill_exponents(J, D1, self.Im, self.n, self.H, w)
+        return _hill_exponents(J, D1, self.Im_inv, self.n, self.H, w)
 
 
-def _hill_exponents(D0, D1, D2, n, H, w):
-    r"""Physical Floquet exponents of (lam^2 D2 + lam D1 + D0) p = 0.
+def _hill_exponents(D0, D1, D2inv, n, H, w):
+    r"""Physical Floquet exponents of (lam^2 D2 + lam D1 + D0) p = 0 (``D2inv`` the
+    inverse of D2 = M (x) I, None for the identity).
 
     The 2 n (2H + 1) eigenvalues of the truncated Hill problem are, up to truncation
     error, the 2n Floquet exponents and their copies shifted by i k omega (the same
@@ -916,11 +932,10 @@ def _hill_exponents(D0, D1, D2, n, H, w):
     take one multiplier twice.
     """
     m = D0.shape[0]
-    Dinv = np.linalg.inv(D2)
     A = np.zeros((2 * m, 2 * m))
     A[:m, m:] = np.eye(m)
-    A[m:, :m] = -Dinv @ D0
-    A[m:, m:] = -Dinv @ D1
+    A[m:, :m] = -D0 if D2inv is None else -D2inv @ D0
+    A[m:, m:] = -D1 if D2inv is None else -D2inv @ D1
     lam, vec = np.linalg.eig(A)
     p = vec[:m].reshape(n, 2 * H + 1, 2 * m)
     c0 = np.abs(p[:, 0]) ** 2
