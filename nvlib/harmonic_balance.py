@@ -1376,18 +1376,48 @@ def solve_harmonic_balance(system, Omega=None, n_harmonics=5, x0=None, *, param=
     return _solve(aft, Omega, z0, tol, max_iter)
 
 
+def _newton(aft, Omega, z0, tol, n_iter):
+    """Plain Newton from a non-zero guess: (z, R) when it converges while contracting,
+    else None (the caller falls back to MINPACK's hybrid method)."""
+    z = z0.copy()
+    prev = np.inf
+    for _ in range(n_iter + 1):
+        r, X, V = aft.residual(z, Omega)
+        res = float(np.max(np.abs(r))) if np.all(np.isfinite(r)) else np.inf
+        if res <= tol * max(1.0, float(np.max(np.abs(z)))):
+            try:                               # one more step: round-off, as MINPACK's xtol
+                z1 = z - np.linalg.solve(aft.jacobian(z, Omega, X, V), r)
+                r1 = aft.residual(z1, Omega)[0]
+                if np.max(np.abs(r1)) <= res:
+                    return z1, r1
+            except np.linalg.LinAlgError:
+                pass
+            return z, r
+        if not res < 0.5 * prev:
+            return None
+        prev = res
+        try:
+            z = z - np.linalg.solve(aft.jacobian(z, Omega, X, V), r)
+        except np.linalg.LinAlgError:
+            return None
+    return None
+
+
 def _solve(aft, Omega, z0, tol, max_iter):
     from scipy.optimize import root
-    fj = aft.fun_and_jac(Omega)
     sol = None
     msg = ""
-    try:
-        sol = root(fj, z0, jac=True, method="hybr",
-                   options={"xtol": 1e-13, "maxfev": max_iter * (aft.M + 1)})
-        z = np.asarray(sol.x, dtype=float)
-    except (ValueError, np.linalg.LinAlgError, FloatingPointError) as exc:
-        z = z0.copy()
-        msg = f"the root finder failed: {exc}"
+    fast = _newton(aft, Omega, z0, tol, min(8, max_iter)) if np.any(z0 != 0) else None
+    if fast is not None:
+        z = fast[0]
+    else:
+        try:
+            sol = root(aft.fun_and_jac(Omega), z0, jac=True, method="hybr",
+                       options={"xtol": 1e-13, "maxfev": max_iter * (aft.M + 1)})
+            z = np.asarray(sol.x, dtype=float)
+        except (ValueError, np.linalg.LinAlgError, FloatingPointError) as exc:
+            z = z0.copy()
+            msg = f"the root finder failed: {exc}"
     r = aft.residual(z, Omega)[0]
     res = float(np.max(np.abs(r))) if np.all(np.isfinite(r)) else np.inf
     scale = max(1.0, float(np.max(np.abs(z)))) if np.all(np.isfinite(z)) else 1.0

@@ -132,16 +132,20 @@ def test_hill_and_monodromy_agree_on_a_two_dof_branch_and_folds_match_orbits():
     mono = np.array([hill.solution(i).floquet().stable for i in idx])
     np.testing.assert_array_equal(hill.stable[idx], mono)
     assert not mono.all() and mono.any()
-    # each fold is a cyclic fold of the periodic orbits: shooting from the balance's fold
-    # state converges to an orbit with a Floquet multiplier at +1 (to the square root of
-    # the fold's error; nv.continue_periodic_orbits started next to these folds finds them
-    # within 1e-7 in Omega, but takes minutes on a loaded 2-core machine)
-    for sp in hill.special("fold"):
-        sol = nv.solve_harmonic_balance(CHAIN, sp.value, n_harmonics=9,
+    # the upper fold (the jump down) is a cyclic fold of nv.continue_periodic_orbits,
+    # started by shooting from the balance point just before it (a few steps: slow)
+    sp = max(hill.special("fold"), key=lambda f: f.value)
+    sol = hill.solution(sp.index)
+    ode = CHAIN.to_system().with_params(Omega=sol.Omega)
+    orbit = nv.shoot(ode, sol.state0)
+    assert orbit.success
+    at_fold = nv.solve_harmonic_balance(CHAIN, sp.value, n_harmonics=9,
                                         x0=np.reshape(sp.u, (2, -1)))
-        orbit = nv.shoot(CHAIN.to_system().with_params(Omega=sp.value), sol.state0)
-        assert orbit.success
-        assert np.min(np.abs(orbit.floquet.multipliers - 1)) < 1e-3
+    dist = float(np.hypot(np.linalg.norm(at_fold.state0 - orbit.x0), sp.value - sol.Omega))
+    br = nv.continue_periodic_orbits(ode, "Omega", orbit.x0, (W0, W1), ds=0.6 * dist,
+                                     ds_max=2 * dist, max_steps=5)
+    folds = [f.lam for f in br.special("cyclic fold")]
+    assert len(folds) == 1 and abs(folds[0] - sp.value) < 1e-6
 
 
 def test_amplitude_continuation_folds_match_the_one_term_closed_form():
@@ -159,7 +163,7 @@ def test_amplitude_continuation_folds_match_the_one_term_closed_form():
     np.testing.assert_allclose(sorted(sp.value for sp in br.special("fold")), g_fold,
                                atol=1e-8)
     # the middle branch is unstable
-    assert not br.stable_at(0.2).all() and br.stable_at(0.2).sum() == 2
+    assert list(br.stable_at(0.35)) == [True, False, True]
     # a ForcedMDOF in its amplitude factor: exact derivative, same folds
     md = nv.ForcedMDOF([[1.0]], [[d]], [[al]], [1.0], lambda x, v: be * x**3, Omega=W,
                        amplitude=0.02)
