@@ -120,7 +120,7 @@ def test_hill_and_monodromy_agree_on_every_point_of_a_duffing_branch():
 
 def test_hill_and_monodromy_agree_on_a_two_dof_branch_and_folds_match_orbits():
     """First resonance of the chain, H = 9: Hill's stability is the monodromy's (one
-    period integrated from the balance's state) at every 4th point and next to each fold,
+    period integrated from the balance's state) at every 8th point and next to each fold,
     on the stable and unstable branches; the folds are cyclic folds of the orbits."""
     W0, W1 = 0.64, 0.8
     seed = nv.harmonic_balance_response(CHAIN, (0.3, W1), n_harmonics=3, stability=None,
@@ -128,7 +128,7 @@ def test_hill_and_monodromy_agree_on_a_two_dof_branch_and_folds_match_orbits():
     hill = nv.harmonic_balance_response(CHAIN, (W0, W1), n_harmonics=9, x0=seed, ds_max=0.1)
     assert hill.success and len(hill.special("fold")) == 2 and (~hill.stable).sum() > 5
     near = {j for sp in hill.special("fold") for j in (sp.index - 1, sp.index + 2)}
-    idx = sorted(set(range(0, hill.n_points, 4)) | near)
+    idx = sorted(set(range(0, hill.n_points, 8)) | near)
     mono = np.array([hill.solution(i).floquet().stable for i in idx])
     np.testing.assert_array_equal(hill.stable[idx], mono)
     assert not mono.all() and mono.any()

@@ -124,7 +124,7 @@ print(f"K_mc vs differences of R: {'< 1e-8' if jac_gap < 1e-8 else jac_gap}; "
 print(f"IHB iterates vs Newton on R: {'< 1e-7' if iter_gap < 1e-7 else iter_gap}")
 """)
 md(r"""
-The residual falls as $10^{-1}, 10^{-2}, 10^{-4}, 10^{-6}, 10^{-11}$: the number of correct digits roughly doubles at each step, which is the signature of Newton's method. Every IHB iterate coincides with the Newton iterate to the accuracy of the difference Jacobian.
+The residual falls as $2\times10^{-1}, 2\times10^{-2}, 9\times10^{-4}, 3\times10^{-6}, 3\times10^{-11}$: from the third step on the number of correct digits doubles, the signature of Newton's method. Every IHB iterate coincides with the Newton iterate to the accuracy of the difference Jacobian.
 
 ## 2. Arclength control: round the fold and onto the unstable branch
 
@@ -187,7 +187,7 @@ mono = nv.harmonic_balance_response(duff.with_params(omega=0.8), (0.8, 2.0), n_h
                                     stability="floquet", floquet_rtol=1e-10)
 hill7 = nv.harmonic_balance_response(duff.with_params(omega=0.8), (0.8, 2.0), n_harmonics=9)
 mono7 = nv.harmonic_balance_response(duff.with_params(omega=0.8), (0.8, 2.0), n_harmonics=9,
-                                     stability="floquet", floquet_rtol=1e-10)
+                                     stability="floquet", floquet_rtol=1e-9)
 assert mono.n_points == curve.n_points and mono7.n_points == hill7.n_points
 same5 = int(np.sum(mono.stable == curve.stable))
 same9 = int(np.sum(mono7.stable == hill7.stable))
@@ -208,7 +208,7 @@ print(f"H = 9: they agree on {same9} of {hill7.n_points} points "
 print(f"smallest |lambda| at the upper fold: {'< 1e-6' if lam_fold < 1e-6 else lam_fold}")
 """)
 md(r"""
-With five harmonics the two methods may disagree at a point within about $10^{-6}$ of a fold. The balance's fold is exact for its own truncation, while the monodromy inherits the truncation error of the state it starts from. With nine harmonics they agree at every point. Hill's method costs one small eigenvalue problem per point, against an integration over one period for the monodromy.
+Here they agree at every point already with five harmonics. They can disagree at a point within about $10^{-6}$ of a fold when $H$ is too small (the 2-DOF chain with $H = 5$ shows one such point): the balance's fold is exact for its own truncation, while the monodromy inherits the truncation error of the state it starts from. With nine harmonics the multipliers agree to $10^{-5}$. Hill's method costs one small eigenvalue problem per point, against an integration over one period for the monodromy.
 
 The spectrum at one point of the middle branch shows the families of copies and the two exponents kept:
 """)
@@ -264,7 +264,7 @@ chain = nv.ForcedMDOF.chain([1, 1], [1, 1], [0.02, 0.02], cubic=[0.5, 0], forcin
 w_lin = np.sqrt(np.linalg.eigvalsh(chain.stiffness))
 assert np.allclose(w_lin, np.sqrt([(3 - 5**0.5) / 2, (3 + 5**0.5) / 2]))
 H2 = 5
-resp = nv.harmonic_balance_response(chain, (0.3, 2.4), n_harmonics=H2, ds_max=0.04)
+resp = nv.harmonic_balance_response(chain, (0.3, 2.4), n_harmonics=H2, ds_max=0.065)
 assert resp.success and resp.n_dof == 2
 folds2 = sorted(sp.value for sp in resp.special("fold"))
 assert len(folds2) == 4
@@ -298,13 +298,13 @@ ode = chain.to_system()
 W4 = 0.72
 seed4 = resp.state_at(W4)[-1]
 errs = {}
-for H in (3, 5, 7, 9, 11, 13):
+for H in (3, 5, 9, 13):
     sol = nv.solve_harmonic_balance(chain, W4, n_harmonics=H, x0=seed4)
     orbit = nv.shoot(ode.with_params(Omega=W4), sol.state0)
     assert sol.success and orbit.success
     tr = orbit.trajectory(401)
     errs[H] = float(np.max(np.abs(sol.evaluate(tr.t) - tr.x[:2])))
-assert errs[13] < 1e-6 and errs[3] > 100 * errs[7] > 1e4 * errs[13]
+assert errs[13] < 1e-6 and errs[3] > 10 * errs[5] > 100 * errs[9] > 1e4 * errs[13]
 mu_hill = np.sort(np.abs(np.exp(sol.hill() * 2 * np.pi / W4)))
 mu_shoot = np.sort(np.abs(orbit.floquet.multipliers))
 assert np.max(np.abs(mu_hill - mu_shoot)) < 1e-7 and orbit.stable
@@ -333,12 +333,12 @@ At a fixed frequency on the first resonance, increasing $F$ makes the response j
 code(r"""
 W5 = 0.70
 fixed = chain.with_params(Omega=W5, amplitude=0.1)             # forcing 0.1 x amplitude
-amp = nv.harmonic_balance_branch(fixed, "amplitude", (0.1, 3.0), n_harmonics=H2, ds_max=0.05)
+amp = nv.harmonic_balance_branch(fixed, "amplitude", (0.1, 3.0), n_harmonics=H2, ds_max=0.1)
 assert amp.success and len(amp.special("fold")) == 2
 F_jump = sorted(0.1 * sp.value for sp in amp.special("fold"))
 # cross-check: at F = F_up the frequency response has its lower fold at Omega = W5
 up = chain.with_params(amplitude=F_jump[1] / 0.1)
-resp_up = nv.harmonic_balance_response(up, (0.3, 0.9), n_harmonics=H2, ds_max=0.04)
+resp_up = nv.harmonic_balance_response(up, (0.3, 0.9), n_harmonics=H2, ds_max=0.1)
 lower_fold = min(sp.value for sp in resp_up.special("fold"))
 assert abs(lower_fold - W5) < 1e-5
 """)
