@@ -1324,7 +1324,7 @@ def incremental_hb_figure(masses=(1.0, 1.0), damping=0.02, cubic=0.5, H_curve=3,
         fr.plot(ax=ax1, color="0.55", label=f"H = {H_curve}, Hill stability")
         ax1.axvline(Omega, color="0.7", lw=0.8, ls=":")
         sysW = chain(forcing, coupling, Omega)
-        t = np.linspace(0.0, 2 * np.pi / Omega, 161)
+        t = np.linspace(0.0, 2 * np.pi / Omega, 121)
         worst, n_found = 0.0, 0
         for k, seed in enumerate(fr.state_at(Omega)):
             ref = solve_harmonic_balance(sysW, Omega, n_harmonics=H_ref, x0=seed)
@@ -1339,11 +1339,13 @@ def incremental_hb_figure(masses=(1.0, 1.0), damping=0.02, cubic=0.5, H_curve=3,
             ax1.plot([Omega], [sol.max_amplitude[0]], "o", color=col,
                      mfc=col if stable else "white", ms=7, zorder=5)
             ax1.plot([Omega], [ref.max_amplitude[0]], "x", color="k", ms=6, zorder=6)
+            s = t * Omega / (2 * np.pi)
             for i, ls in ((0, "-"), (1, ":")):
-                ax2.plot(t * Omega / (2 * np.pi), x_H[i], ls, color=col, lw=1.5,
+                ax2.plot(s, x_H[i], ls, color=col, lw=1.5,
                          label=f"x{i + 1}, H = {H}" if k == 0 else None)
-                ax2.plot(t * Omega / (2 * np.pi), x_ref[i], "--", color="k", lw=0.8,
-                         label=f"H = {H_ref}" if (k == 0 and i == 0) else None)
+            gap = np.full(1, np.nan)                 # both references in one line
+            ax2.plot(np.concatenate([s, gap, s]), np.concatenate([x_ref[0], gap, x_ref[1]]),
+                     "--", color="k", lw=0.8, label=f"H = {H_ref}" if k == 0 else None)
         ax1.set_xlim(*window)
         ax1.set_ylim(0.0, 1.15 * max(float(fr.amplitude.max()), 1e-6))
         ax1.set_ylabel("max |x1(t)|")
