@@ -47,6 +47,7 @@ EXPLORERS = {
     "trace_determinant": lambda w: w.trace_determinant_explorer(),
     "bifurcation": lambda w: w.bifurcation_explorer(),
     "duffing_fold": lambda w: w.duffing_fold_explorer(),
+    "incremental_hb": lambda w: w.incremental_hb_explorer(),
     "floquet_response": lambda w: w.floquet_response_explorer(),
     "periodic_bifurcation": lambda w: w.periodic_bifurcation_explorer(),
     "chaos_dashboard": lambda w: w.chaos_dashboard_explorer(
