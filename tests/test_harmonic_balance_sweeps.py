@@ -88,7 +88,7 @@ def test_sweep_bad_input_and_escape():
         nv.frequency_sweep(DUFF, [1.0], param="Omega")
     with pytest.raises(ValueError, match="direction"):
         nv.frequency_sweep(DUFF, [1.0], direction="sideways")
-    with pytest.raises(ValueError, match="not periodically forced"):
+    with pytest.raises(ValueError, match="no forcing period"):
         nv.frequency_sweep(nv.LinearSDOF(), [1.0])
     soft = nv.Duffing(delta=0.0, alpha=1.0, beta=-1.0, gamma=2.0)
     res = nv.frequency_sweep(soft, [1.0, 1.1], n_transient=20)
