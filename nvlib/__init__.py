@@ -64,7 +64,7 @@ from . import numerics
 def __getattr__(name):
     """Load the sympy-based modules on first use, so that ``import nvlib`` stays light."""
     import importlib
-    if name in ("mechanics", "perturbation"):
+    if name in ("mechanics", "perturbation", "workbench"):
         return importlib.import_module(f".{name}", __name__)
     raise AttributeError(f"module 'nvlib' has no attribute {name!r}")
 from . import figures, plotting, widgets
