@@ -254,7 +254,7 @@ class _Parser:
             inner = self.expr()
             if self.tok.text != ")":
                 self.fail("unbalanced bracket: ')' expected" if self.tok.kind == "end"
-                          else f"{self.tok.text!r} where ')' was expected")
+                          else f"unbalanced bracket: {self.tok.text!r} where ')' was expected")
             self.take()
             return inner
         if t.text == ")":

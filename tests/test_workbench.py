@@ -1,0 +1,140 @@
+"""The workbench (issue 16): typed equations against the built-in models."""
+import math
+
+import numpy as np
+import pytest
+
+import nvlib as nv
+
+wb = nv.workbench
+
+DUFFING = "x'' + 0.2 x' + x + x^3 = 0.3 cos(0.9 t)"
+VDP = "x'' - 0.5 (1 - x^2) x' + x = 0"
+PENDULUM = "x'' + 0.1 x' + sin(x) = 0"
+
+
+def _simulate_both(typed, model, x0, T=40.0):
+    a = nv.simulate(typed, x0, T, rtol=1e-12, atol=1e-14, n_points=401)
+    b = nv.simulate(model, x0, T, rtol=1e-12, atol=1e-14, n_points=401)
+    return np.max(np.abs(a.x - b.x))
+
+
+def test_forced_duffing_matches_model():
+    eq = wb.parse_equation(DUFFING)
+    assert eq.parameters == () and eq.forcing_param == "Omega"
+    typed = eq.system()
+    duff = nv.Duffing(delta=0.2, alpha=1.0, beta=1.0, gamma=0.3, omega=0.9)
+    assert typed.period == pytest.approx(duff.period, rel=1e-15)
+    assert _simulate_both(typed, duff, [0.3, -0.1]) < 1e-8
+    np.testing.assert_allclose(typed.jacobian(0.7, [0.4, 0.2]), duff.jacobian(0.7, [0.4, 0.2]),
+                               atol=1e-14)
+    hb_t = nv.solve_harmonic_balance(typed, 0.9, 5)
+    hb_m = nv.solve_harmonic_balance(duff, 0.9, 5)
+    assert hb_t.success and hb_m.success
+    assert abs(hb_t.max_amplitude - hb_m.max_amplitude) < 1e-8
+    np.testing.assert_allclose(hb_t.coefficients, hb_m.coefficients, atol=1e-8)
+
+
+def test_forcing_parameter_duffing_sweeps_like_model():
+    eq = wb.parse_equation("x'' + 0.2 x' + x + x^3 = 0.3 cos(W t)")
+    typed = eq.system({"W": 1.2})
+    assert eq.forcing_param == "W"
+    duff = nv.Duffing(delta=0.2, alpha=1.0, beta=1.0, gamma=0.3, omega=1.2)
+    assert typed.with_params(W=1.5).period == pytest.approx(2 * math.pi / 1.5)
+    vals = np.linspace(0.8, 1.6, 5)
+    s_t = nv.frequency_sweep(typed, vals, param="W", n_transient=20, n_record=4)
+    s_m = nv.frequency_sweep(duff, vals, param="omega", n_transient=20, n_record=4)
+    np.testing.assert_allclose(s_t.amplitude, s_m.amplitude, rtol=1e-6)
+
+
+def test_van_der_pol_matches_model():
+    eq = wb.parse_equation(VDP)
+    cl = eq.classify(amplitude=2.0)
+    assert cl.autonomous and cl.polynomial and cl.self_excited
+    assert cl.omega0 == pytest.approx(1.0) and cl.linear_damping == pytest.approx(-0.5)
+    typed, model = eq.system(), nv.VanDerPol(eps=0.5)
+    assert typed.period is None
+    assert _simulate_both(typed, model, [0.1, 0.0]) < 1e-8
+    o_t = nv.measure_oscillation(typed, [2.0, 0.0], 80.0, t_transient=40.0)
+    o_m = nv.measure_oscillation(model, [2.0, 0.0], 80.0, t_transient=40.0)
+    assert abs(o_t.period - o_m.period) < 1e-8
+    assert abs(o_t.amplitude - o_m.amplitude) < 1e-8
+
+
+def test_pendulum_matches_model():
+    eq = wb.parse_equation(PENDULUM)
+    cl = eq.classify(amplitude=1.0)
+    assert not cl.polynomial and not cl.forced
+    typed, model = eq.system(), nv.Pendulum(g=1.0, l=1.0, c=0.1)
+    assert _simulate_both(typed, model, [2.0, 0.0]) < 1e-8
+    o_t = nv.measure_oscillation(typed, [1.0, 0.0], 30.0)
+    o_m = nv.measure_oscillation(model, [1.0, 0.0], 30.0)
+    assert abs(o_t.period - o_m.period) < 1e-8
+    with pytest.raises(ValueError, match="non-polynomial"):
+        eq.oscillator()
+
+
+def test_pendulum_analysis_says_why_not():
+    r = wb.analyze(PENDULUM, amplitude=1.0)
+    ms = r["multiple scales"]
+    assert not ms.applies and "non-polynomial" in ms.reason
+    assert not r["harmonic balance"].applies and "forcing" in r["harmonic balance"].reason
+    kinds = sorted(fp.kind for fp in r["equilibria"].result)
+    assert any("saddle" in k for k in kinds) and any("stable" in k for k in kinds)
+    xs = sorted(round(float(fp.x[0]), 6) for fp in r["equilibria"].result)
+    assert any(abs(abs(x) - round(math.pi, 6)) < 1e-6 for x in xs)
+    assert r["lyapunov"].result.exponents[0] < 0
+
+
+def test_van_der_pol_limit_cycle_by_multiple_scales_and_simulation():
+    r = wb.analyze("x'' - 0.1 (1 - x^2) x' + x = 0", amplitude=2.0, x0=(0.5, 0.0))
+    amp = r.agreement
+    assert amp["multiple scales"] == pytest.approx(2.0, abs=1e-9)      # a = 2 at first order
+    assert amp["simulation"] == pytest.approx(2.0, abs=0.02)
+
+
+def test_forced_analysis_agrees_and_caches():
+    eq = wb.parse_equation("x'' + 0.1 x' + x + 0.1 x^3 = 0.1 cos(W t)")
+    r = wb.analyze(eq, {"W": 1.1}, Omega_range=(0.7, 1.5), amplitude=1.0)
+    assert r.classification.weakly_nonlinear
+    for name in ("equilibria", "multiple scales", "harmonic balance", "sweep up", "sweep down",
+                 "poincare", "lyapunov"):
+        assert r[name].applies, (name, r[name].reason)
+    a = r.agreement
+    # HB (5 harmonics) against the simulated up sweep, and first-order MS within a few %
+    assert a["harmonic balance"] == pytest.approx(a["sweep up"], rel=0.02)
+    assert a["multiple scales"] == pytest.approx(a["harmonic balance"], rel=0.05)
+    duff = nv.Duffing(delta=0.1, alpha=1.0, beta=0.1, gamma=0.1, omega=1.1)
+    # the same continuation on the built-in model (the workbench's step settings)
+    hb_m = nv.harmonic_balance_response(duff, (0.7, 1.5), n_harmonics=5, ds=0.05, ds_max=0.2,
+                                        max_steps=400)
+    hb_t = r["harmonic balance"].result
+    assert abs(a["harmonic balance"] - float(np.max(hb_m.amplitude))) < 1e-8
+    np.testing.assert_allclose(hb_t.amplitudes_at(1.2), hb_m.amplitudes_at(1.2), atol=1e-8)
+    r2 = wb.analyze(eq, {"W": 1.2}, Omega_range=(0.7, 1.5), amplitude=1.0)
+    assert r2["harmonic balance"].result is r["harmonic balance"].result      # reused
+    assert r2["sweep up"].result is r["sweep up"].result
+    assert r2.seconds < 2.0
+    assert "harmonic balance" in r.summary() and repr(r).startswith("WorkbenchAnalysis(")
+    assert len(repr(r)) < 200
+
+
+def test_oscillator_and_latex():
+    eq = wb.parse_equation("x'' + 0.1 x' + 4 x + 0.5 x^3 = 0.3 cos(W t)")
+    osc = eq.oscillator({"W": 2.0})
+    assert osc.omega0 == 2
+    assert "\\ddot{x}" in eq.latex() and "\\dot{x}" in eq.latex()
+    assert "\\cos" in eq.latex()
+    dots = wb.parse_equation("ẍ + 0.1 ẋ + x = 0")
+    assert dots.acceleration == wb.parse_equation("x'' + 0.1 x' + x = 0").acceleration
+
+
+def test_parameters_and_values():
+    eq = wb.parse_equation("m x'' + c x' + k x + b x^3 = F cos(W t)")
+    assert eq.parameters == ("m", "c", "k", "b", "F", "W")
+    with pytest.raises(ValueError, match="params"):
+        eq.system({"m": 1.0})
+    with pytest.raises(ValueError, match="unknown parameter"):
+        eq.system({"m": 1, "c": 0, "k": 1, "b": 1, "F": 1, "W": 1, "z": 2})
+    sys = eq.system({"m": 2.0, "c": 0.2, "k": 2.0, "b": 0.0, "F": 0.0, "W": 1.0})
+    np.testing.assert_allclose(sys.rhs(0.0, [1.0, 1.0]), [1.0, -1.1])
