@@ -804,8 +804,6 @@ class WorkbenchAnalysis(Result):
                 elif name == "harmonic balance":
                     arts = r.plot(ax=ax, color="C1")
                     artists += list(arts) if arts is not None else []
-                    if artists:
-                        artists[-1].set_label("harmonic balance")
                 else:
                     artists += ax.plot(r.values, r.amplitude, label=name, **style)
             if self.Omega is not None:

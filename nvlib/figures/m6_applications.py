@@ -1,6 +1,7 @@
 """Figures of Module 6 -- Applications (lectures 31-42).
 
-Empty for now.  The figures of these lectures will live here, one ``<name>_figure``
+The workbench figure (``workbench_figure``, lectures/workbench.ipynb) is here; the figures
+of these lectures will live here too, one ``<name>_figure``
 function each (see :mod:`nvlib.figures.core`): conservative SDOF with cubic (31 · 6.1) and
 quadratic-cubic (32 · 6.2) nonlinearity, non-conservative SDOF (33 · 6.3), negative damping
 (34 · 6.4), primary resonance (35 · 6.5), non-resonant hard excitation (36 · 6.6),
@@ -11,4 +12,75 @@ excitation (39 · 6.9), the sandwich beam (40 · 6.10), the magneto-elastic cant
 """
 from __future__ import annotations
 
-__all__ = []
+import numpy as np
+
+from .core import Figure, slider
+
+__all__ = ["workbench_figure"]
+
+
+# ---------------------------------------------------------------------------------------
+# The workbench (lectures/workbench.ipynb, issue 16): a typed equation of motion
+# ---------------------------------------------------------------------------------------
+def _default_range(name, value, forcing):
+    """Slider range of a parameter typed with ``value``."""
+    if forcing:
+        return 0.25 * value, 2.0 * value
+    if value > 0:
+        return 0.0, 2.0 * value
+    if value < 0:
+        return 2.0 * value, -2.0 * value
+    return -1.0, 1.0
+
+
+def workbench_figure(text="x'' + 0.1 x' + x + 0.5 x^3 = 0.3 cos(W t)", params=None, *,
+                     ranges=None, Omega_range=None, amplitude=None, x0=None):
+    """Workbench · every method on a typed equation of motion (lectures/workbench.ipynb).
+
+    Left: the response curves of :func:`nvlib.workbench.analyze` on one axes (multiple
+    scales, harmonic balance with stability, simulated up/down sweeps) with their peak
+    amplitudes, or the phase portrait of a free oscillator; right: the Poincaré section at
+    the current forcing frequency with the largest Lyapunov exponent.  One slider per
+    parameter of the equation (default value from ``params``, else 1; range from
+    ``ranges`` or around the value).  A slider move of the forcing frequency reuses the
+    response curves (cached) and recomputes only the section and the exponent.
+    """
+    from nvlib.workbench import analyze, parse_equation
+    eq = parse_equation(text)
+    params = dict(params or {})
+    ranges = dict(ranges or {})
+    unknown = set(params) - set(eq.parameters)
+    if unknown:
+        raise ValueError(f"`params`: unknown parameter(s) {sorted(unknown)}; the equation has "
+                         f"{list(eq.parameters)}.")
+    controls = {}
+    for name in eq.parameters:
+        value = float(params.get(name, 1.0))
+        lo, hi = ranges.get(name, _default_range(name, value, name == eq.forcing_param))
+        controls[name] = slider(name, value, lo, hi)
+    settings = dict(Omega_range=Omega_range, amplitude=amplitude, x0=x0)
+
+    def draw(axes, **values):
+        ax, ax2 = axes
+        r = analyze(eq, values, **settings)
+        r.plot(ax=ax)
+        p = r["poincare"]
+        if p.applies:
+            pts = np.asarray(p.result.x).reshape(2, -1)
+            if r.Omega is not None:           # the steady orbit through the last point
+                from nvlib.simulate import simulate
+                sys = eq.system(values).with_params(**{eq.forcing_param: r.Omega})
+                orbit = simulate(sys, pts[:, -1], 2 * np.pi / r.Omega * 4, n_points=800)
+                ax2.plot(orbit.x[0], orbit.x[1], lw=0.6, color="0.6", label="orbit (4 T)")
+            ax2.plot(pts[0], pts[1], ".", ms=4, color="C4", label="section")
+            ax2.legend(fontsize=7, loc="upper right")
+        ly = r["lyapunov"]
+        lam = f"λ₁ = {ly.result.exponents[0]:+.3f}" if ly.applies else "λ₁: n/a"
+        where = f"Ω = {r.Omega:.3g}" if r.Omega is not None else "x' = 0 crossings"
+        ax2.set_title(f"Poincaré section ({where}), {lam}", fontsize=9)
+        ax2.set_xlabel(eq.state)
+        ax2.set_ylabel(eq.state + "'")
+        return r
+
+    return Figure(draw, controls, nrows=1, ncols=2, figsize=(10.0, 3.8), name="workbench_figure",
+                  lecture="Workbench")
