@@ -56,4 +56,6 @@ parts:
         title: Course map
       - file: lectures/notation
       - file: lectures/glossary
+      - file: lectures/workbench
+        title: Workbench — your own oscillator
       - file: reference

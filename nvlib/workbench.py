@@ -743,7 +743,9 @@ class WorkbenchAnalysis(Result):
         Forcing frequency of the Poincaré section and the Lyapunov exponent.
     agreement : dict
         Peak amplitude (forced) or limit-cycle / free-oscillation amplitude of each
-        method that gives one.
+        method that gives one; for a forced equation also ``"sweep up vs HB"`` and
+        ``"sweep down vs HB"``: the largest relative distance of a simulated sweep point
+        from the nearest stable harmonic-balance solution at its frequency.
     seconds : float
         Wall time of the call (cached parts cost nothing).
     """
@@ -788,6 +790,7 @@ class WorkbenchAnalysis(Result):
         m = self.methods
         if self.classification.forced:
             styles = {"multiple scales": dict(color="C0"), "harmonic balance": dict(color="C1"),
+                      "harmonic balance (from high)": dict(color="C1"),
                       "sweep up": dict(color="C2", linestyle="none", marker="^", ms=4),
                       "sweep down": dict(color="C3", linestyle="none", marker="v", ms=4)}
             for name, style in styles.items():
@@ -801,7 +804,7 @@ class WorkbenchAnalysis(Result):
                                        label="multiple scales (stable)")
                     artists += ax.plot(vals[~st], amp[~st], "x", color="C0", ms=3, alpha=0.5,
                                        label="multiple scales (unstable)")
-                elif name == "harmonic balance":
+                elif name.startswith("harmonic balance"):
                     arts = r.plot(ax=ax, color="C1")
                     artists += list(arts) if arts is not None else []
                 else:
@@ -837,6 +840,8 @@ def _timed(name, fn):
         reason = ""
     except ValueError as err:            # a method that does not apply says why
         res, reason = None, str(err)
+    except Exception as err:             # a method that broke: reported, never raised
+        res, reason = None, f"failed ({type(err).__name__}: {err})"
     return MethodOutcome(name, res, reason, _time.perf_counter() - t0, note)
 
 
@@ -901,15 +906,26 @@ def _with_forcing(eq, items, Omega_range):
 
 
 @functools.lru_cache(maxsize=32)
-def _hb(eq, items, Omega_range, n_harmonics):
+def _hb(eq, items, Omega_range, n_harmonics, start="low"):
     from .harmonic_balance import harmonic_balance_response
     values = _with_forcing(eq, items, Omega_range)
     sys = eq.system(values)
     if sys.period is None:
         raise ValueError("free oscillator: this harmonic balance needs a periodic forcing")
+    lo, hi = Omega_range
     r = harmonic_balance_response(sys, Omega_range, n_harmonics=n_harmonics,
-                                  param=eq.forcing_param, ds=0.05, ds_max=0.2, max_steps=400)
+                                  param=eq.forcing_param, ds=0.02, ds_max=0.08, max_steps=600,
+                                  Omega0=lo if start == "low" else hi,
+                                  direction=+1 if start == "low" else -1)
     return r, ""
+
+
+def _hb_from_high(eq, items, Omega_range, n_harmonics):
+    low, _ = _hb(eq, items, Omega_range, n_harmonics)
+    hi = Omega_range[1]
+    if low.success and len(low.values) and abs(low.values[-1] - hi) < 1e-6 * hi:
+        raise ValueError("not needed: the branch from the low end reached the high end")
+    return _hb(eq, items, Omega_range, n_harmonics, "high")
 
 
 @functools.lru_cache(maxsize=32)
@@ -1049,6 +1065,10 @@ def analyze(equation, params=None, *, Omega_range=None, Omega=None, amplitude=No
         ci = _curve_items(eq, items)
         jobs += [("multiple scales", lambda: _perturbation(eq, ci, Omega_range, amplitude)),
                  ("harmonic balance", lambda: _hb(eq, ci, Omega_range, n_harmonics)),
+                 # from the high end too: a softening oscillator's resonant branch is
+                 # not connected to the low-frequency start
+                 ("harmonic balance (from high)",
+                  lambda: _hb_from_high(eq, ci, Omega_range, n_harmonics)),
                  ("sweep up", lambda: _sweep(eq, ci, Omega_range, "up", n_values, x0)),
                  ("sweep down", lambda: _sweep(eq, ci, Omega_range, "down", n_values, x0))]
     else:
@@ -1077,13 +1097,38 @@ def analyze(equation, params=None, *, Omega_range=None, Omega=None, amplitude=No
                              _time.perf_counter() - t_start)
 
 
+def _curve_gap(sweep, curves):
+    """Largest relative distance of a simulated sweep's amplitudes from the nearest stable
+    solution of the response ``curves`` at the same frequency (points where no curve has a
+    stable solution are skipped)."""
+    gaps = []
+    for v, a in zip(sweep.values, sweep.amplitude):
+        cand = []
+        for c in curves:
+            amps, st = np.asarray(c.amplitudes_at(v)), np.asarray(c.stable_at(v), dtype=bool)
+            cand += list(amps[st])
+        if cand and np.isfinite(a):
+            gaps.append(min(abs(a - c) for c in cand) / max(abs(a), 1e-12))
+    return float(max(gaps)) if gaps else float("nan")
+
+
 def _agreement(eq, values, cl, methods):
     out = {}
     if cl.forced:
         for name in ("multiple scales", "harmonic balance", "sweep up", "sweep down"):
+            runs = [methods.get(name)]
+            if name == "harmonic balance":
+                runs.append(methods.get("harmonic balance (from high)"))
+            amps = [float(np.nanmax(m.result.amplitude)) for m in runs
+                    if m is not None and m.applies and len(m.result.amplitude)]
+            if amps:
+                out[name] = max(amps)
+        hbs = [methods.get(n) for n in ("harmonic balance", "harmonic balance (from high)")]
+        hbs = [m.result for m in hbs if m is not None and m.applies and m.result.success]
+        for name in ("sweep up", "sweep down"):
             m = methods.get(name)
-            if m is not None and m.applies and len(m.result.amplitude):
-                out[name] = float(np.nanmax(m.result.amplitude))
+            if hbs and m is not None and m.applies and len(m.result.values):
+                out[f"{name} vs HB"] = _curve_gap(m.result, hbs)
     else:
         m = methods.get("multiple scales")
         if m is not None and m.applies:
