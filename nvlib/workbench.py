@@ -44,7 +44,7 @@ import sympy as sp
 from .results import Result
 
 __all__ = ["parse_equation", "Equation", "Classification", "analyze", "WorkbenchAnalysis",
-           "MethodOutcome", "FUNCTIONS", "MAX_LENGTH", "MAX_DIGITS", "MAX_EXPONENT"]
+           "MethodOutcome", "FUNCTIONS", "HB_CONTINUATION", "MAX_LENGTH", "MAX_DIGITS", "MAX_EXPONENT"]
 
 #: Longest accepted equation, in characters.
 MAX_LENGTH = 400
@@ -53,6 +53,8 @@ MAX_DIGITS = 20
 #: Largest |exponent| of a number literal (``1e300``) and of a numeric power (``x^64``).
 MAX_EXPONENT = 300
 _MAX_POWER = 64
+#: Continuation steps of the workbench's harmonic-balance response curves.
+HB_CONTINUATION = {"ds": 0.02, "ds_max": 0.08, "max_steps": 600}
 _MAX_DEPTH = 40
 
 #: The functions an equation may call, by the name typed.
@@ -307,8 +309,8 @@ def _is_polynomial(expr, *gens):
         return False
 
 
-@dataclass(frozen=True)
-class Classification:
+@dataclass(frozen=True, repr=False)
+class Classification(Result):
     """What kind of oscillator an :class:`Equation` is (see :meth:`Equation.classify`).
 
     ``forced`` (explicit time dependence), ``autonomous`` (its negation), ``polynomial``
@@ -333,6 +335,11 @@ class Classification:
     def autonomous(self):
         return not self.forced
 
+    _no_plot_hint = "Plot the analysis instead: nv.workbench.analyze(...).plot()."
+
+    def _repr_body(self):
+        return str(self)
+
     def __str__(self):
         bits = ["forced" if self.forced else "free (autonomous)",
                 "polynomial" if self.polynomial else "non-polynomial",
@@ -343,7 +350,6 @@ class Classification:
         return ", ".join(bits)
 
 
-@dataclass(frozen=True, eq=False)
 class Equation:
     """A parsed equation of motion ``lhs = rhs`` of one state (see :func:`parse_equation`).
 
@@ -364,15 +370,20 @@ class Equation:
         The ω of the cos/sin(ω t) forcing (a number or a parameter), None if free.
     """
 
-    text: str
-    state: str
-    time: str
-    lhs: sp.Expr
-    rhs: sp.Expr
-    acceleration: sp.Expr
-    parameters: tuple
-    symbols: tuple
-    forcing_frequency: object = None
+    __slots__ = ("text", "state", "time", "lhs", "rhs", "acceleration", "parameters",
+                 "symbols", "forcing_frequency")
+
+    def __init__(self, text, state, time, lhs, rhs, acceleration, parameters, symbols,
+                 forcing_frequency=None):
+        # not a Result (like nvlib.mechanics.EquationsOfMotion): the equations, immutable
+        for name, value in zip(self.__slots__, (text, state, time, lhs, rhs, acceleration,
+                                                tuple(parameters), tuple(symbols),
+                                                forcing_frequency)):
+            object.__setattr__(self, name, value)
+
+    def __setattr__(self, name, value):
+        raise AttributeError(f"Equation is immutable; parse a new one instead of setting "
+                             f"{name!r}.")
 
     def __hash__(self):
         return hash((self.text, self.state, self.time))
@@ -396,7 +407,8 @@ class Equation:
         return f"${self.latex()}$"
 
     # -- parameters ----------------------------------------------------------------------
-    def _values(self, params):
+    def param_values(self, params):
+        """``params`` checked: a finite real value for every parameter, nothing else."""
         params = dict(params or {})
         unknown = set(params) - set(self.parameters)
         if unknown:
@@ -432,7 +444,7 @@ class Equation:
             name += "f"
         return name
 
-    def _numeric_acc(self, values):
+    def numeric_acceleration(self, values):
         """(acceleration with numbers for the parameters, forcing frequency as a symbol Ω
         or None, Ω's value)."""
         x, v, a, t = self.symbols
@@ -456,7 +468,7 @@ class Equation:
         parameter :attr:`forcing_param` (added, with the typed value, when the frequency was
         typed as a number), so frequency sweeps and harmonic balance sweep it.
         """
-        return _system(self, tuple(sorted(self._values(params).items())))
+        return _system(self, tuple(sorted(self.param_values(params).items())))
 
     def oscillator(self, params=None):
         r"""The :class:`~nvlib.perturbation.Oscillator` ü + ω0² u = ε F(u, v, t), or a
@@ -466,14 +478,14 @@ class Equation:
         (damping, nonlinearity, forcing) is ordered at ε (evaluate at eps = 1).  Needs a
         polynomial acceleration (apart from the forcing) and ω0² > 0.
         """
-        return _oscillator(self, tuple(sorted(self._values(params).items())))
+        return _oscillator(self, tuple(sorted(self.param_values(params).items())))
 
     def classify(self, params=None, amplitude=1.0):
         """:class:`Classification` at the parameter values and a typical ``amplitude``."""
         amplitude = float(amplitude)
         if not (math.isfinite(amplitude) and amplitude > 0):
             raise ValueError(f"`amplitude` must be > 0, got {amplitude!r}.")
-        return _classify(self, tuple(sorted(self._values(params).items())), amplitude)
+        return _classify(self, tuple(sorted(self.param_values(params).items())), amplitude)
 
 
 def parse_equation(text, *, state="x", time="t"):
@@ -630,7 +642,7 @@ def _split(eq, values):
     """(restoring force polynomial part g(x, v) without forcing, forcing f(t), Omega symbol,
     Omega value) with numbers substituted."""
     x, v, a, t = eq.symbols
-    acc, Om, w_val = eq._numeric_acc(values)
+    acc, Om, w_val = eq.numeric_acceleration(values)
     acc = sp.expand(acc)
     forcing = sp.Add(*[term for term in sp.Add.make_args(acc) if not term.has(x, v)])
     return sp.expand(acc - forcing), forcing, Om, w_val
@@ -719,6 +731,16 @@ class MethodOutcome(Result):
     @property
     def message(self):
         return self.reason if not self.applies else getattr(self.result, "message", "")
+
+    def plot(self, ax=None, **kwargs):
+        """The method's own figure (its result's ``plot``); a method that did not apply, or
+        whose result has no figure, raises ``NotImplementedError`` saying why."""
+        if not self.applies:
+            raise NotImplementedError(f"{self.name} did not apply: {self.reason}")
+        if not hasattr(self.result, "plot"):
+            raise NotImplementedError(f"{self.name}: {type(self.result).__name__} has no plot; "
+                                      "plot the WorkbenchAnalysis instead.")
+        return self.result.plot(ax=ax, **kwargs)
 
     def _repr_body(self):
         what = type(self.result).__name__ if self.applies else f"n/a: {self.reason[:80]}"
@@ -914,7 +936,7 @@ def _hb(eq, items, Omega_range, n_harmonics, start="low"):
         raise ValueError("free oscillator: this harmonic balance needs a periodic forcing")
     lo, hi = Omega_range
     r = harmonic_balance_response(sys, Omega_range, n_harmonics=n_harmonics,
-                                  param=eq.forcing_param, ds=0.02, ds_max=0.08, max_steps=600,
+                                  param=eq.forcing_param, **HB_CONTINUATION,
                                   Omega0=lo if start == "low" else hi,
                                   direction=+1 if start == "low" else -1)
     return r, ""
@@ -1040,7 +1062,7 @@ def analyze(equation, params=None, *, Omega_range=None, Omega=None, amplitude=No
     """
     t_start = _time.perf_counter()
     eq = equation if isinstance(equation, Equation) else parse_equation(equation)
-    values = eq._values(params)
+    values = eq.param_values(params)
     items = tuple(sorted(values.items()))
     amplitude = 1.0 if amplitude is None else float(amplitude)
     cl = eq.classify(values, amplitude)

@@ -103,11 +103,12 @@ def test_forced_analysis_agrees_and_caches():
     a = r.agreement
     # HB (5 harmonics) against the simulated up sweep, and first-order MS within a few %
     assert a["harmonic balance"] == pytest.approx(a["sweep up"], rel=0.02)
+    assert a["sweep up vs HB"] < 0.02 and a["sweep down vs HB"] < 0.02
     assert a["multiple scales"] == pytest.approx(a["harmonic balance"], rel=0.05)
     duff = nv.Duffing(delta=0.1, alpha=1.0, beta=0.1, gamma=0.1, omega=1.1)
     # the same continuation on the built-in model (the workbench's step settings)
-    hb_m = nv.harmonic_balance_response(duff, (0.7, 1.5), n_harmonics=5, ds=0.05, ds_max=0.2,
-                                        max_steps=400)
+    hb_m = nv.harmonic_balance_response(duff, (0.7, 1.5), n_harmonics=5,
+                                        **wb.HB_CONTINUATION)
     hb_t = r["harmonic balance"].result
     assert abs(a["harmonic balance"] - float(np.max(hb_m.amplitude))) < 1e-8
     np.testing.assert_allclose(hb_t.amplitudes_at(1.2), hb_m.amplitudes_at(1.2), atol=1e-8)
