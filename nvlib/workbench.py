@@ -518,7 +518,9 @@ def parse_equation(text, *, state="x", time="t"):
     --------
     >>> eq = parse_equation("x'' + 0.2 (x^2 - 1) x' + x = 0")
     >>> eq.acceleration
-    -0.2*v*(x**2 - 1) - x
+    -0.2*v_x*x**2 + 0.2*v_x - x
+    >>> eq.classify(amplitude=2.0).self_excited
+    True
     """
     if not isinstance(text, str):
         raise ValueError(f"`text` must be a string, got {type(text).__name__}.")

@@ -139,3 +139,9 @@ def test_parameters_and_values():
         eq.system({"m": 1, "c": 0, "k": 1, "b": 1, "F": 1, "W": 1, "z": 2})
     sys = eq.system({"m": 2.0, "c": 0.2, "k": 2.0, "b": 0.0, "F": 0.0, "W": 1.0})
     np.testing.assert_allclose(sys.rhs(0.0, [1.0, 1.0]), [1.0, -1.1])
+
+
+def test_docstring_examples():
+    import doctest
+    import nvlib.workbench as mod
+    assert doctest.testmod(mod, optionflags=doctest.NORMALIZE_WHITESPACE).failed == 0
