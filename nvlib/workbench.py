@@ -799,7 +799,7 @@ class WorkbenchAnalysis(Result):
                     else f"n/a -- {m.reason}")
             lines.append(f"  {n:<20s} {what:<60s} {m.seconds:6.2f} s")
         if self.agreement:
-            lines.append("  amplitudes: " + ", ".join(f"{k} {v:.4f}"
+            lines.append("  agreement: " + ", ".join(f"{k} {v:.4f}"
                                                        for k, v in self.agreement.items()))
         return "\n".join(lines)
 
@@ -1164,4 +1164,15 @@ def _agreement(eq, values, cl, methods):
             x = s.result.x[0]
             tail = x[len(x) // 2:]
             out["simulation"] = float(np.max(np.abs(tail)))
+            # the backbone: frequency at the simulated amplitude, measured and by MS
+            tt = s.result.t[len(x) // 2:]
+            up = np.nonzero((tail[:-1] < 0) & (tail[1:] >= 0))[0]
+            if len(up) >= 3:
+                tc = tt[up] - tail[up] * (tt[up + 1] - tt[up]) / (tail[up + 1] - tail[up])
+                out["frequency (simulation)"] = float(2 * np.pi / np.mean(np.diff(tc)))
+                if m is not None and m.applies:
+                    from .perturbation import a as sa, eps
+                    w = m.result.frequency.subs(eps, 1).subs(sa, out["simulation"])
+                    if w.is_number:
+                        out["frequency (multiple scales)"] = float(w)
     return out

@@ -145,3 +145,15 @@ def test_docstring_examples():
     import doctest
     import nvlib.workbench as mod
     assert doctest.testmod(mod, optionflags=doctest.NORMALIZE_WHITESPACE).failed == 0
+
+
+def test_free_backbone_frequency_agrees_with_simulation():
+    r = wb.analyze("x'' + x + 0.1 x^3 = 0", amplitude=1.0, x0=(1.0, 0.0))
+    a = r.agreement
+    assert a["simulation"] == pytest.approx(1.0, abs=1e-6)
+    # first-order backbone 1 + 3/8 beta a^2 against the simulated frequency, O(beta^2)
+    assert a["frequency (multiple scales)"] == pytest.approx(1.0375, abs=1e-6)
+    assert a["frequency (simulation)"] == pytest.approx(a["frequency (multiple scales)"],
+                                                        abs=2e-3)
+    exact = 2 * math.pi / nv.duffing_free_period(1.0, alpha=0.1)
+    assert a["frequency (simulation)"] == pytest.approx(exact, abs=1e-6)
