@@ -759,9 +759,9 @@ class WorkbenchAnalysis(Result):
     params : dict
     classification : Classification
     methods : dict
-        ``{name: MethodOutcome}`` for "equilibria", "multiple scales" (or
-        "lindstedt-poincare" for a free conservative oscillator), "harmonic balance",
-        "sweep up", "sweep down", "poincare", "lyapunov".
+        ``{name: MethodOutcome}`` for "equilibria", "multiple scales",
+        "harmonic balance" (and "harmonic balance (from high)"), "sweep up", "sweep down"
+        (forced) or "simulation" (free), "poincare", "lyapunov", "basins".
     Omega_range : tuple or None
     Omega : float or None
         Forcing frequency of the Poincaré section and the Lyapunov exponent.
@@ -1015,6 +1015,18 @@ class _numba_disabled:
 
 
 @functools.lru_cache(maxsize=32)
+def _basins(eq, items, Omega, extent, n):
+    from .attractors import basin_of_forced
+    sys = _at_frequency(eq, dict(items), Omega)
+    if sys.period is None:
+        raise ValueError("free oscillator: basins of periodic attractors need a forcing "
+                         "(use nv.basin_of_attraction for fixed points)")
+    return basin_of_forced(sys, (-extent, extent), (-extent, extent), n=(n, n),
+                           n_transient=60, n_record=16, steps_per_period=64,
+                           max_amplitude=10 * extent), ""
+
+
+@functools.lru_cache(maxsize=32)
 def _simulation(eq, items, x0, t_end):
     from .simulate import measure_oscillation, simulate
     sys = eq.system(dict(items))
@@ -1023,7 +1035,7 @@ def _simulation(eq, items, x0, t_end):
 
 
 def analyze(equation, params=None, *, Omega_range=None, Omega=None, amplitude=None,
-            x0=None, n_harmonics=5, n_values=30, progress=False):
+            x0=None, n_harmonics=5, n_values=30, basins=False, progress=False):
     r"""Run every method of the course that applies to a typed equation of motion.
 
     Parameters
@@ -1047,6 +1059,10 @@ def analyze(equation, params=None, *, Omega_range=None, Omega=None, amplitude=No
         Harmonics of the harmonic balance.
     n_values : int
         Frequencies of each simulated sweep.
+    basins : bool or int
+        Also compute the basins of the periodic attractors at ``Omega`` (forced equations;
+        :func:`nvlib.basin_of_forced` on a grid of ``basins`` x ``basins`` initial states,
+        40 for ``True``, over ±2 ``amplitude``).  Off by default (a few seconds).
     progress : bool
         Show a progress bar (tqdm) over the methods.
 
@@ -1103,6 +1119,14 @@ def analyze(equation, params=None, *, Omega_range=None, Omega=None, amplitude=No
                  ("simulation", lambda: _simulation(eq, items, x0, 200.0))]
     jobs += [("poincare", lambda: _poincare(eq, items, Omega, x0)),
              ("lyapunov", lambda: _lyapunov(eq, items, Omega, x0))]
+    if basins:
+        nb = 40 if basins is True else int(basins)
+        if nb < 2:
+            raise ValueError(f"`basins` must be True or a grid size >= 2, got {basins!r}.")
+        jobs.append(("basins", lambda: _basins(eq, items, Omega, 2.0 * amplitude, nb)))
+    else:
+        jobs.append(("basins", lambda: (_ for _ in ()).throw(ValueError(
+            "not requested: pass basins=True"))))
     bar = None
     if progress:
         from tqdm.auto import tqdm

@@ -157,3 +157,14 @@ def test_free_backbone_frequency_agrees_with_simulation():
                                                         abs=2e-3)
     exact = 2 * math.pi / nv.duffing_free_period(1.0, alpha=0.1)
     assert a["frequency (simulation)"] == pytest.approx(exact, abs=1e-6)
+
+
+def test_basins_on_request():
+    eq = wb.parse_equation("x'' + 0.1 x' + x + 0.3 x^3 = F cos(W t)")
+    r = wb.analyze(eq, {"F": 0.2, "W": 1.2}, Omega_range=(0.6, 2.0), basins=20)
+    assert len(r["basins"].result.attractors) == 2          # between the folds 1.17-1.26
+    assert not wb.analyze(eq, {"F": 0.2, "W": 1.2}, Omega_range=(0.6, 2.0))["basins"].applies
+    free = wb.analyze("x'' + 0.1 x' + x = 0", basins=True)
+    assert "forcing" in free["basins"].reason
+    with pytest.raises(ValueError, match="basins"):
+        wb.analyze(eq, {"F": 0.2, "W": 1.2}, basins=1)
