@@ -302,6 +302,24 @@ class _Parser:
         self.fail(f"{t.text!r} not understood here")
 
 
+def _degree_bound(expr):
+    """An upper bound of the polynomial degree of ``expr`` after ``sympy.expand`` (which
+    also expands function arguments), so that nested powers cannot blow up the expansion."""
+    if expr.is_Atom:
+        return 0 if expr.is_number else 1
+    if expr.is_Add:
+        return max(_degree_bound(a) for a in expr.args)
+    if expr.is_Mul:
+        return sum(_degree_bound(a) for a in expr.args)
+    if expr.is_Pow:
+        b, e = expr.args
+        db = _degree_bound(b)
+        if e.is_number:
+            return abs(float(e)) * db if db else 0
+        return max(db, _degree_bound(e)) * _MAX_POWER      # symbolic exponent: not expanded
+    return max((_degree_bound(a) for a in expr.args), default=0)
+
+
 def _is_polynomial(expr, *gens):
     try:
         return bool(expr.is_polynomial(*gens))
@@ -545,6 +563,10 @@ def parse_equation(text, *, state="x", time="t"):
     parser = _Parser(text, toks, {state: x, state + "'": v, state + "''": a, "__time__": t},
                      time, state)
     lhs, rhs = parser.equation()
+    bound = max(_degree_bound(lhs), _degree_bound(rhs))
+    if bound > _MAX_POWER:
+        raise ValueError(f"`text`: the expanded equation would have degree up to {bound:g}, "
+                         f"more than {_MAX_POWER} (e.g. nested powers).")
     expr = sp.expand(lhs - rhs)
     if not expr.has(x, v, a):
         raise ValueError(f"`text`: no state {state!r} in the equation (type it as "
