@@ -54,7 +54,7 @@ MAX_DIGITS = 20
 MAX_EXPONENT = 300
 _MAX_POWER = 64
 #: Continuation steps of the workbench's harmonic-balance response curves.
-HB_CONTINUATION = {"ds": 0.02, "ds_max": 0.08, "max_steps": 600}
+HB_CONTINUATION = {"ds": 0.02, "ds_max": 0.08, "max_steps": 300}
 _MAX_DEPTH = 40
 
 #: The functions an equation may call, by the name typed.
@@ -300,6 +300,27 @@ class _Parser:
         if t.kind == "dots":
             self.fail("a dot accent not after the state name")
         self.fail(f"{t.text!r} not understood here")
+
+
+def _sample(expr, x, xs):
+    """``expr`` evaluated at the points ``xs`` of ``x`` (finite), or None where it cannot be
+    (a non-smooth term's derivative, a value that is not finite)."""
+    try:
+        f = sp.lambdify(x, expr, modules="numpy")
+        with np.errstate(all="ignore"):
+            vals = np.asarray(f(xs), dtype=float) + 0 * xs
+    except Exception:
+        return None
+    return vals if np.all(np.isfinite(vals)) else None
+
+
+def _num(expr):
+    """float of a sympy number, nan when it is none (a symbol left, DiracDelta(0), zoo)."""
+    try:
+        val = complex(expr)
+    except (TypeError, ValueError):
+        return float("nan")
+    return val.real if val.imag == 0 else float("nan")
 
 
 def _degree_bound(expr):
@@ -611,9 +632,9 @@ def parse_equation(text, *, state="x", time="t"):
 # Cached builders (keyed on the equation + parameter values)
 # ---------------------------------------------------------------------------------------
 @functools.lru_cache(maxsize=64)
-def _lambdified(eq, key):
-    """(rule, jacobian, forced-param name) generated once per equation and parameter set
-    -- the parameter values are arguments, so a slider move reuses the code."""
+def _lambdified(eq):
+    """(rule, jacobian, parameter names) generated once per equation -- the parameter
+    values are arguments, so a slider move reuses the code (and its numba compilation)."""
     x, v, a, t = eq.symbols
     w = eq.forcing_frequency
     acc = eq.acceleration
@@ -626,8 +647,11 @@ def _lambdified(eq, key):
     args = (t, (x, v), tuple(psyms))
     zero = sp.Float(0.0) * x
     rule = sp.lambdify(args, (v, acc + zero), modules="numpy", cse=True)
+    # sign/abs differentiate to DiracDelta: zero almost everywhere (the Jacobian of a
+    # non-smooth term is taken away from its switching surface)
+    dx, dv = (sp.diff(acc, s).replace(sp.DiracDelta, lambda *args: sp.S.Zero) for s in (x, v))
     jac = sp.lambdify(args, ((sp.Float(0.0) + zero, sp.Float(1.0) + zero),
-                             (sp.diff(acc, x) + zero, sp.diff(acc, v) + zero)),
+                             (dx + zero, dv + zero)),
                       modules="numpy", cse=True)
     return rule, jac, pnames
 
@@ -635,7 +659,7 @@ def _lambdified(eq, key):
 def _system(eq, items):
     from .systems import System
     values = dict(items)
-    rule, jac, pnames = _lambdified(eq, None)
+    rule, jac, pnames = _lambdified(eq)
     w = eq.forcing_frequency
     params = dict(values)
     period = None
@@ -681,20 +705,17 @@ def _classify(eq, items, amplitude):
     polynomial = _is_polynomial(g, x, v)
     k = -sp.diff(g, x).subs({x: 0, v: 0})
     c = -sp.diff(g, v).subs({x: 0, v: 0})
-    k = float(k) if k.is_number else float("nan")
-    c = float(c) if c.is_number else float("nan")
+    k, c = _num(k), _num(c)
     omega0 = math.sqrt(k) if k > 0 else float("nan")
     # nonlinearity: largest |g(x, 0) + k x| / |k x| over 0 < |x| <= amplitude
-    fx = sp.lambdify(x, g.subs(v, 0) + k * x, modules="numpy")
     xs = np.linspace(-amplitude, amplitude, 201)
     xs = xs[xs != 0]
-    with np.errstate(all="ignore"):
-        nl = np.abs(np.asarray(fx(xs), dtype=float) + 0 * xs)
-    ratio = float(np.max(nl) / (abs(k) * amplitude)) if k != 0 else float("inf")
+    nl = _sample(g.subs(v, 0) + k * x, x, xs)
+    ratio = (float(np.max(np.abs(nl)) / (abs(k) * amplitude))
+             if nl is not None and np.isfinite(k) and k != 0 else float("inf"))
     # damping terms depending on x (van der Pol): magnitude of the v-coefficient at |x| <= A
-    fv = sp.lambdify(x, sp.diff(g, v).subs(v, 0), modules="numpy")
-    with np.errstate(all="ignore"):
-        cv = float(np.max(np.abs(np.asarray(fv(xs), dtype=float) + 0 * xs)))
+    cv = _sample(sp.diff(g, v).subs(v, 0), x, xs)
+    cv = float(np.max(np.abs(cv))) if cv is not None else float("inf")
     weak = bool(np.isfinite(omega0) and ratio < 0.3 and cv < 0.3 * omega0)
     return Classification(forced=forced, polynomial=polynomial, omega0=omega0,
                           forcing_frequency=float(w_val) if forced else float("nan"),
@@ -712,7 +733,7 @@ def _oscillator(eq, items):
         raise ValueError("non-polynomial restoring force or damping: the perturbation "
                          "methods need a polynomial (expand it, e.g. sin x ~ x - x^3/6)")
     k = -sp.diff(g, x).subs({x: 0, v: 0})
-    if not (k.is_number and k > 0):
+    if not _num(k) > 0:
         raise ValueError(f"linear stiffness {k} is not positive: x = 0 is no centre, so "
                          "there is no ü + ω0² u form")
     rest = sp.expand(g + k * x + forcing)
@@ -958,6 +979,10 @@ def _hb(eq, items, Omega_range, n_harmonics, start="low"):
     sys = eq.system(values)
     if sys.period is None:
         raise ValueError("free oscillator: this harmonic balance needs a periodic forcing")
+    if eq.acceleration.has(sp.sign, sp.Abs):
+        raise ValueError("non-smooth term (sign or abs): the balance's Newton iterations and "
+                         "their continuation are unreliable there; call "
+                         "nv.harmonic_balance_response directly to try")
     lo, hi = Omega_range
     r = harmonic_balance_response(sys, Omega_range, n_harmonics=n_harmonics,
                                   param=eq.forcing_param, **HB_CONTINUATION,

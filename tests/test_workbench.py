@@ -168,3 +168,13 @@ def test_basins_on_request():
     assert "forcing" in free["basins"].reason
     with pytest.raises(ValueError, match="basins"):
         wb.analyze(eq, {"F": 0.2, "W": 1.2}, basins=1)
+
+
+def test_non_smooth_and_two_well_equations_never_raise():
+    coulomb = wb.analyze("x'' + 0.1 sign(x') + x = F cos(W t)", {"F": 0.05, "W": 1.0})
+    assert "non-smooth" in coulomb["harmonic balance"].reason
+    assert coulomb["sweep up"].applies and coulomb["lyapunov"].applies
+    two_well = wb.analyze("x'' + 0.25 x' - x + x^3 = 0.3 cos(W t)", {"W": 1.0})
+    assert "not positive" in two_well["multiple scales"].reason
+    kinds = sorted(fp.kind for fp in two_well["equilibria"].result)
+    assert kinds.count("saddle") == 1 and len(kinds) == 3
