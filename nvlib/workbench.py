@@ -41,6 +41,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import sympy as sp
 
+from ._validation import progress_bar
 from .results import Result
 
 __all__ = ["parse_equation", "Equation", "Classification", "analyze", "WorkbenchAnalysis",
@@ -1174,19 +1175,12 @@ def analyze(equation, params=None, *, Omega_range=None, Omega=None, amplitude=No
     else:
         jobs.append(("basins", lambda: (_ for _ in ()).throw(ValueError(
             "not requested: pass basins=True"))))
-    bar = None
-    if progress:
-        from tqdm.auto import tqdm
-        bar = tqdm(total=len(jobs), desc="workbench", leave=False)
     methods = {}
-    for name, fn in jobs:
-        if bar is not None:
+    bar = progress_bar(jobs, progress, len(jobs), "workbench")
+    for name, fn in bar:
+        if progress:
             bar.set_postfix_str(name)
         methods[name] = _timed(name, fn)
-        if bar is not None:
-            bar.update()
-    if bar is not None:
-        bar.close()
     agreement = _agreement(eq, values, cl, methods)
     return WorkbenchAnalysis(eq, values, cl, methods, Omega_range, Omega, agreement,
                              _time.perf_counter() - t_start)
