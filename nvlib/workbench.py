@@ -425,6 +425,9 @@ class Equation:
         raise AttributeError(f"Equation is immutable; parse a new one instead of setting "
                              f"{name!r}.")
 
+    def __reduce__(self):
+        return (_parse_again, (self.text, self.state, self.time))
+
     def __hash__(self):
         return hash((self.text, self.state, self.time))
 
@@ -526,6 +529,11 @@ class Equation:
         if not (math.isfinite(amplitude) and amplitude > 0):
             raise ValueError(f"`amplitude` must be > 0, got {amplitude!r}.")
         return _classify(self, tuple(sorted(self.param_values(params).items())), amplitude)
+
+
+def _parse_again(text, state, time):
+    """Unpickle an :class:`Equation` by parsing its text again."""
+    return parse_equation(text, state=state, time=time)
 
 
 def parse_equation(text, *, state="x", time="t"):

@@ -178,3 +178,14 @@ def test_non_smooth_and_two_well_equations_never_raise():
     assert "not positive" in two_well["multiple scales"].reason
     kinds = sorted(fp.kind for fp in two_well["equilibria"].result)
     assert kinds.count("saddle") == 1 and len(kinds) == 3
+
+
+def test_equation_is_immutable_hashable_and_pickles():
+    import pickle
+    eq = wb.parse_equation("ẍ + 0.1 ẋ + x = 0.2 cos(W t)")
+    again = pickle.loads(pickle.dumps(eq))
+    assert again == eq and hash(again) == hash(eq) and again.acceleration == eq.acceleration
+    with pytest.raises(AttributeError, match="immutable"):
+        eq.text = "x'' = 0"
+    cl = eq.classify({"W": 1.0})
+    assert pickle.loads(pickle.dumps(cl)) == cl and "forced" in repr(cl)
