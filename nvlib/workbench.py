@@ -858,7 +858,7 @@ class WorkbenchAnalysis(Result):
     def plot(self, ax=None, **kwargs):
         """Response curves of every method on one axes (forced), or the Poincaré section
         and the amplitude agreement (free); returns the artists."""
-        from .plotting import plot_branch  # noqa: F401  (nvlib's branch style)
+        from .plotting import plot_branch
         if ax is None:
             import matplotlib.pyplot as plt
             _, ax = plt.subplots(figsize=(7, 4))
@@ -875,16 +875,22 @@ class WorkbenchAnalysis(Result):
                     continue
                 r = out.result
                 if name == "multiple scales":
-                    vals, amp, st = r.values, r.amplitude, r.stable
-                    artists += ax.plot(vals[st], amp[st], ".", color="C0", ms=3,
-                                       label="multiple scales (stable)")
-                    artists += ax.plot(vals[~st], amp[~st], "x", color="C0", ms=3, alpha=0.5,
-                                       label="multiple scales (unstable)")
+                    # every steady state at each frequency: points (stable and unstable
+                    # states of one frequency are not one branch), in nvlib's branch style
+                    vals, amp, st = r.values, r.amplitude, np.asarray(r.stable, dtype=bool)
+                    artists += plot_branch(vals[st], amp[st], np.ones(st.sum(), bool), ax=ax,
+                                           color="C0", label="multiple scales (stable)",
+                                           marker=".", ms=3, linestyle="none")
+                    artists += plot_branch(vals[~st], amp[~st], np.zeros((~st).sum(), bool),
+                                           ax=ax, color="C0", label="multiple scales (unstable)",
+                                           marker="x", ms=3, alpha=0.5, linestyle="none")
                 elif name.startswith("harmonic balance"):
                     arts = r.plot(ax=ax, color="C1")
                     artists += list(arts) if arts is not None else []
                 else:
-                    artists += ax.plot(r.values, r.amplitude, label=name, **style)
+                    style = dict(style)
+                    artists += plot_branch(r.values, r.amplitude, r.stable, ax=ax,
+                                           color=style.pop("color"), label=name, **style)
             if self.Omega is not None:
                 artists.append(ax.axvline(self.Omega, color="0.6", lw=0.8, ls=":"))
             ax.set_xlabel(r"forcing frequency $\Omega$ (rad/s)")
@@ -1084,7 +1090,7 @@ def _basins(eq, items, Omega, extent, n):
 
 @functools.lru_cache(maxsize=32)
 def _simulation(eq, items, x0, t_end):
-    from .simulate import measure_oscillation, simulate
+    from .simulate import simulate
     sys = eq.system(dict(items))
     tr = simulate(sys, list(x0), t_end, rtol=1e-9, atol=1e-11)
     return tr, ""
