@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import check_real, check_tolerances
+from ._validation import check_int, check_real, check_tolerances
 from .floquet import FloquetResult, simulate_variational
 from .results import Result
 from .systems import System
@@ -52,8 +52,10 @@ class PeriodicOrbit(Result):
         ``"converged"``, ``"max_iter"`` (no convergence within ``max_iter`` Newton steps),
         ``"diverged"`` (the damped Newton step could not reduce the residual),
         ``"singular"`` (the Newton matrix is singular), ``"escaped"`` (a trajectory left
-        the bounded region, or failed) or ``"equilibrium"`` (autonomous shooting fell onto
-        an equilibrium, not an orbit).
+        the bounded region, or failed), ``"equilibrium"`` (autonomous shooting fell onto
+        an equilibrium, not an orbit), ``"period_collapsed"`` (the period fell below 1/100
+        of the guess: the trivial solution), ``"runaway"`` (the iterate grew to 100 times
+        the start) or ``"stagnated"`` (the residual fell by less than 10 % in 7 steps).
     message : str
     iterations : int
         Newton updates performed.
@@ -250,7 +252,7 @@ def shoot(system, x0, *, period=None, period_guess=None, phase_index=0, tol=1e-1
                                high_open=True)
     x = system.check_state(x0, "x0")
     t0 = check_real("t0", t0)
-    max_iter = int(check_real("max_iter", max_iter, 1))
+    max_iter = check_int("max_iter", max_iter, 1)
     max_amplitude = check_real("max_amplitude", max_amplitude, 0, low_open=True)
     if period is not None and period_guess is not None:
         raise ValueError("Give either `period` (fixed, forced system) or `period_guess` "
@@ -268,6 +270,15 @@ def shoot(system, x0, *, period=None, period_guess=None, phase_index=0, tol=1e-1
         c = float(x[k])
     else:
         T = check_real("period", period, 0, low_open=True)
+        if system.period is not None:
+            ratio = T / system.period
+            if round(ratio) < 1 or abs(ratio - round(ratio)) > 1e-9 * max(1.0, ratio):
+                raise ValueError(
+                    f"`period` = {T:.6g} must be a whole multiple of the forcing period "
+                    f"{system.period:.6g} of {system.name} (got {ratio:.6g} periods): a forced "
+                    "response is periodic only with the forcing's period or a multiple of it.")
+    T_start, x_scale0 = T, max(1.0, float(np.max(np.abs(x))))
+    history = []
     n = system.n_states
     eye = np.eye(n)
 
@@ -345,7 +356,30 @@ def shoot(system, x0, *, period=None, period_guess=None, phase_index=0, tol=1e-1
                            it, res, rtol, atol)
         x, T, flow, r = x_try, T_try, flow_try, r_try
         it += 1
+        # runaway iterates: report instead of integrating ever stiffer trajectories
+        if autonomous and T < 1e-2 * T_start:
+            return _failed(system, x, T, t0, flow, autonomous, stability_tol, "period_collapsed",
+                           f"the period collapsed from the guess {T_start:.6g} to {T:.3g}: "
+                           "Newton is sliding to the trivial solution (an equilibrium); start "
+                           "closer to the orbit or with a better `period_guess`.",
+                           it, res, rtol, atol)
+        if float(np.max(np.abs(x))) > 1e2 * x_scale0:
+            return _failed(system, x, T, t0, flow, autonomous, stability_tol, "runaway",
+                           f"the iterate ran away to |x0| = {float(np.max(np.abs(x))):.3g} "
+                           f"(100 times the start): no periodic orbit near the guess.",
+                           it, res, rtol, atol)
+        history.append(res)
+        if len(history) >= 8 and history[-1] > 0.9 * history[-8]:
+            return _failed(system, x, T, t0, flow, autonomous, stability_tol, "stagnated",
+                           f"Newton stagnated: the residual fell only from {history[-8]:.3g} "
+                           f"to {history[-1]:.3g} in 7 steps (a poor guess, or a nearly "
+                           "singular problem).", it, res, rtol, atol)
 
+    if autonomous and T < 1e-2 * T_start:
+        return _failed(system, x, T, t0, flow, autonomous, stability_tol, "period_collapsed",
+                       f"converged to a period {T:.3g}, less than 1/100 of the guess "
+                       f"{T_start:.6g}: that is the trivial solution, not an orbit.",
+                       it, res, rtol, atol)
     fl = FloquetResult.from_solution(flow, autonomous, stability_tol)
     status, success = "converged", True
     message = f"converged in {it} Newton step(s), residual {res:.3g}."

@@ -216,3 +216,23 @@ def test_monodromy_off_an_orbit_is_flagged_but_linear_systems_are_not():
 def test_classify_multipliers_of_nan_is_undefined_not_unstable():
     assert nv.classify_multipliers([np.nan]) == "undefined"
     assert nv.classify_multipliers([0.5, np.inf]) == "undefined"
+
+
+def test_shoot_refuses_a_period_that_is_not_a_forcing_multiple():
+    forced = nv.Duffing(delta=0.1, gamma=0.3, omega=1.2)
+    with pytest.raises(ValueError, match="`period`.*multiple of the forcing period"):
+        nv.shoot(forced, [0.3, 0.0], period=2.0)
+    settled = nv.simulate(forced, [0.0, 0.0], 300 * forced.period, n_points=2).final_state
+    assert nv.shoot(forced, settled, period=2 * forced.period).status == "converged"
+
+
+def test_shoot_reports_collapse_and_runaway_quickly():
+    vdp = nv.VanDerPol(eps=10.0)
+    guess = (3 - 2 * math.log(2)) * 10.0
+    orbit = nv.shoot(vdp, [2.0, 0.0], period_guess=guess)       # used to run for > 10 min
+    assert orbit.status in ("converged", "period_collapsed", "runaway", "stagnated",
+                            "diverged", "max_iter", "singular")
+    if orbit.status == "converged":                          # then it must be the real cycle
+        assert 18.5 < orbit.period < 19.5 and orbit.amplitude() > 1.9
+    else:
+        assert not orbit.success and orbit.message
