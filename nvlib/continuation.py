@@ -38,7 +38,7 @@ __all__ = ["continuation", "continue_equilibria", "continue_periodic_orbits", "c
            "SpecialPoint"]
 
 _METHODS = ("arclength", "natural")
-_KINDS = ("equilibrium", "periodic", "map")
+_KINDS = ("equilibrium", "periodic", "map", "algebraic")
 _SUCCESS = ("completed", "lam_range reached", "max_steps")
 _EPS3 = np.finfo(float).eps ** (1 / 3)
 
@@ -495,7 +495,7 @@ class _Tracer:
     def spectrum(self, u, lam, Fu):
         if self.stability is not None:
             ev = np.atleast_1d(np.asarray(self.stability(u, lam), dtype=complex)).ravel()
-        elif self.kind == "equilibrium":
+        elif self.kind in ("equilibrium", "algebraic"):
             ev = np.linalg.eigvals(Fu).astype(complex)
         else:
             ev = np.linalg.eigvals(Fu + np.eye(self.n)).astype(complex)
@@ -505,6 +505,8 @@ class _Tracer:
         return ev[np.lexsort((-ev.imag, key))]
 
     def is_stable(self, ev):
+        if self.kind == "algebraic":
+            return True                    # no dynamics: stability is not defined
         if not np.all(np.isfinite(ev)):
             return False
         if self.kind == "equilibrium":
@@ -515,6 +517,11 @@ class _Tracer:
         """Test functions whose sign changes mark special points."""
         out = {"tlam": float(t[-1])}
         complex_ = np.abs(ev.imag) > 1e-8 * np.maximum(1.0, np.abs(ev))
+        if self.kind == "algebraic":       # folds and branch points only
+            out["real"] = float(np.prod(ev).real)
+            out["n_unstable"] = 0
+            out["neg"] = 1.0
+            return out
         if self.kind == "equilibrium":
             out["real"] = float(np.prod(ev).real)
             out["n_unstable"] = int(np.sum(ev.real > 0))
@@ -557,7 +564,7 @@ def _events(tr, a, b, method):
     ta, tb = a.tests, b.tests
     fold = method == "arclength" and _crosses(ta["tlam"], tb["tlam"])
     real = _crosses(ta["real"], tb["real"])
-    neg = tr.kind != "equilibrium" and _crosses(ta["neg"], tb["neg"])
+    neg = tr.kind not in ("equilibrium", "algebraic") and _crosses(ta["neg"], tb["neg"])
     out = []
     if real and fold:           # det F_u and the tangent turn together: a fold
         out.append((names["fold"], "tlam"))
@@ -779,9 +786,12 @@ def continuation(F, x0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
         ``stability(u, lam) -> eigenvalues`` (equilibria) or multipliers (maps, periodic
         orbits).  Default: eigenvalues of :math:`\mathbf F_{\mathbf u}` (equilibria) or of
         :math:`\mathbf F_{\mathbf u} + \mathbf I` (maps and periodic orbits).
-    kind : {"equilibrium", "periodic", "map"}
+    kind : {"equilibrium", "periodic", "map", "algebraic"}
         Equilibria are stable when every eigenvalue has a negative real part; maps and
-        periodic orbits when every multiplier lies inside the unit circle.
+        periodic orbits when every multiplier lies inside the unit circle.  ``"algebraic"``:
+        a plain equation F(u, lambda) = 0 with no dynamics behind it (a harmonic-balance
+        residual, an equilibrium condition solved for its own sake): only folds and branch
+        points are reported, and ``stable`` is all True (not defined).
     exclude_trivial : bool
         Drop the multiplier closest to +1 before the stability tests (periodic orbits of
         autonomous systems); alternatively let ``stability`` return the others only.

@@ -236,3 +236,17 @@ def test_shoot_reports_collapse_and_runaway_quickly():
         assert 18.5 < orbit.period < 19.5 and orbit.amplitude() > 1.9
     else:
         assert not orbit.success and orbit.message
+
+
+def test_algebraic_continuation_reports_only_folds_and_branch_points():
+    # x^2 + y^2 = lam, y = x (lam - 1): a plain equation, no dynamics behind it
+    def F(u, lam):
+        return np.array([u[0] ** 2 + u[1] ** 2 - lam, u[1] - u[0] * (lam - 1.0)])
+    br = nv.continuation(F, [0.7, 0.0], 0.49, lam_range=(0.05, 4.0), kind="algebraic")
+    assert br.success and br.stable.all()
+    assert {sp.kind for sp in br.special_points} <= {"fold", "branch point"}
+    # on x = y / (lam - 1): lam = x^2 (1 + (lam - 1)^2); along the branch F stays 0
+    assert np.allclose([np.abs(F(br.u[:, i], br.lam[i])).max() for i in range(br.n_points)], 0,
+                       atol=1e-8)
+    with pytest.raises(ValueError, match="`kind`"):
+        nv.continuation(F, [0.7, 0.0], 0.49, kind="static")
