@@ -115,10 +115,146 @@ def _store_sample_lines(condition):
 
 def _compile(source, name, namespace):
     """exec the generated source and jit it.  (Whole-array assignments such as
-    ``samples[k] = X`` are written as loops: numba takes ~3 s to compile the former.)"""
+    ``samples[k] = X`` are written as loops: numba takes ~3 s to compile the former.)
+
+    From the on-disk cache (:func:`_disk_kernel`) when the rule can be written out."""
     import numba
+    kern = _disk_kernel(source, name, namespace)
+    if kern is not None:
+        return kern
     exec(compile(source, f"<nvlib generated {name}>", "exec"), namespace)
     return numba.njit(cache=False, error_model="numpy")(namespace[name])
+
+
+# ---------------------------------------------------------------------------------------
+# On-disk cache of the generated kernels
+# ---------------------------------------------------------------------------------------
+# numba can cache a compiled function only if it lives in a real file.  The generated
+# kernel, the rule it inlines (and the Jacobian) are therefore written, as source, into one
+# module per kernel under the cache folder, named by a hash of that source, and compiled
+# with ``cache=True``: a fresh process then loads the machine code instead of compiling
+# again (seconds saved on the first basin, orbit diagram or Lyapunov spectrum).  A rule
+# whose source cannot be recovered or that uses anything but numpy, math, builtins and
+# number constants (a closure, a lambda inside an expression, another module's helper)
+# takes the in-memory path as before.  NVLIB_DISABLE_KERNEL_CACHE=1 turns the cache off;
+# NVLIB_CACHE_DIR moves it (default ~/.cache/nvlib/kernels).
+
+def _cache_dir():
+    if os.environ.get("NVLIB_DISABLE_KERNEL_CACHE", "") not in ("", "0"):
+        return None
+    d = os.environ.get("NVLIB_CACHE_DIR") or os.path.join(
+        os.path.expanduser("~"), ".cache", "nvlib", "kernels")
+    try:
+        os.makedirs(d, exist_ok=True)
+        if not os.access(d, os.W_OK):
+            return None
+    except OSError:
+        return None
+    return d
+
+
+def _function_source(func, name):
+    """Source lines defining ``name`` as ``func`` (from its own source), or None."""
+    import ast
+    import builtins
+    import inspect
+    import math
+    import textwrap
+    func = getattr(func, "py_func", func)
+    code = getattr(func, "__code__", None)
+    if code is None or code.co_freevars:
+        return None
+    try:
+        tree = ast.parse(textwrap.dedent(inspect.getsource(func)))
+    except (OSError, TypeError, SyntaxError, IndentationError):
+        return None
+    defs = [n for n in tree.body if isinstance(n, ast.FunctionDef)]
+    if len(defs) != 1 or defs[0].name != func.__name__:
+        return None
+    fn = defs[0]
+    fn.decorator_list, fn.name = [], name
+    local = {a.arg for a in fn.args.args + fn.args.kwonlyargs}
+    local |= {n.id for n in ast.walk(fn) if isinstance(n, ast.Name)
+              and isinstance(n.ctx, ast.Store)}
+    header = []
+    for gname in sorted({n.id for n in ast.walk(fn) if isinstance(n, ast.Name)
+                         and isinstance(n.ctx, ast.Load)} - local):
+        if gname in func.__globals__:
+            v = func.__globals__[gname]
+        elif hasattr(builtins, gname):
+            continue
+        else:
+            return None
+        if v is np:
+            header.append(f"{gname} = np")
+        elif v is math:
+            header.append(f"import math as {gname}")
+        elif isinstance(v, (bool, int, float)) and not isinstance(v, np.ndarray):
+            header.append(f"{gname} = {v!r}")
+        elif getattr(np, getattr(v, "__name__", ""), None) is v:
+            header.append(f"{gname} = np.{v.__name__}")
+        elif getattr(math, getattr(v, "__name__", ""), None) is v:
+            header.append(f"import math as _math\n{gname} = _math.{v.__name__}")
+        else:
+            return None
+    return "\n".join(header + [ast.unparse(fn)])
+
+
+def _disk_kernel(source, kernel_name, namespace, *, helpers=(), nogil=False):
+    """``kernel_name`` of the generated ``source`` compiled from a cached module, or None.
+
+    ``namespace`` holds what the source refers to: "rule" and optionally "jac" (jitted or
+    plain functions) and "Params" (a parameter class of :mod:`nvlib.systems`)."""
+    if not numba_available():
+        return None
+    folder = _cache_dir()
+    if folder is None:
+        return None
+    try:
+        import hashlib
+        import importlib.util
+        import sys
+        import numba
+        parts = ["import numpy as np", "import numba", ""]
+        for fname in ("rule", "jac"):
+            if fname in namespace:
+                body = _function_source(namespace[fname], "_" + fname)
+                if body is None:
+                    return None
+                parts += [body, f"{fname} = numba.njit(inline='always', cache=True, "
+                                f"error_model='numpy')(_{fname})", ""]
+        if "Params" in namespace:
+            cls = namespace["Params"]
+            if cls.__module__ != "nvlib.systems" or not cls.__qualname__.startswith("_Params__"):
+                return None
+            parts += [f"from nvlib.systems import {cls.__qualname__} as Params", ""]
+        parts += [source, ""]
+        for h in helpers:
+            parts += [f"{h} = numba.njit(inline='always', cache=True, error_model='numpy')({h})"]
+        parts += [f"{kernel_name} = numba.njit(cache=True, nogil={bool(nogil)}, "
+                  f"error_model='numpy')({kernel_name})", ""]
+        text = "\n".join(parts)
+        tag = hashlib.sha1((text + numba.__version__ + sys.version).encode()).hexdigest()[:20]
+        modname = f"nvlib_kernel_{tag}"
+        if modname in sys.modules:
+            return getattr(sys.modules[modname], kernel_name)
+        path = os.path.join(folder, modname + ".py")
+        if not os.path.exists(path):
+            tmp = f"{path}.{os.getpid()}.tmp"
+            with open(tmp, "w") as f:
+                f.write(text)
+            os.replace(tmp, path)                # atomic: concurrent writers agree
+        spec = importlib.util.spec_from_file_location(modname, path)
+        module = importlib.util.module_from_spec(spec)
+        sys.modules[modname] = module
+        try:
+            spec.loader.exec_module(module)
+        except Exception:
+            del sys.modules[modname]
+            raise
+        return getattr(module, kernel_name)
+    except Exception:                           # noqa: BLE001 - the in-memory path remains
+        return None
 
 
 def _cached_kernel(key, rule, build):
@@ -292,13 +428,18 @@ def _generated_kernel(key, system, source, helpers, trial, use_numba, label):
         if use_numba:
             try:
                 import numba
-                ns = {"np": np, "rule": _jit_inline(system.rule)}
+                ns = {"np": np, "rule": system.rule}
                 if jac is not None:
-                    ns["jac"] = _jit_inline(jac)
-                exec(compile(source, f"<nvlib generated {label}>", "exec"), ns)
-                for name in helpers:
-                    ns[name] = numba.njit(inline="always", error_model="numpy")(ns[name])
-                kern = numba.njit(ns["kernel"], error_model="numpy")
+                    ns["jac"] = jac
+                kern = _disk_kernel(source, "kernel", ns, helpers=helpers)
+                if kern is None:
+                    ns = {"np": np, "rule": _jit_inline(system.rule)}
+                    if jac is not None:
+                        ns["jac"] = _jit_inline(jac)
+                    exec(compile(source, f"<nvlib generated {label}>", "exec"), ns)
+                    for name in helpers:
+                        ns[name] = numba.njit(inline="always", error_model="numpy")(ns[name])
+                    kern = numba.njit(ns["kernel"], error_model="numpy")
                 trial(kern)
                 _CACHE[key] = kern
                 return kern
@@ -517,12 +658,17 @@ def phase_tangent_kernel(system, swept=(), *, angle=True, tangent=False, i_x=0, 
             return _CACHE[key]
         try:
             import numba
-            ns = {"np": np, "rule": _jit_inline(system.rule), "Params": type(system.p)}
-            if tangent:
-                ns["jac"] = _jit_inline(jac)
             src = _phase_tangent_source(n, fields, swept, angle, tangent, int(i_x), int(i_v))
-            exec(compile(src, "<nvlib generated phase-tangent>", "exec"), ns)
-            kern = numba.njit(nogil=True, cache=False, error_model="numpy")(ns["kernel"])
+            plain = {"np": np, "rule": system.rule, "Params": type(system.p)}
+            if tangent:
+                plain["jac"] = jac
+            kern = _disk_kernel(src, "kernel", plain, nogil=True)
+            if kern is None:
+                ns = {"np": np, "rule": _jit_inline(system.rule), "Params": type(system.p)}
+                if tangent:
+                    ns["jac"] = _jit_inline(jac)
+                exec(compile(src, "<nvlib generated phase-tangent>", "exec"), ns)
+                kern = numba.njit(nogil=True, cache=False, error_model="numpy")(ns["kernel"])
             m = max(len(swept), 1)
             kern(np.zeros((n, 1)) + 0.1, np.ones((n, 1)), system.p, np.zeros((m, 1)) + 0.5,
                  np.full(1, 1e-3), np.ones(1), 0, 1, 0, 1, np.zeros(1), np.zeros(1), 1e300,

@@ -83,7 +83,29 @@ class Param:
 
 @lru_cache(maxsize=None)
 def _params_type(names):
-    return namedtuple("Params", names) if names else namedtuple("Params", [])
+    """The named tuple class of a parameter set, one per tuple of names.
+
+    Its ``__qualname__`` is unique and it is registered in this module, so that the class
+    pickles by reference: the on-disk kernel cache of :mod:`nvlib._fast` stores compiled
+    signatures that name it.  ``repr`` still reads ``Params(...)``.
+    """
+    cls = namedtuple("Params", names) if names else namedtuple("Params", [])
+    cls.__qualname__ = _PARAMS_PREFIX + "__".join(names)
+    cls.__module__ = __name__
+    globals()[cls.__qualname__] = cls
+    return cls
+
+
+_PARAMS_PREFIX = "_Params__"
+
+
+def __getattr__(name):
+    """Recreate a parameter class from its qualified name (when unpickling in a process
+    that has not built it yet): ``_Params__delta__alpha`` -> fields ("delta", "alpha")."""
+    if name.startswith(_PARAMS_PREFIX):
+        rest = name[len(_PARAMS_PREFIX):]
+        return _params_type(tuple(rest.split("__")) if rest else ())
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def numerical_jacobian(rule, t, x, p, rel_step=None):
