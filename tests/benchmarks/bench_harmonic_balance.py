@@ -46,25 +46,199 @@ def cases():
                                                               ds_max=0.065))
 
 
-def peers():
-    """Which peers are importable.  No adapter is written yet: a peer that is installed is
-    listed, not run (the comparison of time, folds and peak is left to do)."""
+# --- peers: the same Duffing response (DUFF, W in [0.8, 2], 7 harmonics, ~200 points) ---
+H, W_RANGE = 7, (0.8, 2.0)
+
+
+def _x_max(c0, a, b, n=2048):
+    """max_t |x(t)| of x = c0 + sum_k a_k cos(k w t) + b_k sin(k w t), on n samples."""
+    spec = np.zeros(n // 2 + 1, complex)
+    spec[0], spec[1:len(a) + 1] = c0 * n, 0.5 * n * (np.asarray(a) - 1j * np.asarray(b))
+    return float(np.abs(np.fft.irfft(spec, n)).max())
+
+
+def _parabola(y, i, d=None):
+    """Parabola through y[i-1], y[i], y[i+1] (unit spacing): its value at offset d from i,
+    or at its vertex when d is None; returns (offset, value)."""
+    y0, y1, y2 = y[i - 1], y[i], y[i + 1]
+    c = y0 - 2 * y1 + y2
+    if d is None:
+        d = 0.5 * (y0 - y2) / c if c else 0.0
+    return d, y1 + 0.5 * d * (y2 - y0) + 0.5 * d * d * c
+
+
+def _on_branch(W, A):
+    """Peak (W, amplitude) and fold frequencies of a branch given as points in branch order:
+    the largest amplitude and each turn of W, refined by a parabola through the three points
+    around it (in the point index, about the arclength for a constant step)."""
+    W, A = np.asarray(W, float), np.asarray(A, float)
+    i = int(np.clip(np.argmax(A), 1, len(A) - 2))
+    d, a = _parabola(A, i)
+    peak = (_parabola(W, i, d)[1], a)
+    dW = np.diff(W)
+    turns = np.nonzero(dW[:-1] * dW[1:] < 0)[0] + 1
+    return peak, sorted(_parabola(W, j)[1] for j in turns)
+
+
+def _pyharm():
+    """pyHarm (``pip install pyharm-os``): a ``Maestro`` built from an input dict: a 1-DOF
+    ``substructure`` (M, C, K), a ``CubicSpring`` and a ``CosinusForcing`` to the ground;
+    the ``frf`` study (tangent predictor, arclength corrector, scipy root) with a constant
+    step.  Solution vectors are [c0, a1, b1, ..., aH, bH, W].  pyHarm has no stability."""
+    import contextlib
+    import logging
+    import tempfile
+    import warnings
+    tmp = contextlib.chdir(tempfile.gettempdir())  # pyHarm writes .pyHarm/ in the cwd
+    with tmp:
+        import pyHarm
+        from numba.core.errors import NumbaPerformanceWarning
+
+    def run():
+        one = lambda v: np.array([[v]])    # noqa: E731
+        idata = {
+            "system": {"type": "Base", "nh": H, "nti": 64},
+            "substructures": {"m": {"type": "substructure", "ndofs": 1,
+                                    "matrix": {"M": one(1.0), "C": one(0.1), "K": one(1.0)}}},
+            "connectors": {
+                "cubic": {"type": "CubicSpring", "connect": {"m": [0]}, "dirs": [0], "k": 0.3},
+                "force": {"type": "CosinusForcing", "connect": {"m": [0]}, "dirs": [0],
+                          "amp": 0.2}},
+            "analysis": {"frf": {"study": "frf", "puls_inf": W_RANGE[0], "puls_sup": W_RANGE[1],
+                                 "ds0": 0.027, "ds_max": 0.027, "stepsizer": "constant",
+                                 "verbose": False}}}
+        logging.disable(logging.CRITICAL)
+        try:
+            with tmp, warnings.catch_warnings():
+                warnings.simplefilter("ignore", NumbaPerformanceWarning)
+                m = pyHarm.Maestro(idata)
+                m.operate()
+        finally:
+            logging.disable(logging.NOTSET)
+        x = np.array([s.x for s in m.nls["frf"].SolList if s.flag_accepted])
+        W = x[:, -1]
+        A = [_x_max(r[0], r[1:-1:2], r[2:-1:2]) for r in x]
+        return W, A
+    return run, "no stability in pyHarm"
+
+
+def _harmonicbalance():
+    """``harmonicbalance``: the residual written with its ``Fourier`` objects (x.dt(), the
+    cube through its time-domain nonlinearity) and traced by ``PredictorCorrectorSolver``
+    (secant predictor, arclength corrector on scipy ``root``, its default finite-difference
+    Jacobian) with a constant step.  Its solvers print a timing line per call (silenced).
+    No stability."""
+    import contextlib
+    import io
+    from harmonicbalance.fourier import Fourier
+    from harmonicbalance.predictorcorrector import PredictorCorrectorSolver
+    cos1 = np.r_[1.0, np.zeros(H - 1)]
+
+    def residual(X):
+        force = Fourier(0.0, 0.2 * cos1, np.zeros(H), X.omega, H)
+        return X.dt().dt() + 0.1 * X.dt() + X + 0.3 * X**3 - force
+
+    def run():
+        X0 = Fourier(0.0, 0.3 * cos1, np.zeros(H), W_RANGE[0], H)
+        with contextlib.redirect_stdout(io.StringIO()):
+            sols = PredictorCorrectorSolver(residual, X0, *W_RANGE, 0.027).solve()
+        W = [X.omega for X in sols]
+        A = [_x_max(X.coeff_dc, X.coeffs_cos, X.coeffs_sin) for X in sols]
+        return W, A
+    return run, "no stability in harmonicbalance"
+
+
+def _mousai():
+    """``mousai``: ``hb_time`` (time-collocation harmonic balance on 2H + 1 samples,
+    scipy ``newton_krylov``) at fixed frequencies; mousai has no continuation, so the
+    response is a sweep up and a sweep down on 100 frequencies each, every solve started
+    from the previous one (after a jump: from the other sweep at that frequency, then from
+    the linear response).  The folds are where a sweep jumps, reported as the middle of the
+    jump's grid interval (+-0.006); the unstable branch is not reached.  No stability."""
+    import warnings
+    import mousai as ms
+
+    def acc(x, v, p):
+        return np.array([[0.2 * np.cos(p["omega"] * p["cur_time"]) - 0.1 * v[0] - x[0]
+                          - 0.3 * x[0]**3]])
+
+    def amp(x):                            # samples -> max |x(t)| (Fourier interpolated)
+        c = np.fft.rfft(x[0]) / x.shape[1]
+        return _x_max(c[0].real, 2 * c[1:].real, -2 * c[1:].imag)
+
+    def sweep(Ws, x, other=None):
+        out = []
+        for k, W in enumerate(Ws):
+            t = np.linspace(0, 2 * np.pi / W, 2 * H + 1, endpoint=False)
+            linear = 0.2 / (1 - W * W) * np.cos(W * t)[None]
+            for guess in [x] + ([other[k]] if other else []) + [linear]:
+                try:
+                    x = ms.hb_time(acc, guess, omega=W, num_harmonics=H, params={})[1]
+                    break
+                except Exception:          # scipy NoConvergence: next starting guess
+                    continue
+            else:
+                raise RuntimeError(f"hb_time did not converge at W = {W:.4f}")
+            out.append(x)
+        return out
+
+    def run():
+        Ws = np.linspace(*W_RANGE, 100)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            up = sweep(Ws, np.zeros((1, 2 * H + 1)))
+            down = sweep(Ws[::-1], up[-1], up[::-1])[::-1]
+        Au, Ad = np.array([amp(x) for x in up]), np.array([amp(x) for x in down])
+        folds = []
+        for A in (Ad, Au):                 # the largest jump of each sweep
+            j = int(np.argmax(np.abs(np.diff(A))))
+            folds.append(0.5 * (Ws[j] + Ws[j + 1]))
+        i = int(np.argmax(Au))
+        return Ws[i], Au[i], folds, 2 * len(Ws)
+    return run, "no continuation, no stability in mousai"
+
+
+def peers(ref):
+    """Each peer on the same Duffing response as nvlib's ``duffing`` case, against ``ref``
+    (nvlib's result): rows (label, text).  A peer that is not installed or fails is skipped
+    with the reason; the bench never stops on a peer."""
+    (W0, A0), _ = _on_branch(ref.Omega, ref.amplitude)
+    F0 = sorted(sp.value for sp in ref.special("fold"))
     rows = []
-    for mod, label in (("pyHarm", "pyHarm (pyharm-os)"), ("harmonicbalance", "harmonicbalance"),
-                       ("mousai", "mousai")):
-        found = importlib.util.find_spec(mod) is not None
-        rows.append((label, "installed (no adapter yet)" if found else "not installed: skipped"))
+    for label, adapter in (("pyHarm", _pyharm), ("harmonicbalance", _harmonicbalance),
+                           ("mousai", _mousai)):
+        try:
+            run, note = adapter()
+        except ImportError as e:
+            rows.append((label, f"skipped: not installed ({e})"))
+            continue
+        try:
+            out, wall, cpu = timed(run)
+            if len(out) == 2:              # points of a traced branch
+                (Wp, Ap), folds = _on_branch(*out)
+                n = len(out[0])
+            else:
+                Wp, Ap, folds, n = out
+            if len(folds) != 2:
+                raise RuntimeError(f"{len(folds)} folds found, not 2")
+            dF = "  ".join(f"{f:.6f} ({abs(f - g):.1e})" for f, g in zip(folds, F0))
+            rows.append((label, f"{n:4d} points  wall {wall:6.3f} s  cpu {cpu:6.3f} s  "
+                                f"peak {Ap:.6f} ({abs(Ap - A0):.1e}) at W {Wp:.6f} "
+                                f"({abs(Wp - W0):.1e})  folds {dF}  [{note}]"))
+        except Exception as e:             # the peer's API failed: report, go on
+            rows.append((label, f"skipped: {type(e).__name__}: {e}"))
     return rows
 
 
 def main():
-    ok = True
+    ok, results = True, {}
     load = os.getloadavg()[0]
     busy = load > (os.cpu_count() or 1)
     print(f"load average {load:.2f} on {os.cpu_count()} cores"
           + (": machine busy, budgets checked on the process CPU time" if busy else ""))
     for name, budget, f in cases():
         fr, wall, cpu = timed(f)
+        results[name] = fr
         t = cpu if busy else wall
         folds = ", ".join(f"{sp.value:.6f}" for sp in sorted(fr.special("fold"),
                                                              key=lambda sp: sp.value))
@@ -76,7 +250,14 @@ def main():
                                                                n_harmonics=5, ds_max=0.03))
     print(f"nvlib    5 harmonics, {ref.n_points} points, wall {wall:.3f} s, cpu {cpu:.3f} s "
           "with Hill stability")
-    for label, text in peers():
+    ref = results["duffing"]
+    _, wall, cpu = timed(lambda: nv.harmonic_balance_response(DUFF, W_RANGE, n_harmonics=H,
+                                                             ds_max=0.025, stability=None))
+    (Wp, Ap), _ = _on_branch(ref.Omega, ref.amplitude)
+    print(f"peers on the duffing case (nvlib: {ref.n_points} points, without stability wall "
+          f"{wall:.3f} s, cpu {cpu:.3f} s; peak {Ap:.6f} at W {Wp:.6f}); in brackets the "
+          "absolute difference from nvlib")
+    for label, text in peers(ref):
         print(f"  {label:16s} {text}")
     return 0 if ok else 1
 
