@@ -5,14 +5,32 @@ Cases (after warm-up, median of 3, this machine):
             stability, about 200 points                                         budget 1 s
   chain     2-DOF chain, cubic spring to ground, both resonances (W in [0.3, 2.4]), 5
             harmonics, Hill stability, about 300 points                         budget 2 s
-Peers: pyHarm (``pip install pyharm-os``), ``harmonicbalance`` and ``mousai`` are looked
-for and skipped when not installed (they are not test dependencies); the side-by-side run
-on the same Duffing response (time, folds, peak) still needs an adapter per peer.
+Peers: pyHarm (``pip install pyharm-os``), ``harmonicbalance`` and ``mousai`` run the same
+Duffing response through an adapter each (``_pyharm``, ``_harmonicbalance``, ``_mousai``)
+and are skipped, with the reason, when not installed or when their API fails (they are not
+test dependencies; pyHarm pulls in jax, pandas and jupyterlab, so it was run from a venv of
+its own).  None of them computes stability, so nvlib is also timed without it.  Peak and
+folds of a traced branch are refined by a parabola through the three points around them;
+the folds compared with are nvlib's (solved exactly).  Measured 2026-12-23 in one run on
+the 2-core machine, loaded (load average 2.9, so the wall times are noisy: here nvlib
+without stability came out slower than with it), median of 3 after warm-up:
+
+  duffing, 7 harmonics   points  wall s  cpu s  peak (diff)         folds (diff)
+  nvlib, Hill stability    215   0.599   0.436  1.615312 at 1.254104  1.168585, 1.257909
+  nvlib, no stability      215   0.709   0.479
+  pyHarm 1.2.2             198   0.875   0.639  1.3e-6 at 1.6e-6      1.4e-6, 2.3e-8
+  harmonicbalance 0.2.0    198   1.527   1.032  1.3e-6 at 1.6e-6      1.4e-6, 2.3e-8
+  mousai 0.3.1             200   7.964   5.438  4.4e-3 at 5.6e-3      1.1e-3, 3.4e-3
+
+pyHarm and harmonicbalance land on the same points (presumably because both take the same
+constant arclength step in the same coefficients from the same start); mousai has no
+continuation (up and down sweeps on 100 frequencies each, folds from the jumps, good to
+half a grid step, 0.006).  Peers run from their venv:
+``PYTHONPATH=. /work/peers-venv/bin/python tests/benchmarks/bench_harmonic_balance.py``.
 Run: ``make bench`` or ``.venv/bin/python tests/benchmarks/bench_harmonic_balance.py``.
 Exit code 1 when a budget is exceeded: wall time, or the process CPU time when the load
 average exceeds the number of cores (other jobs then decide the wall time).
 """
-import importlib.util
 import os
 import statistics
 import sys
