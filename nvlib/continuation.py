@@ -159,7 +159,8 @@ class Branch(ResponseCurve):
         Why the continuation stopped: ``"lam_range reached"``, ``"completed"`` (the
         branch closed on itself), ``"max_steps"``, ``"step too small"`` (pseudo-arclength
         could not continue with ``ds >= ds_min``), ``"lost branch"`` (natural continuation
-        failed, usually at a fold) or ``"failed"`` (no solution at the starting point).
+        failed, usually at a fold) or ``"failed"`` (:func:`switch_branch` could not leave
+        the old branch; a start off any branch raises ``ValueError`` naming ``x0``).
     reason : str
         Readable explanation of ``status`` (also available as ``message``).
     success : bool
@@ -886,7 +887,9 @@ def continuation(F, x0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
     try:
         y0, _, Fu, Fl = tr.correct(np.append(x0, lam0), lam_fixed=lam0)
     except _Failure as exc:
-        return finish([], [], "failed", f"no solution found at lam0 = {lam0:g} from x0: {exc}.")
+        raise ValueError(f"`x0` is not on (or near) a branch: no solution of F(u, lam0) = 0 "
+                         f"was found from it at lam0 = {lam0:g} ({exc}). Start from a "
+                         "solution, e.g. one found by a solver or a simulation.") from None
     points = [_make_point(tr, y0, Fu, Fl, None, direction)]
     specials = []
 
@@ -1214,7 +1217,7 @@ def continue_periodic_orbits(system, param, x0, lam_range, *, t0=0.0, period_mul
     Branch
         With ``kind="periodic"``; ``u`` holds the orbit states at ``t0``; ``problem``
         records ``t0`` and ``period_multiple`` (for :func:`switch_branch`).  A start that
-        is not near an orbit gives ``status="failed"`` with the reason.
+        is not near an orbit raises ``ValueError`` naming ``x0``.
 
     Raises
     ------
@@ -1408,14 +1411,14 @@ def continue_limit_cycles(system, param, x0, lam_range, *, period_guess, phase_i
         ``kind="periodic"``; ``u`` has shape ``(n_states + 1, n_points)``: the state on
         the section (``u[:n]``) and the period in s (``u[-1]``, named ``"T"`` in
         ``state_names``); ``amplitude`` defaults to ``u[0]`` (use
-        :meth:`Branch.with_orbit_amplitudes` for half the peak-to-peak excursion).  A
-        start that is not near a cycle gives ``status="failed"`` with the reason.
+        :meth:`Branch.with_orbit_amplitudes` for half the peak-to-peak excursion).
 
     Raises
     ------
     ValueError
         For a forced system, a missing or non-positive ``period_guess``, an unknown
-        ``param`` or ``phase_index``, malformed ``x0`` or ``lam_range``.
+        ``param`` or ``phase_index``, malformed ``x0`` or ``lam_range``, and a start that is
+        not near a cycle (naming ``x0``).
 
     Notes
     -----
@@ -1451,13 +1454,17 @@ def continue_limit_cycles(system, param, x0, lam_range, *, period_guess, phase_i
                "atol": check_real("atol", atol, 0, low_open=True),
                "max_amplitude": check_real("max_amplitude", max_amplitude, 0, low_open=True)}
     F, jac, mult = _limit_cycle_problem(system, param, problem)
-    br = continuation(F, np.append(x0, T0), lam0, jac=jac, stability=mult,
-                      lam_range=lam_range, kind="periodic", param_name=param,
-                      state_names=tuple(system.states) + ("T",), **kw)
-    if br.status == "failed":
-        br = replace(br, reason=br.reason + (
-            f" x0 = {x0} with period_guess = {T0:g} is not close to a limit cycle crossing "
-            f"{system.states[k]} = {x0[k]:g}, or is an equilibrium (try nvlib.shoot first)."))
+    try:
+        br = continuation(F, np.append(x0, T0), lam0, jac=jac, stability=mult,
+                          lam_range=lam_range, kind="periodic", param_name=param,
+                          state_names=tuple(system.states) + ("T",), **kw)
+    except ValueError as exc:
+        if "`x0` is not on" not in str(exc):
+            raise
+        raise ValueError(
+            f"`x0` = {x0} with `period_guess` = {T0:g} is not close to a limit cycle crossing "
+            f"{system.states[k]} = {x0[k]:g}, or is an equilibrium (try nvlib.shoot first): "
+            f"{exc}") from None
     return replace(br, problem=problem)
 
 
@@ -1576,9 +1583,11 @@ def switch_branch(system, branch, special_point, *, h=None, side=+1, lam_range=N
     Fu, Fl = tr.jacobian(u_s, lam_s)
 
     def failed(reason):
-        empty = continuation(lambda u, lam: np.full(n, np.nan), u_s, lam_s)
-        return replace(empty, reason=reason, param_name=param, state_names=system.states,
-                       kind="periodic", problem=new)
+        return Branch(u=np.zeros((n, 0)), lam=np.zeros(0), stable=np.zeros(0, dtype=bool),
+                      eigenvalues=np.zeros((n, 0), dtype=complex),
+                      tangents=np.zeros((n + 1, 0)), special_points=[], status="failed",
+                      reason=reason, success=False, method="arclength", kind="periodic",
+                      param_name=param, state_names=system.states, problem=new)
 
     if not (np.all(np.isfinite(Fu)) and np.all(np.isfinite(Fl))):
         return failed(f"the orbit at the {special_point.kind} could not be integrated.")

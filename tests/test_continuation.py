@@ -253,9 +253,9 @@ def test_period_doubling_of_the_two_well_duffing_orbit():
 
 
 # -- failures, input checks, plot -------------------------------------------------------
-def test_no_solution_at_the_start_is_reported():
-    br = continuation(lambda u, lam: np.array([u[0] ** 2 + 1.0]), [0.3], 0.0)
-    assert not br.success and br.status == "failed" and br.n_points == 0 and br.reason
+def test_a_start_off_the_branch_is_a_value_error_naming_x0():
+    with pytest.raises(ValueError, match="`x0` is not on"):
+        continuation(lambda u, lam: np.array([u[0] ** 2 + 1.0]), [0.3], 0.0)
 
 
 def test_bad_input_raises_value_error_naming_the_argument():

@@ -118,9 +118,9 @@ def test_limit_cycle_bad_input_raises_value_error_naming_the_argument():
 
 
 def test_limit_cycle_start_off_the_cycle_is_reported():
-    br = nv.continue_limit_cycles(nv.VanDerPol(eps=1.0), "eps", [0.0, 0.0], (0.5, 1.5),
-                                  period_guess=6.6, phase_index="v")
-    assert not br.success and br.status == "failed" and "x0" in br.reason
+    with pytest.raises(ValueError, match="x0"):
+        nv.continue_limit_cycles(nv.VanDerPol(eps=1.0), "eps", [0.0, 0.0], (0.5, 1.5),
+                                 period_guess=6.6, phase_index="v")
 
 
 # -- period doubling and the doubled orbit ------------------------------------------------
