@@ -99,7 +99,7 @@ def test_lecture_explorer_lives_in_its_module_with_a_figure(name):
         wmod = widget_modules[module]
         assert name in wmod.__all__, f"{name} (lecture {lecture}) belongs in {wmod.__name__}"
     fn = getattr(nv.widgets, name)
-    home = int(fn.__module__.rsplit(".", 1)[1][1])       # where it is defined
+    home = int(re.search(r"\.m(\d)_", fn.__module__).group(1))   # where it is defined
     assert home in {m for m, _ in USES[name]}
     figure_name = name[:-len("_explorer")] + "_figure"
     fmod = _figure_module(home)
@@ -131,7 +131,7 @@ def test_explorers_redraw_and_render(name):
     assert box.children
 
 
-@pytest.mark.parametrize("module", [1, 2, 3, 4, 5])
+@pytest.mark.parametrize("module", [1, 2, 3, 4, 5, 6])
 def test_figures_render_without_ipywidgets(module):
     """Build and render every figure of a module in a fresh interpreter: no ipywidgets."""
     fmod = _figure_module(module)
@@ -142,7 +142,7 @@ def test_figures_render_without_ipywidgets(module):
         lines += [f"f = nv.figures.{n}({args})",
                   "fig = f.render()",
                   "assert len(fig.axes) == f.nrows * f.ncols, f",
-                  f"assert f.name == {n!r} and f.lecture.startswith('Lecture ')"]
+                  f"assert f.name == {n!r} and f.lecture.startswith(('Lecture ', 'Workbench'))"]
     lines += ["e = nv.widgets.frf_explorer(); e.update(zeta=0.05); e.draw(e.axes, zeta=0.2)",
               "e.values",
               "assert 'ipywidgets' not in sys.modules, 'ipywidgets imported'"]

@@ -1,4 +1,4 @@
-"""Explorers of Module 6 -- Applications, and the workbench (lectures/workbench.ipynb).
+"""The workbench explorer and widget (lectures/workbench.ipynb).
 
 ``workbench_explorer(text, ...)`` is ``Explorer(nvlib.figures.workbench_figure(text, ...))``:
 one slider per parameter of the typed equation.  ``workbench_widget(text)`` adds the text
@@ -7,8 +7,8 @@ an equation that is not understood shows the parser's message instead.
 """
 from __future__ import annotations
 
-from ..figures.m6_applications import workbench_figure
-from .core import Explorer
+from ...figures.m6_applications.workbench import workbench_figure
+from ..core import Explorer
 
 __all__ = ["workbench_explorer", "workbench_widget"]
 
