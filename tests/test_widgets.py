@@ -1,5 +1,6 @@
 """Figures (nvlib.figures) and the explorers around them (nvlib.widgets): layout by course
 module, lecture labels, no ipywidgets for static figures, every explorer redraws."""
+import importlib
 import inspect
 import json
 import pathlib
@@ -59,6 +60,12 @@ FIGURE_ARGS = {"energy": "nv.ConservativeSDOF.polynomial([0, 1, 0, -0.1]), (-6, 
                "basin": "n=30, t_span=20.0", "poincare": "n_points=100, n_transient=20",
                "intrinsic_hb": "n_table=8", "generalized_averaging": "n_table=8",
                "chaos_dashboard": "survey=nv.figures.default_chaos_survey(n_values=21, n_record=32)"}
+
+# Module 6: one file of cases per lecture group (tests/explorer_cases/<group>.py).
+for _path in sorted((pathlib.Path(__file__).parent / "explorer_cases").glob("[a-z]*.py")):
+    _cases = importlib.import_module(f"explorer_cases.{_path.stem}")
+    EXPLORERS.update(_cases.EXPLORERS)
+    FIGURE_ARGS.update(getattr(_cases, "FIGURE_ARGS", {}))
 
 
 def _widget_modules():
