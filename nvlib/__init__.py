@@ -57,6 +57,7 @@ from .stability import (TRACE_DETERMINANT_REGIONS, Definiteness, LyapunovTest, R
                         TraceDeterminantPath, characteristic_polynomial,
                         classify_trace_determinant, lyapunov_derivative, lyapunov_test,
                         routh_hurwitz, trace_determinant_path)
+from .manifolds import SaddleManifolds, saddle_manifolds
 from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, CuspPoint,
                           DuffingSlowFlow, EigenvalueCrossing, EigenvaluePath, FoldCurve, Hopf,
                           ImperfectPitchfork, Pitchfork, SaddleNode, Transcritical,

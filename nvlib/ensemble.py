@@ -107,8 +107,9 @@ def integrate_ensemble(system, x0, t_span, dt, *, sample_every=None, params=None
     x0 : array_like, shape (n_states, N) or (n_states,)
         Initial states, one column per member.
     t_span : float or (float, float)
-        Duration (from t = 0) or start and end time, tf > t0; the end is reached with
-        ``round((tf - t0)/dt)`` steps.
+        Duration (from t = 0) or start and end time; the end is reached with
+        ``round(abs(tf - t0)/dt)`` steps.  ``tf < t0`` integrates backward in time (the
+        inverse of a stroboscopic map, stable manifolds).
     dt : float
         Step in s (> 0).  The step is adjusted slightly so that it divides the span.
     sample_every : int, optional
@@ -140,10 +141,8 @@ def integrate_ensemble(system, x0, t_span, dt, *, sample_every=None, params=None
     system.check_rule(0.0 if np.ndim(t_span) == 0 else float(np.ravel(t_span)[0]), x[:, 0],
                       finite=False)               # the number of derivatives, once
     t0, tf = check_t_span(t_span)
-    if tf < t0:
-        raise ValueError(f"`t_span` must run forward, (t0, tf) with tf > t0; got {t_span!r}.")
     dt = check_real("dt", dt, 0, low_open=True)
-    n_steps = max(1, int(round((tf - t0) / dt)))
+    n_steps = max(1, int(round(abs(tf - t0) / dt)))
     max_work = check_real("max_work", max_work, 1)
     if n_steps * N > max_work:
         raise ValueError(

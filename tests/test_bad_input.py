@@ -45,7 +45,7 @@ OUT_OF_RANGE = [
         SDOF, np.zeros((2, 3)), (0, 1), 0.1, params={"m": [1.0, -2.0, 1.0]}), "params['m'][1]"),
     _case("simulate-rtol", lambda: nv.simulate(SDOF, [1, 0], 1.0, rtol=0.0), "`rtol`"),
     _case("simulate-n_points", lambda: nv.simulate(SDOF, [1, 0], 1.0, n_points=1), "`n_points`"),
-    _case("ensemble-backwards", lambda: nv.integrate_ensemble(SDOF, [1, 0], (1.0, 0.0), 0.1),
+    _case("ensemble-negative-duration", lambda: nv.integrate_ensemble(SDOF, [1, 0], -1.0, 0.1),
           "`t_span`"),
     _case("ensemble-empty-span", lambda: nv.integrate_ensemble(SDOF, [1, 0], (0.0, 0.0), 0.1),
           "`t_span`"),
