@@ -6,6 +6,7 @@
 #   make serve-book   serve the built book on http://127.0.0.1:8000
 #   make bench        run tests/benchmarks/bench_*.py (not part of `make test`)
 #   make student      the lectures without solutions: build/student/ and build/student.zip
+#   make dashboards   one Voila page per module (its explorers, no code) on 127.0.0.1 with a token
 #   make constraints  regenerate constraints.txt from .venv (UPGRADE=1: newest releases)
 #   make clean        remove build outputs (keeps .venv);  make distclean: also .venv
 #
@@ -32,6 +33,7 @@ EXTRAS      ?= dev
 # What nbval printed in the checked cells (tests/nbval_record.py), read by test-determinism.
 NBVAL_RECORD := $(CURDIR)/.nbval-record
 LAB_PORT    ?= 8888
+DASH_PORT   ?= 8866
 # Strict book build: any Sphinx warning (failed notebook cell, autodoc import error, broken
 # cross-reference) fails `make book`, after reporting all of them. `make book BOOK_STRICT=`
 # gives a lenient build while drafting.
@@ -53,11 +55,11 @@ VENDOR_OUT           := $(BUILD)/html/_vendor
 export PIP_DISABLE_PIP_VERSION_CHECK := 1
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 
-.PHONY: help venv lab test test-unit test-notebooks test-determinism test-browser \
+.PHONY: help venv lab dashboards test test-unit test-notebooks test-determinism test-browser \
         book book-vendor serve-book bench student constraints clean distclean
 
 help:
-	@sed -n '3,13p' $(firstword $(MAKEFILE_LIST)) | sed 's/^# \{0,1\}//'
+	@sed -n '3,14p' $(firstword $(MAKEFILE_LIST)) | sed 's/^# \{0,1\}//'
 
 # ---------------------------------------------------------------------------------------------
 # Environment (internal): `make venv [EXTRAS=dev]`; other targets depend on the stamp they need.
@@ -82,6 +84,15 @@ lab: $(STAMPS)/lab
 	env -u MPLBACKEND $(PY) -m jupyterlab --no-browser --ServerApp.ip=127.0.0.1 \
 	    --ServerApp.port=$(LAB_PORT) --ServerApp.root_dir="$(CURDIR)/$(LECTURES)" \
 	    --LabApp.default_url=/lab/tree/index.ipynb $(ALLOW_ROOT)
+
+# The module dashboards (tools/make_dashboards.py): Voila as an extension of a Jupyter server,
+# local only, with the server's token authentication (open the printed URL with the token).
+
+dashboards: $(STAMPS)/lab
+	$(PY) tools/make_dashboards.py
+	env -u MPLBACKEND $(PY) -m jupyter server --no-browser --ServerApp.ip=127.0.0.1 \
+	    --ServerApp.port=$(DASH_PORT) --ServerApp.root_dir="$(CURDIR)/dashboards" \
+	    --ServerApp.default_url=/voila/tree $(ALLOW_ROOT)
 
 # ---------------------------------------------------------------------------------------------
 # Tests. `make test` runs the four steps below in this order, goes on after a failing step and

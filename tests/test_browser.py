@@ -339,3 +339,79 @@ def _run_notebook_and_move_slider(page, url: str, lab: LabServer) -> None:
                     f"first Output widget within {REDRAW_TIMEOUT} s")
     after = page.locator(img_sel).first.get_attribute("src")
     assert after and after != before, "moving the slider did not redraw the figure"
+
+
+# ---------------------------------------------------------------------------------------------
+# The module dashboards (tools/make_dashboards.py, `make dashboards`): Voila as an extension of
+# the same token-protected server renders a dashboard without code; a slider redraws.
+
+DASHBOARDS = REPO / "dashboards"
+DASHBOARD = "m1-introduction.ipynb"
+DASHBOARD_LOAD_TIMEOUT = 240  # s: Voila runs the whole notebook before the page is complete
+
+
+@pytest.fixture(scope="module")
+def dashboard_server(tmp_path_factory) -> LabServer:
+    if not (DASHBOARDS / DASHBOARD).is_file():
+        pytest.fail(f"the dashboard under test does not exist: {DASHBOARDS / DASHBOARD} "
+                    "(python tools/make_dashboards.py)")
+    server = LabServer(DASHBOARDS, tmp_path_factory.mktemp("voila"))
+    try:
+        server.wait_ready()
+        yield server
+    finally:
+        server.stop()
+
+
+def test_dashboard_requires_token(dashboard_server: LabServer):
+    status, headers, _ = _request(dashboard_server.port, "GET", f"/voila/render/{DASHBOARD}")
+    assert status in (302, 403), status
+    if status == 302:
+        assert "login" in headers.get("Location", "")
+    status, _, body = _request(dashboard_server.port, "GET", f"/voila/render/{DASHBOARD}",
+                               dashboard_server.token)
+    assert status == 200 and b"voila" in body.lower()
+
+
+def test_dashboard_slider_redraws_without_code(chromium: str, dashboard_server: LabServer,
+                                               tmp_path: Path):
+    from playwright.sync_api import sync_playwright
+
+    srv = dashboard_server
+    url = f"{srv.base}/voila/render/{DASHBOARD}?token={srv.token}"
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=chromium, args=CHROMIUM_ARGS, headless=True)
+        try:
+            page = browser.new_context(viewport={"width": 1400, "height": 1000}).new_page()
+            page_errors = []
+            page.on("pageerror", lambda e: page_errors.append(str(e)))
+            try:
+                page.goto(url, timeout=DASHBOARD_LOAD_TIMEOUT * 1000)
+                page.wait_for_selector(".widget-slider", timeout=DASHBOARD_LOAD_TIMEOUT * 1000)
+                img_sel = ".widget-output img"
+                page.wait_for_selector(img_sel, state="attached", timeout=60_000)
+                # no code on the page, no error output, every explorer drawn
+                text = page.inner_text("body")
+                assert "nv.widgets." not in text and "import nvlib" not in text, "code shows"
+                errors = page.evaluate(_ERRORS)
+                assert not errors, "the dashboard raised:\n" + "\n---\n".join(errors)
+                n_explorers = json.loads((DASHBOARDS / DASHBOARD).read_text())["cells"]
+                n_widgets = sum("widget()" in "".join(c["source"]) for c in n_explorers)
+                page.wait_for_function(f"() => document.querySelectorAll('{img_sel}').length >= {n_widgets}",
+                                       timeout=60_000)
+                before = page.locator(img_sel).first.get_attribute("src")
+                handle = page.locator(".widget-slider .noUi-handle").first
+                handle.scroll_into_view_if_needed()
+                handle.focus()
+                for _ in range(3):
+                    page.keyboard.press("ArrowRight")
+                page.wait_for_function(_SRC_CHANGED, arg=[img_sel, before],
+                                       timeout=REDRAW_TIMEOUT * 1000)
+                assert not page_errors, page_errors
+            except BaseException:
+                shot = tmp_path / "dashboard-failure.png"
+                page.screenshot(path=str(shot), full_page=True)
+                print(f"screenshot of the failure: {shot}\nserver log:\n{srv.log_tail()}")
+                raise
+        finally:
+            browser.close()
