@@ -14,7 +14,8 @@ from ._validation import check_array
 __all__ = ["get_ax", "STABLE", "UNSTABLE", "BASIN_COLORS", "ATTRACTOR_COLORS", "PERIOD_MARKERS",
            "plot_branch", "plot_fixed_point",
            "plot_vector_field", "plot_energy_contours", "plot_time_series",
-           "draw_spring", "draw_damper", "draw_mass", "draw_ground"]
+           "draw_spring", "draw_damper", "draw_mass", "draw_ground", "draw_force",
+           "draw_pendulum", "draw_block"]
 
 #: Line style of stable branches.
 STABLE = {"linestyle": "-"}
@@ -317,3 +318,46 @@ def draw_force(start, vector, ax=None, label=None, color="tab:red", inertial=Fal
         artists.append(ax.annotate(label, tuple(tip), textcoords="offset points", xytext=offset,
                                    color=color, fontsize=fontsize))
     return artists
+
+
+def draw_pendulum(pivot, theta, length, ax=None, bob=0.07, color="k", bob_color="tab:blue",
+                  angle_label="θ"):
+    r"""Draw a simple pendulum hanging from ``pivot`` at angle ``theta`` (rad) from the
+    downward vertical: the ceiling, the rod, the bob, the vertical and the angle's arc.
+
+    Returns the position of the bob (x, y).
+    """
+    from matplotlib.patches import Arc, Circle
+    p = check_array("pivot", pivot, shape=(2,))
+    if not length > 0 or not bob > 0:
+        raise ValueError(f"`length` and `bob` must be > 0, got {length!r}, {bob!r}.")
+    ax = get_ax(ax)
+    tip = p + length * np.array([np.sin(theta), -np.cos(theta)])
+    draw_ground(p + [0.3 * length, 0.0], p - [0.3 * length, 0.0], ax=ax, n_hatch=6,
+                hatch=0.06 * length, color=color)
+    ax.plot([p[0], p[0]], [p[1], p[1] - 1.12 * length], color="0.55", ls=":", lw=1)
+    ax.plot([p[0], tip[0]], [p[1], tip[1]], color=color, lw=1.5)
+    ax.add_patch(Circle(tuple(tip), bob * length, facecolor=bob_color, edgecolor=color, zorder=3))
+    deg = float(np.degrees(theta))
+    ax.add_patch(Arc(tuple(p), 0.6 * length, 0.6 * length, angle=-90.0,
+                     theta1=min(0.0, deg), theta2=max(0.0, deg), color=color, lw=1))
+    if angle_label:
+        mid = np.radians(-90.0 + deg / 2)
+        ax.text(p[0] + 0.38 * length * np.cos(mid), p[1] + 0.38 * length * np.sin(mid),
+                angle_label, ha="center", va="center")
+    return tip
+
+
+def draw_block(center, width, height, ax=None, label=None, facecolor="0.95", fontsize=12):
+    """Draw a box of a block diagram (rounded rectangle) with a label; returns the patch."""
+    from matplotlib.patches import FancyBboxPatch
+    c = check_array("center", center, shape=(2,))
+    if width <= 0 or height <= 0:
+        raise ValueError(f"`width` and `height` must be > 0, got {width!r}, {height!r}.")
+    ax = get_ax(ax)
+    patch = FancyBboxPatch((c[0] - width / 2, c[1] - height / 2), width, height,
+                           boxstyle="round,pad=0.02", facecolor=facecolor, edgecolor="k", lw=1.3)
+    ax.add_patch(patch)
+    if label is not None:
+        ax.text(c[0], c[1], label, ha="center", va="center", fontsize=fontsize)
+    return patch

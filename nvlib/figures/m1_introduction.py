@@ -18,7 +18,9 @@ from .core import (Figure, damping_slider, dropdown, forcing_slider, frequency_r
                   slider)
 
 __all__ = ["free_response_figure", "frf_figure", "absorber_figure", "energy_figure",
-           "EquationFigure", "equation_figure"]
+           "EquationFigure", "equation_figure", "pendulum_schematic_figure",
+           "block_diagram_figure", "linear_systems_schematic_figure", "newton_schematic_figure",
+           "sdof_schematic_figure"]
 
 
 def free_response_figure(m=1.0, k=100.0, t_span=3.0):
@@ -55,7 +57,7 @@ def frf_figure():
     """Lecture 02 · 1.2: magnification factor and phase against r for a chosen damping ratio.
 
     The peak omega_r = omega_n sqrt(1 - 2 zeta^2) and its height are marked while
-    zeta < 1/sqrt 2.
+    zeta < 1/sqrt 2 and the peak stands out (X/X0 > 1.001; just below 1/sqrt 2 it is flat).
     """
     from ..linear import magnification_factor, peak_magnification, phase_angle, resonance_frequency
     r = np.linspace(0.0, 3.0, 1201)
@@ -63,7 +65,7 @@ def frf_figure():
     def draw(axes, zeta):
         ax1, ax2 = axes
         ax1.plot(r, magnification_factor(r, zeta))
-        if 0 < zeta < 1 / math.sqrt(2):
+        if 0 < zeta < 1 / math.sqrt(2) and peak_magnification(zeta) > 1.001:   # a visible peak
             rr, pk = resonance_frequency(1.0, zeta), peak_magnification(zeta)
             ax1.plot([rr], [pk], "o", color="tab:red")
             ax1.annotate(f"r = {rr:.3f}, X/X0 = {pk:.3g}", (rr, pk), xytext=(8, -4),
@@ -252,3 +254,141 @@ def equation_figure(equations=None, n_points=1200):
     ``equation_figure().render(equation="1.3.12 van der Pol", eps=0.5)``.
     """
     return EquationFigure(equations, n_points)
+
+
+# ---------------------------------------------------------------------------------------
+# The seed's sketches (Figs. 1.1.1, 1.1.2, 1.1.3, 1.1.5, 1.1.7): schematics, not motions
+# ---------------------------------------------------------------------------------------
+def _blank(ax, xlim, ylim):
+    ax.set_xlim(*xlim)
+    ax.set_ylim(*ylim)
+    ax.set_aspect("equal")
+    ax.axis("off")
+
+
+def pendulum_schematic_figure(theta_deg=30.0):
+    """Lecture 01 · 1.1: Fig. 1.1.1, a pendulum of length l swinging about its pivot.
+
+    The bob at angle theta from the vertical with its weight mg and the rod's tension T,
+    and the arc it swings through.
+    """
+    from ..plotting import draw_force, draw_pendulum
+
+    def draw(ax, theta_deg):
+        th = math.radians(theta_deg)
+        tip = draw_pendulum((0.0, 0.0), th, 1.0, ax=ax)
+        arc = np.linspace(-th, th, 60)
+        ax.plot(np.sin(arc), -np.cos(arc), color="0.6", ls="--", lw=0.9)
+        ax.plot(np.sin(-th), -np.cos(-th), "o", color="0.8", ms=9, zorder=2)
+        draw_force(tip, (0.0, -0.38), ax=ax, label="mg", color="tab:red")
+        draw_force(tip, -0.3 * tip, ax=ax, label="T", color="tab:green", offset=(-14, 2))
+        ax.text(0.5 * tip[0] + 0.06, 0.5 * tip[1], "l", fontsize=12)
+        _blank(ax, (-0.9, 0.9), (-1.5, 0.15))
+
+    return Figure(draw, {"theta_deg": slider("θ [deg]", theta_deg, 5.0, 60.0, 1.0)},
+                  figsize=(3.6, 3.4), name="pendulum_schematic_figure", lecture="Lecture 01 · 1.1")
+
+
+def block_diagram_figure():
+    """Lecture 01 · 1.1: Fig. 1.1.2, (a) the input-output block and (b) the operator form
+    D x(t) = f(t)."""
+    from ..plotting import draw_block
+
+    def draw(axes):
+        for ax, (tag, box) in zip(axes, (("(a)", "dynamical\nsystem"), ("(b)", "D"))):
+            ax.annotate("", xy=(-0.75, 0), xytext=(-1.9, 0), arrowprops=dict(arrowstyle="-|>"))
+            ax.annotate("", xy=(1.9, 0), xytext=(0.75, 0), arrowprops=dict(arrowstyle="-|>"))
+            draw_block((0.0, 0.0), 1.5, 0.8, ax=ax, label=box, fontsize=11 if tag == "(a)" else 16)
+            ax.text(-1.9, 0.18, "input f(t)", fontsize=10)
+            ax.text(0.9, 0.18, "response x(t)", fontsize=10)
+            ax.text(-1.95, 0.75, tag, fontsize=11)
+            _blank(ax, (-2.1, 2.1), (-0.9, 0.95))
+        axes[1].text(0.0, -0.72, "D x(t) = f(t)", ha="center", fontsize=12)
+
+    return Figure(draw, {}, ncols=2, figsize=(8.0, 1.9), name="block_diagram_figure",
+                  lecture="Lecture 01 · 1.1")
+
+
+def _spring_damper(ax, x0, x1, y, dy=0.22):
+    """A spring (above) and a damper (below) in parallel between x0 and x1 at height y."""
+    from ..plotting import draw_damper, draw_spring
+    for x in (x0, x1):
+        ax.plot([x, x], [y - dy, y + dy], color="k", lw=1.2)
+    draw_spring((x0, y + dy), (x1, y + dy), ax=ax, n_coils=5, width=0.07)
+    draw_damper((x0, y - dy), (x1, y - dy), ax=ax, width=0.08)
+    ax.text(0.5 * (x0 + x1), y + dy + 0.13, "k", ha="center")
+    ax.text(0.5 * (x0 + x1), y - dy - 0.2, "c", ha="center")
+
+
+def linear_systems_schematic_figure():
+    """Lecture 01 · 1.1: Fig. 1.1.3, (a) a first-order system (spring and damper, no mass)
+    and (b) a second-order system (spring, damper and mass), both driven by F(t)."""
+    from ..plotting import draw_force, draw_ground, draw_mass
+
+    def draw(axes):
+        for ax, second in zip(axes, (False, True)):
+            draw_ground((0.0, 0.6), (0.0, -0.6), ax=ax, side=1, n_hatch=6)
+            _spring_damper(ax, 0.0, 1.2, 0.0)
+            end = 1.2
+            if second:
+                draw_mass((1.5, 0.0), 0.6, 0.7, ax=ax, label="m")
+                end = 1.8
+            else:
+                ax.plot([1.2, 1.2], [-0.35, 0.35], color="k", lw=2.5)
+            draw_force((end, 0.0), (0.5, 0.0), ax=ax, label="F(t)")
+            ax.annotate("", xy=(end + 0.45, -0.55), xytext=(end, -0.55),
+                        arrowprops=dict(arrowstyle="-|>", lw=0.9))
+            ax.text(end + 0.5, -0.6, "x", fontsize=11)
+            ax.set_title("(a) c x' + k x = F(t)" if not second else "(b) m x'' + c x' + k x = F(t)",
+                         fontsize=10)
+            _blank(ax, (-0.3, 2.6), (-0.8, 0.7))
+
+    return Figure(draw, {}, ncols=2, figsize=(8.0, 2.3), name="linear_systems_schematic_figure",
+                  lecture="Lecture 01 · 1.1")
+
+
+def newton_schematic_figure():
+    """Lecture 01 · 1.1: Fig. 1.1.5, Newton's second law F = m a for a block on a smooth
+    floor, and d'Alembert's inertia force -m a (dashed) that balances it."""
+    from ..plotting import draw_force, draw_ground, draw_mass
+
+    def draw(axes):
+        for ax, dalembert in zip(axes, (False, True)):
+            draw_ground((-1.0, -0.35), (1.0, -0.35), ax=ax, n_hatch=10)
+            draw_mass((0.0, 0.0), 0.7, 0.7, ax=ax, label="m")
+            draw_force((0.35, 0.0), (0.55, 0.0), ax=ax, label="F")
+            if dalembert:
+                draw_force((-0.35, 0.0), (-0.55, 0.0), ax=ax, label="−ma", inertial=True,
+                           color="tab:purple", offset=(-22, 4))
+                ax.set_title("(b) d'Alembert: F + (−m a) = 0", fontsize=10)
+            else:
+                draw_force((0.0, 0.5), (0.45, 0.0), ax=ax, label="a", color="tab:blue")
+                ax.set_title("(a) Newton: F = m a", fontsize=10)
+            _blank(ax, (-1.1, 1.1), (-0.55, 0.75))
+
+    return Figure(draw, {}, ncols=2, figsize=(7.0, 2.2), name="newton_schematic_figure",
+                  lecture="Lecture 01 · 1.1")
+
+
+def sdof_schematic_figure():
+    """Lecture 01 · 1.1: Fig. 1.1.7, the spring-mass-damper under the harmonic force
+    F sin(omega t), displacement x from the static equilibrium."""
+    from ..plotting import draw_force, draw_ground, draw_mass
+
+    def draw(ax):
+        draw_ground((0.0, 0.6), (0.0, -0.45), ax=ax, side=1, n_hatch=6)
+        draw_ground((0.0, -0.45), (2.6, -0.45), ax=ax, side=1, n_hatch=14)
+        _spring_damper(ax, 0.0, 1.2, 0.0)
+        draw_mass((1.5, 0.0), 0.6, 0.7, ax=ax, label="m")
+        from matplotlib.patches import Circle
+        for xw in (1.35, 1.65):                       # rollers: no friction with the floor
+            ax.add_patch(Circle((xw, -0.4), 0.05, facecolor="white", edgecolor="k"))
+        draw_force((1.8, 0.0), (0.6, 0.0), ax=ax, label="F sin ωt")
+        ax.plot([1.5, 1.5], [0.38, 0.62], color="k", lw=0.8)
+        ax.annotate("", xy=(2.0, 0.55), xytext=(1.5, 0.55), arrowprops=dict(arrowstyle="-|>", lw=0.9))
+        ax.text(2.05, 0.5, "x", fontsize=11)
+        ax.set_title("m x'' + c x' + k x = F sin ωt", fontsize=10)
+        _blank(ax, (-0.3, 2.9), (-0.6, 0.75))
+
+    return Figure(draw, {}, figsize=(4.6, 2.2), name="sdof_schematic_figure",
+                  lecture="Lecture 01 · 1.1")
