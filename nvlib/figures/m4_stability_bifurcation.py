@@ -458,7 +458,6 @@ def draw_floquet_response(axes, Omega, system, branch, table=None):
     cursor; (b) the Floquet multipliers of each orbit at ``Omega`` with the unit circle;
     (c) the orbits in the phase plane (stable solid, unstable dashed).
     """
-    from ..plotting import STABLE, UNSTABLE
     ax1, ax2, ax3 = axes
     branch.plot(ax=ax1, color="k", annotate=False)
     for sp in branch.special_points:
@@ -471,16 +470,27 @@ def draw_floquet_response(axes, Omega, system, branch, table=None):
         table = _orbit_table(system, branch)
     orbits = _orbits_at(branch, table, Omega)
     for (x, v, stable, mu), col in zip(orbits, _ORBIT_COLORS):
-        ax3.plot(x, v, color=col, **(STABLE if stable else UNSTABLE))
-        ax2.plot(mu.real, mu.imag, "x" if stable else "o", color=col, ms=8, mew=2,
-                 mfc="none")
+        _draw_orbit_at_cursor(ax2, ax3, x, v, stable, mu, col)
         a = 0.5 * (x.max() - x.min())
         ax1.plot([Omega], [a], "o", color=col, ms=6, mfc=col if stable else "white", zorder=6)
-    ax2.set_title(f"multipliers at {branch.param} = {Omega:.3f}", fontsize="medium")
+    _label_orbit_panels(axes, system, f"{branch.param} = {Omega:.3f}", len(orbits))
+
+
+def _draw_orbit_at_cursor(ax_mult, ax_phase, x, v, stable, mu, color):
+    """One orbit at the cursor: its phase curve (stable solid) and its multipliers."""
+    from ..plotting import STABLE, UNSTABLE
+    ax_phase.plot(x, v, color=color, **(STABLE if stable else UNSTABLE))
+    ax_mult.plot(mu.real, mu.imag, "x" if stable else "o", color=color, ms=8, mew=2, mfc="none")
+
+
+def _label_orbit_panels(axes, system, where, n_orbits):
+    """Titles and sparse ticks of the (branch, multipliers, phase plane) panels."""
+    from matplotlib.ticker import MaxNLocator, NullLocator
+    _, ax2, ax3 = axes
+    ax2.set_title(f"multipliers at {where}", fontsize="medium")
     ax3.set_xlabel(system.states[0])
     ax3.set_ylabel(system.states[1])
-    ax3.set_title(f"{len(orbits)} periodic orbit(s)", fontsize="medium")
-    from matplotlib.ticker import MaxNLocator, NullLocator
+    ax3.set_title(f"{n_orbits} periodic orbit(s)", fontsize="medium")
     for ax in axes:
         ax.xaxis.set_major_locator(MaxNLocator(4))
         ax.yaxis.set_major_locator(MaxNLocator(4))
@@ -529,7 +539,6 @@ def draw_periodic_bifurcation(axes, gamma, system, branches, tables=None):
     ``gamma`` (of its own map: T for the period-1 orbit, 2T for the doubled one); (c) the
     orbits in the phase plane.
     """
-    from ..plotting import STABLE, UNSTABLE
     ax1, ax2, ax3 = axes
     _unit_circle(ax2)
     n_orbits = 0
@@ -541,21 +550,10 @@ def draw_periodic_bifurcation(axes, gamma, system, branches, tables=None):
             ax1.plot([sp.lam], [sp.amplitude], "o", color=col, mfc="white", ms=6, zorder=5)
         for x, v, stable, mu in _orbits_at(br, tab, gamma, max_orbits=2):
             n_orbits += 1
-            ax3.plot(x, v, color=col, **(STABLE if stable else UNSTABLE))
-            ax2.plot(mu.real, mu.imag, "x" if stable else "o", color=col, ms=8, mew=2,
-                     mfc="none")
+            _draw_orbit_at_cursor(ax2, ax3, x, v, stable, mu, col)
     ax1.axvline(gamma, color="tab:red", lw=0.9)
     ax1.set_ylabel("amplitude")
-    ax2.set_title(f"multipliers at {branches[0].param} = {gamma:.4f}", fontsize="medium")
-    ax3.set_xlabel(system.states[0])
-    ax3.set_ylabel(system.states[1])
-    ax3.set_title(f"{n_orbits} periodic orbit(s)", fontsize="medium")
-    from matplotlib.ticker import MaxNLocator, NullLocator
-    for ax in axes:
-        ax.xaxis.set_major_locator(MaxNLocator(4))
-        ax.yaxis.set_major_locator(MaxNLocator(4))
-        ax.xaxis.set_minor_locator(NullLocator())
-        ax.yaxis.set_minor_locator(NullLocator())
+    _label_orbit_panels(axes, system, f"{branches[0].param} = {gamma:.4f}", n_orbits)
 
 
 def periodic_bifurcation_figure(gamma=0.25, system=None, branches=None):
