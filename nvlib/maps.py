@@ -9,11 +9,11 @@ attractor tools, the fixed-point finder and the Lyapunov tools all accept them.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ._validation import check_array, check_real, check_steps_per_period, stack_states
+from ._validation import check_array, check_int, check_real, check_steps_per_period, stack_states
 from .ensemble import MemberStatus
 from .systems import Model, Param, System
 
@@ -39,6 +39,14 @@ class MapOrbit(MemberStatus):
     x: np.ndarray
     escaped: np.ndarray
     states: tuple
+    reason: str = ""
+
+    @property
+    def message(self):
+        """How many members escaped, and why a member can (``reason``, e.g. no return to
+        a Poincare section)."""
+        base = MemberStatus.message.fget(self)
+        return f"{base} ({self.reason})" if self.reason and self.escaped.any() else base
 
     def __getitem__(self, name):
         i = self.states.index(name) if isinstance(name, str) else int(name)
@@ -432,6 +440,8 @@ class HyperplaneMap(DiscreteMap):
 
     def _return(self, x0, p):
         from .simulate import simulate
+        if not np.all(np.isfinite(x0)):
+            return np.full(x0.shape, np.nan)              # an earlier return never came
         flow = self.flow if p == self.flow.p else self.flow.with_params(**p._asdict())
         n, c = self.normal, self.offset
 
@@ -466,12 +476,15 @@ def poincare_section(system, x0, n_points, *, n_transient=100, steps_per_period=
     -------
     MapOrbit
     """
+    n_points = check_int("n_points", n_points, 1)
+    n_transient = check_int("n_transient", n_transient, 0)
     if system.period is not None:
         return StroboscopicMap(system, steps_per_period).iterate(x0, n_points, n_transient=n_transient)
     if normal is None:
         raise ValueError("an autonomous system needs a section: give `normal` (and `offset`).")
     pmap = HyperplaneMap(system, normal, offset, direction)
-    x = np.asarray(x0, dtype=float)
-    for _ in range(int(n_transient)):
-        x = pmap.image(x)
-    return pmap.iterate(x, n_points, backend="numpy")
+    orbit = pmap.iterate(x0, n_points, n_transient=n_transient, backend="numpy")
+    # a return that never comes is NaN, flagged as escaped: say which it can be
+    return replace(orbit, reason=f"no crossing of the section n.x = {pmap.offset:g} "
+                                 f"(direction {direction:+d}) within t_max = {pmap.t_max:g}, "
+                                 "or a state beyond max_amplitude")

@@ -250,3 +250,18 @@ def test_algebraic_continuation_reports_only_folds_and_branch_points():
                        atol=1e-8)
     with pytest.raises(ValueError, match="`kind`"):
         nv.continuation(F, [0.7, 0.0], 0.49, kind="static")
+
+
+def test_poincare_section_names_its_arguments_and_reports_a_missing_return():
+    lorenz = nv.Lorenz()
+    with pytest.raises(ValueError, match="`n_transient`"):
+        nv.poincare_section(lorenz, [1, 1, 1], 5, normal=[0, 0, 1], n_transient=-1)
+    with pytest.raises(ValueError, match="`n_points`"):
+        nv.poincare_section(lorenz, [1, 1, 1], 0, normal=[0, 0, 1])
+    with pytest.raises(ValueError, match="`normal`"):
+        nv.poincare_section(lorenz, [1, 1, 1], 5, normal=[0, 0])
+    # the plane z = 1e6 is never reached from a finite start: reported, not raised about x0
+    orbit = nv.poincare_section(lorenz, [1, 1, 1], 3, normal=[0, 0, 1], offset=1e6,
+                                n_transient=1)
+    assert orbit.status == "escaped" and "no crossing of the section" in orbit.message
+    assert np.isnan(orbit.x[:, -1]).all()
