@@ -61,6 +61,9 @@ from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, Cu
                           DuffingSlowFlow, EigenvalueCrossing, EigenvaluePath, FoldCurve, Hopf,
                           ImperfectPitchfork, Pitchfork, SaddleNode, Transcritical,
                           bifurcation_normal_form, continue_folds, eigenvalue_path)
+from .resonance import (BasinSeparation, ForceResponse, ResonanceDashboard, curve_separates_basins,
+                        duffing_cusp, duffing_force_response, force_response_folds,
+                        resonance_dashboard)
 from . import numerics
 
 

@@ -34,7 +34,7 @@ balance (:class:`~nvlib.harmonic_balance.FrequencyResponse`), the multi-harmonic
   ``"period doubling"``, ``"neimark-sacker"``, ``"jump"``), its parameter ``value`` and
   ``amplitude``;
 * ``peak``, ``amplitudes_at(value)``, ``stable_at(value)``, ``state_at(value)``,
-  ``special(kind)`` and ``fold_window()``;
+  ``special(kind)``, ``fold_window()`` and ``relative_error(reference)``;
 * ``plot(ax=None)`` through :func:`nvlib.plotting.plot_branch` (stable solid, unstable
   dashed).
 
@@ -180,6 +180,55 @@ class ResponseCurve(Result):
                 if not w >= 0:
                     raise ValueError(f"`width` must be >= 0, got {w!r}.")
                 out |= np.abs(v - sp.value) <= w
+        return out
+
+    def relative_error(self, reference, stable_only=True):
+        r"""Relative error of each point's amplitude against another response curve.
+
+        For point k at parameter value :math:`v_k` with amplitude :math:`a_k`, the signed
+        :math:`(a_k - a_{ref})/a_{ref}` with :math:`a_{ref}` the amplitude of ``reference``
+        at :math:`v_k` nearest to :math:`a_k` (:meth:`amplitudes_at`), so each point is
+        compared with the solution of the same branch where several coexist.
+
+        Parameters
+        ----------
+        reference : ResponseCurve
+            The curve taken as exact (same parameter).
+        stable_only : bool
+            Compare only stable points with stable reference solutions (unstable points
+            get NaN).
+
+        Returns
+        -------
+        ndarray, shape (n_points,)
+            NaN where the point is skipped or ``reference`` has no (stable) solution at
+            its value.  Near a fold, where one curve has already jumped, the nearest
+            reference amplitude can belong to the other branch: mask those values with
+            :meth:`near_folds`.
+
+        Examples
+        --------
+        >>> import numpy as np, nvlib as nv
+        >>> duff = nv.Duffing(delta=0.1, alpha=1.0, beta=0.3, gamma=0.2)
+        >>> fr = nv.duffing_frequency_response(duff, (0.5, 1.5), n_points=50)
+        >>> bool(np.nanmax(np.abs(fr.relative_error(fr))) < 1e-8)
+        True
+        """
+        if not isinstance(reference, ResponseCurve):
+            raise ValueError(f"`reference` must be a ResponseCurve, got {type(reference).__name__}.")
+        v = np.asarray(self.values, dtype=float)
+        a = np.asarray(self.amplitude, dtype=float)
+        st = np.asarray(self.stable, dtype=bool)
+        out = np.full(v.size, np.nan)
+        for k in range(v.size):
+            if (stable_only and not st[k]) or not (np.isfinite(v[k]) and np.isfinite(a[k])):
+                continue
+            ref = np.asarray(reference.amplitudes_at(v[k]), dtype=float)
+            if stable_only and ref.size:
+                ref = ref[np.asarray(reference.stable_at(v[k]), dtype=bool)]
+            if ref.size:
+                r = ref[np.argmin(np.abs(ref - a[k]))]
+                out[k] = (a[k] - r) / r if r != 0 else np.nan
         return out
 
     def _check_value(self, value):
