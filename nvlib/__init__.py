@@ -62,8 +62,8 @@ from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, Cu
                           ImperfectPitchfork, Pitchfork, SaddleNode, Transcritical,
                           bifurcation_normal_form, continue_folds, eigenvalue_path)
 from .resonance import (BasinSeparation, ForceResponse, ResonanceDashboard, curve_separates_basins,
-                        duffing_cusp, duffing_force_response, force_response_folds,
-                        resonance_dashboard)
+                        duffing_cusp, duffing_force_response, duffing_mms_slow_flow,
+                        force_response_folds, mms_parameters, resonance_dashboard)
 from . import numerics
 
 

@@ -35,6 +35,7 @@ and its trace is :math:`-2\mu < 0`).
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -44,12 +45,53 @@ from ._validation import check_array, check_int, check_real
 from .continuation import SpecialPoint
 from .results import Result, ResponseCurve
 
-__all__ = ["ForceResponse", "duffing_force_response", "force_response_folds", "duffing_cusp",
+__all__ = ["duffing_mms_slow_flow", "mms_parameters", "ForceResponse", "duffing_force_response", "force_response_folds", "duffing_cusp",
            "BasinSeparation", "curve_separates_basins", "ResonanceDashboard",
            "resonance_dashboard"]
 
 _METHODS = ("mms", "hb1")
 _BRANCHES = ("lowest", "middle", "highest")
+
+
+@functools.lru_cache(maxsize=1)
+def duffing_mms_slow_flow():
+    r"""First-order multiple-scales slow flow of the soft-forced Duffing oscillator
+    :math:`\ddot u + 2\varepsilon\mu\dot u + \omega_0^2u + \varepsilon\alpha u^3 =
+    \varepsilon f\cos\Omega t` at primary resonance (:mod:`nvlib.perturbation`, derived
+    symbolically once per process and cached).
+
+    Returns
+    -------
+    nvlib.perturbation.SlowFlow
+        Evaluate it for an :class:`nvlib.Duffing` with :func:`mms_parameters`.
+
+    Examples
+    --------
+    >>> import nvlib as nv
+    >>> sf = nv.duffing_mms_slow_flow()
+    >>> duff = nv.Duffing(delta=0.05, alpha=1.0, beta=0.1, gamma=0.1)
+    >>> round(sf.response_curve(**nv.mms_parameters(duff)).peak[1], 6)
+    2.0
+    """
+    import sympy as sp
+    from . import perturbation as pt
+    osc = pt.Oscillator.duffing(mu=sp.Symbol("mu", positive=True),
+                                f=sp.Symbol("f", positive=True))
+    return pt.multiple_scales(osc, order=1, resonance="primary").slow_flow
+
+
+def mms_parameters(system, **changes):
+    """Keywords of :func:`duffing_mms_slow_flow`'s numeric methods for an
+    :class:`nvlib.Duffing` x'' + delta x' + alpha x + beta x^3 = gamma cos(omega t):
+    eps = 1 (bookkeeping), omega0 = sqrt(alpha), mu = delta/2, alpha = beta, f = gamma;
+    ``changes`` override the result (e.g. ``f=0.05``)."""
+    d, al, be, g, _ = _duffing(system)
+    out = dict(eps=1.0, omega0=math.sqrt(al), mu=d / 2, alpha=be, f=g)
+    unknown = set(changes) - set(out)
+    if unknown:
+        raise ValueError(f"unknown slow-flow parameter(s) {sorted(unknown)}; they are {list(out)}.")
+    out.update(changes)
+    return out
 
 
 def _duffing(system, Omega=None):
@@ -443,8 +485,9 @@ class ResonanceDashboard(Result):
     tau : ndarray, shape (n_samples,)
         Time in forcing periods, t / T, of the simulated histories.
     x : ndarray, shape (2, n_samples, 3, n_omega)
-        (x, v) simulated from each balance solution's state at t = 0 (NaN where absent): a
-        stable solution stays, a saddle leaves.
+        (x, v) simulated from each balance solution's state at t = 0 (NaN where absent; an
+        unstable one's run starts 1e-3 (relative) off it): a stable solution stays, a
+        saddle's run leaves it.
     section : ndarray, shape (2, n_periods + 1, 3, n_omega)
         The stroboscopic (Poincaré) points, one per period, of the same runs.
     harmonic : ndarray, shape (n_freq,)
@@ -546,7 +589,7 @@ def _grid_solutions(response, W):
 
 
 def resonance_dashboard(system, Omega_range, *, n_harmonics=5, n_omega=61, basin_Omega=None,
-                        basin_n=60, basin_lim=None, n_periods=40, n_record=16,
+                        basin_n=60, basin_lim=None, n_periods=80, n_record=16,
                         steps_per_period=64, basin_transient=80, manifolds=False,
                         executor=None, progress=False):
     r"""Precompute the linked dashboard of a primary resonance (lecture 35).
@@ -638,7 +681,8 @@ def resonance_dashboard(system, Omega_range, *, n_harmonics=5, n_omega=61, basin
         nsol[k] = len(sols)
         if not sols:
             continue
-        x0 = np.array([s[0] for s in sols]).T
+        # an unstable solution's run starts a little off it (1e-3 relative), so it leaves
+        x0 = np.array([s[0] * (1.0 if s[2] else 1.0 + 1e-3) for s in sols]).T
         T = 2 * np.pi / W
         run = integrate_ensemble(system.with_params(omega=float(W)), x0, (0.0, n_periods * T),
                                  T / spp, sample_every=1)
