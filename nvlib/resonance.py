@@ -591,7 +591,7 @@ def _grid_solutions(response, W):
 def resonance_dashboard(system, Omega_range, *, n_harmonics=5, n_omega=61, basin_Omega=None,
                         basin_n=60, basin_lim=None, n_periods=80, n_record=16,
                         steps_per_period=64, basin_transient=80, manifolds=False,
-                        executor=None, progress=False):
+                        response=None, executor=None, progress=False):
     r"""Precompute the linked dashboard of a primary resonance (lecture 35).
 
     1. The frequency-response curve by multi-harmonic balance continued over
@@ -601,8 +601,9 @@ def resonance_dashboard(system, Omega_range, *, n_harmonics=5, n_omega=61, basin
        forcing periods (:func:`nvlib.integrate_ensemble`, compiled RK4 with
        ``steps_per_period`` steps): its time history, its stroboscopic points and the
        amplitude spectrum of the last ``n_record`` periods.
-    3. Basins of attraction (:func:`nvlib.basin_of_forced`, compiled) at ``basin_Omega``
-       (default: 7 frequencies across the range and 5 inside the fold window).
+    3. Basins of attraction (:func:`nvlib.basin_of_forced`, compiled RK4 at 40 steps per
+       period, periods 1 and 2 recognised) at ``basin_Omega``
+       (default: 5 frequencies across the range and 4 inside the fold window).
     4. Optionally (``manifolds=True``) the stable manifold of the saddle at each basin
        frequency where three solutions coexist (:func:`nvlib.saddle_manifolds`).
 
@@ -621,7 +622,8 @@ def resonance_dashboard(system, Omega_range, *, n_harmonics=5, n_omega=61, basin
     basin_n : int
         Basin grid points per axis (>= 10).
     basin_lim : (float, float), optional
-        Range of x and of v/Omega... of both axes (default 1.6 times the largest amplitude).
+        Range of both basin axes, x and v (default +/- 1.6 Omega_high times the largest
+        amplitude).
     n_periods, n_record : int
         Periods simulated, and the last periods used for the spectrum (n_record <= n_periods).
     steps_per_period : int
@@ -629,7 +631,11 @@ def resonance_dashboard(system, Omega_range, *, n_harmonics=5, n_omega=61, basin
     basin_transient : int
         Transient periods of the basin runs.
     manifolds : bool
-        Compute the saddles' stable manifolds (slower).
+        Compute the saddles' stable manifolds (:func:`nvlib.saddle_manifolds`, about
+        0.1-0.3 s each).
+    response : HarmonicBalanceResponse, optional
+        A frequency response already continued over (at least) ``Omega_range``, reused
+        instead of step 1.
     executor, progress
         As for :func:`nvlib.map_parameters` (the basins).
 
@@ -664,7 +670,15 @@ def resonance_dashboard(system, Omega_range, *, n_harmonics=5, n_omega=61, basin
     n_record = check_int("n_record", n_record, 1, n_periods)
     spp = check_int("steps_per_period", steps_per_period, 16)
     basin_transient = check_int("basin_transient", basin_transient, 1)
-    resp = harmonic_balance_response(system, (lo, hi), n_harmonics=n_harmonics, ds_max=0.05)
+    if response is None:
+        resp = harmonic_balance_response(system, (lo, hi), n_harmonics=n_harmonics, ds_max=0.05)
+    else:
+        resp = response
+        v = np.asarray(resp.values, dtype=float)
+        if resp.param not in ("omega", "Omega") or not (v.min() <= lo and hi <= v.max()):
+            raise ValueError(f"`response` must be a frequency response covering `Omega_range` "
+                             f"= ({lo:g}, {hi:g}); it spans {resp.param} in "
+                             f"[{v.min():g}, {v.max():g}].")
     if not resp.n_points:
         raise ValueError(f"no balance solution in `Omega_range` = {Omega_range!r}: "
                          f"{resp.message}")
@@ -697,10 +711,10 @@ def resonance_dashboard(system, Omega_range, *, n_harmonics=5, n_omega=61, basin
     # basins
     win = resp.fold_window()
     if basin_Omega is None:
-        bW = list(np.linspace(lo, hi, 7))
+        bW = list(np.linspace(lo, hi, 5))
         if win is not None:
             a_, b_ = max(win[0], lo), min(win[1], hi)
-            bW += list(a_ + (b_ - a_) * (np.arange(5) + 0.5) / 5)
+            bW += list(a_ + (b_ - a_) * (np.arange(4) + 0.5) / 4)
         bW = np.unique(np.round(bW, 12))
     else:
         bW = np.sort(check_array("basin_Omega", basin_Omega, ndim=1))
@@ -715,7 +729,7 @@ def resonance_dashboard(system, Omega_range, *, n_harmonics=5, n_omega=61, basin
     def one(W):
         return basin_of_forced(system.with_params(omega=float(W)), basin_lim, basin_lim,
                                n=basin_n, n_transient=basin_transient, n_record=8,
-                               steps_per_period=50, max_period=2)
+                               steps_per_period=40, max_period=2)
 
     basins = tuple(map_parameters(one, bW, executor=executor, progress=progress,
                                   desc="basins"))
@@ -730,13 +744,14 @@ def resonance_dashboard(system, Omega_range, *, n_harmonics=5, n_omega=61, basin
 
 def _saddle_manifold(system, resp, W, lim):
     """Stable-manifold pieces of the saddle at W (None when there is no saddle)."""
+    from .manifolds import saddle_manifolds
+    from .maps import StroboscopicMap
     sols = _grid_solutions(resp, W)
     if len(sols) != 3 or sols[1][2]:
         return None
-    import nvlib as _nv
-    if not hasattr(_nv, "saddle_manifolds"):
-        return None
-    from .maps import StroboscopicMap
     P = StroboscopicMap(system.with_params(omega=float(W)), 100)
-    man = _nv.saddle_manifolds(P, sols[1][0])
-    return list(man.stable)
+    try:
+        man = saddle_manifolds(P, sols[1][0], which="stable", bounds=(lim, lim))
+    except ValueError:                # the balance's middle solution is not a map saddle
+        return None
+    return [np.asarray(b) for b in man.stable]

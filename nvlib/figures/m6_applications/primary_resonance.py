@@ -115,13 +115,15 @@ def primary_resonance_figure(delta=0.05, beta=0.1, gamma=0.1, Omega=1.1):
 # ---------------------------------------------------------------------------------------
 # The linked dashboard
 # ---------------------------------------------------------------------------------------
-def default_resonance_dashboard(n_omega=71, basin_n=60, manifolds=True):
-    """The dashboard data of the lecture's oscillator over 0.95 <= Omega <= 1.2 rad/s."""
+def default_resonance_dashboard(n_omega=51, basin_n=50, manifolds=True, response=None):
+    """The dashboard data of the lecture's oscillator over 0.95 <= Omega <= 1.2 rad/s
+    (:func:`nvlib.resonance_dashboard`; ``response`` a frequency response to reuse)."""
     from ...models import Duffing
     from ...resonance import resonance_dashboard
     duff = Duffing(**LECTURE35_SYSTEM, omega=1.1)
     return resonance_dashboard(duff, (0.95, 1.2), n_omega=n_omega, basin_n=basin_n,
-                               basin_lim=(-2.6, 2.6), manifolds=manifolds)
+                               basin_lim=(-2.6, 2.6), basin_transient=80,
+                               manifolds=manifolds, response=response)
 
 
 def _branch_of(data, Omega, branch):
@@ -229,8 +231,8 @@ def resonance_dashboard_figure(data=None, Omega=1.1, branch="highest"):
     """Lecture 35 · 6.5: the linked primary-resonance dashboard.
 
     ``data`` is a :class:`nvlib.ResonanceDashboard` (default
-    :func:`default_resonance_dashboard`: the lecture's oscillator, 71 cursor
-    frequencies, basins on a 60 x 60 grid at 12 frequencies, stable manifolds), computed
+    :func:`default_resonance_dashboard`: the lecture's oscillator, 51 cursor
+    frequencies, basins on a 50 x 50 grid at 9 frequencies, stable manifolds), computed
     once when the figure is built.  The cursor ``Omega`` snaps to the nearest cursor
     frequency (``ValueError`` outside the computed range); ``branch`` ("lowest",
     "middle", "highest") picks one of the coexisting solutions.  See
