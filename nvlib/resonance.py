@@ -410,7 +410,7 @@ def curve_separates_basins(basin, curve, offset=None):
         ``x``, ``y`` axes and ``labels`` of shape (len(y), len(x)).
     curve : array_like, shape (2, n) or list of them
         Points of the curve in the basin's two coordinates (several pieces allowed, as the
-        two branches of a stable manifold).
+        two branches of a stable manifold); NaN columns split a piece (gaps).
     offset : float, optional
         Normal distance in the coordinates scaled by the grid extent (default 2.5 cells).
 
@@ -435,10 +435,15 @@ def curve_separates_basins(basin, curve, offset=None):
     cell = max((x[1] - x[0]) / sx, (y[1] - y[0]) / sy)
     h = 2.5 * cell if offset is None else check_real("offset", offset, 0, low_open=True)
     sides = []
+    segments = []
     for c in pieces:
-        c = check_array("curve", c, ndim=2)
+        c = check_array("curve", c, ndim=2, finite=False)
         if c.shape[0] != 2 or c.shape[1] < 2:
             raise ValueError(f"`curve` pieces must have shape (2, n) with n >= 2, got {c.shape}.")
+        ok = np.all(np.isfinite(c), axis=0)            # NaN gaps (points outside a region)
+        edges = np.flatnonzero(np.diff(np.concatenate([[0], ok.astype(int), [0]])))
+        segments += [c[:, i:j] for i, j in zip(edges[::2], edges[1::2]) if j - i >= 2]
+    for c in segments:
         X, Y = (c[0] - x[0]) / sx, (c[1] - y[0]) / sy          # unit square
         tx, ty = np.gradient(X), np.gradient(Y)
         norm = np.hypot(tx, ty)

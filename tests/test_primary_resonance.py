@@ -129,6 +129,9 @@ def test_curve_separates_basins_on_a_synthetic_boundary():
     s = np.linspace(-0.9, 0.9, 50)
     on = nv.curve_separates_basins(b, np.vstack([s, 0.5 * s]))
     assert on.fraction == 1.0 and on.n_checked == 50
+    gap = np.vstack([s, 0.5 * s])
+    gap[:, 20:25] = np.nan                                     # a gap splits the piece
+    assert nv.curve_separates_basins(b, gap).n_checked == 45
     off = nv.curve_separates_basins(b, np.vstack([s, 0.5 * s + 0.6]))
     assert off.fraction < 0.2
     with pytest.raises(ValueError, match="curve"):

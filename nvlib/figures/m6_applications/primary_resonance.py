@@ -27,11 +27,11 @@ def _mms_slow_flow():
     return duffing_mms_slow_flow()
 
 
-def _few_ticks(axes):
+def _few_ticks(axes, n=4):
     from matplotlib.ticker import MaxNLocator, NullLocator
     for ax in axes:
         for which in (ax.xaxis, ax.yaxis):
-            which.set_major_locator(MaxNLocator(4, min_n_ticks=2))
+            which.set_major_locator(MaxNLocator(n, min_n_ticks=2))
             which.set_minor_locator(NullLocator())
         ax.tick_params(labelsize="small")
 
@@ -48,7 +48,7 @@ def draw_primary_resonance(axes, delta=0.05, beta=0.1, gamma=0.1, Omega=1.1, alp
     w0 = float(np.sqrt(alpha))
     top, note = 0.0, ""
     try:
-        hb = duffing_frequency_response(duff, (0.5 * w0, 1.6 * w0), n_points=500)
+        hb = duffing_frequency_response(duff, (0.5 * w0, 1.6 * w0), n_points=300)
     except ValueError:          # softening too strong for the forcing: no bounded peak
         hb, note = None, "; 1-term HB: no bounded peak (escape)"
     if hb is not None:
@@ -56,7 +56,7 @@ def draw_primary_resonance(axes, delta=0.05, beta=0.1, gamma=0.1, Omega=1.1, alp
         top = max(top, float(np.nanmax(hb.amplitude)))
     if delta > 0:
         from ...resonance import mms_parameters
-        rc = _mms_slow_flow().response_curve(n_points=250, **mms_parameters(duff))
+        rc = _mms_slow_flow().response_curve(n_points=150, **mms_parameters(duff))
         keep = (rc.Omega > 0.5 * w0) & (rc.Omega < 1.6 * w0)
         from ...plotting import plot_branch
         plot_branch(rc.Omega[keep], rc.amplitude[keep], rc.stable[keep], ax=a0, color="k",
@@ -75,7 +75,7 @@ def draw_primary_resonance(axes, delta=0.05, beta=0.1, gamma=0.1, Omega=1.1, alp
     g_hi = 2.0 * gamma
     for method, col in (("mms", "k"), ("hb1", "tab:blue")):
         try:
-            fr = duffing_force_response(duff, (0.0, g_hi), method=method, n_points=300)
+            fr = duffing_force_response(duff, (0.0, g_hi), method=method, n_points=200)
         except ValueError:                     # undamped at exact resonance: no curve
             continue
         fr.plot(ax=a1, color=col, label=None)
@@ -173,7 +173,7 @@ def draw_resonance_dashboard(axes, data, Omega, branch="highest", curve=None, n_
     stable = bool(data.stable[j, k])
     tau, X = data.tau, data.x[:, :, j, k]
     sl = slice(-n_show * (tau.size - 1) // int(round(tau[-1])) - 1, None) if stable else slice(None)
-    b.plot(tau[sl], X[0, sl], "k-", lw=0.8)
+    b.plot(tau[sl][::1 if stable else 2], X[0, sl][::1 if stable else 2], "k-", lw=0.8)
     b.set_xlabel("t / T")
     b.set_ylabel("x")
     b.set_title("stable: steady" if stable else "saddle: a run 0.1 % off it leaves", fontsize="small")
@@ -210,12 +210,15 @@ def draw_resonance_dashboard(axes, data, Omega, branch="highest", curve=None, n_
     last = slice(-(tau.size - 1) // int(round(tau[-1])) * 2 - 1, None)
     f.plot(X[0, last], X[1, last], "-", color="0.4", lw=0.8)
     f.plot(P[0, -1:], P[1, -1:], "o", color="tab:red", ms=4)
-    f.set_xlabel("x")
-    f.set_ylabel("v")
-    f.set_title("phase portrait (last 2 periods)", fontsize="small")
-    _few_ticks((a, b, d, e, f))
-    c.xaxis.set_major_locator(__import__("matplotlib.ticker", fromlist=["MultipleLocator"])
-                              .MultipleLocator(2))
+    f.set_xlabel("phase portrait (axes of the section)")
+    f.set_title("last 2 periods", fontsize="small")
+    f.set_xticks([])
+    f.set_yticks([])
+    _few_ticks((a, b, d, e), n=3)
+    c.set_xticks([1, 3, 5, 7])
+    from matplotlib.ticker import NullLocator
+    c.xaxis.set_minor_locator(NullLocator())
+    c.yaxis.set_minor_locator(NullLocator())
     c.tick_params(labelsize="small")
     a.figure.subplots_adjust(left=0.07, right=0.98, bottom=0.1, top=0.93, wspace=0.35,
                              hspace=0.5)
