@@ -53,6 +53,7 @@ parts:
   - caption: "Module 6 — Applications"
     chapters:
       - file: modules/m6-applications
+      - file: lectures/m6-applications/l35-primary-resonance
   - caption: "Reference"
     chapters:
       - file: lectures/index
