@@ -24,7 +24,8 @@ from ._validation import check_int, check_array, check_real
 from .results import Result
 
 __all__ = ["END_CONDITIONS", "characteristic_equation", "beam_roots", "beam_modes",
-           "BeamModes"]
+           "BeamModes", "attached_mass_equation", "attached_mass_roots", "attached_mass_modes",
+           "AttachedMassModes"]
 
 #: Canonical names of the six end conditions of Table 1.2.1 (left end first).
 END_CONDITIONS = ("simply-supported", "cantilever", "free-free", "clamped-clamped",
@@ -310,3 +311,242 @@ def beam_modes(bc, n_modes=4, *, mass_ratio=0.0, include_rigid_body=False, norma
     residuals = np.array([0.0 if l == 0 else _shape_coefficients(bc, l, mu)[1] for l in lam])
     return BeamModes(bc=bc, mass_ratio=mu, lam=lam, frequency_parameter=lam**2,
                      residuals=residuals, normalize=normalize)
+
+
+# -- a cantilever carrying a concentrated mass anywhere along it ------------------------------
+def _attached_args(mass_ratio, position, rotary_inertia):
+    mu = check_real("mass_ratio", mass_ratio, 0.0)
+    a = check_real("position", position, 0.0, 1.0)
+    j = check_real("rotary_inertia", rotary_inertia, 0.0)
+    return mu, a, j
+
+
+def _attached_matrix(lam, mu, a, j):
+    """8 x 8 matrix of the two-segment cantilever (unknowns: 4 coefficients per segment in
+    the bounded basis of :func:`_basis`, segment 1 on [0, a], segment 2 on [a, 1]);
+    ``lam`` a float (8, 8) or an array (N, 8, 8)."""
+    lam = np.asarray(lam, dtype=float)
+    la, lb = lam * a, lam * (1.0 - a)
+    zero = np.zeros_like(lam)
+    z = np.zeros((4,) + lam.shape)
+
+    def B(s, k, l):
+        return _basis(s + zero, k, l)
+
+    rows = [np.concatenate([B(0.0, 0, la), z]),                    # phi(0) = 0
+            np.concatenate([B(0.0, 1, la), z])]                    # phi'(0) = 0
+    for k in (0, 1):                                               # phi, phi' continuous
+        rows.append(np.concatenate([B(la, k, la), -B(0.0, k, lb)]))
+    # [phi_ss] = -j lam^3 phi_s (rotary inertia), [phi_sss] = mu lam phi (the mass)
+    rows.append(np.concatenate([-B(la, 2, la) + j * lam**3 * B(la, 1, la), B(0.0, 2, lb)]))
+    rows.append(np.concatenate([-B(la, 3, la) - mu * lam * B(la, 0, la), B(0.0, 3, lb)]))
+    rows.append(np.concatenate([z, B(lb, 2, lb)]))                 # free end
+    rows.append(np.concatenate([z, B(lb, 3, lb)]))
+    M = np.array(rows)                                             # (8, 8, ...)
+    return np.moveaxis(M, (0, 1), (-2, -1)) if lam.ndim else M
+
+
+def attached_mass_equation(lam, mass_ratio, position, rotary_inertia=0.0):
+    r"""Characteristic function of a cantilever carrying a concentrated mass at x = a L.
+
+    The beam :math:`\phi'''' = \lambda^4\phi` on [0, a) and (a, 1] (xi = x/L,
+    :math:`\lambda = \beta L`) is clamped at 0 and free at 1; at xi = a the deflection,
+    slope and (without rotary inertia) curvature are continuous and the shear force jumps
+    by the mass's inertia force,
+
+    .. math::
+
+        [\phi''']_a = \mu\lambda^4\phi(a), \qquad [\phi'']_a = -j\lambda^4\phi'(a),
+
+    with mu = M/(rho A L) and j = J/(rho A L^3) (rotary inertia of the attached body).
+    The function returned is the determinant of the 8 x 8 boundary/interface matrix,
+    written in the bounded basis (cos s, sin s, e^{-s}, e^{-(l - s)}) of each segment, so
+    it stays of order one for any lambda; its zeros are the lambda_n.
+
+    At a = 1 the roots are those of the classical tip-mass equation
+    ``1 + cos cosh + mu lam (cos sinh - sin cosh) = 0``; mu = j = 0 gives the uniform
+    cantilever, 1 + cos lam cosh lam = 0.
+
+    Parameters
+    ----------
+    lam : float or array_like
+        lambda = beta L (> 0).
+    mass_ratio : float
+        mu >= 0.
+    position : float
+        a = x_mass / L in [0, 1]; anything else raises ``ValueError`` naming ``position``.
+    rotary_inertia : float
+        j >= 0.
+
+    Returns
+    -------
+    float or ndarray
+    """
+    mu, a, j = _attached_args(mass_ratio, position, rotary_inertia)
+    lam_arr = np.asarray(lam, dtype=float)
+    out = np.linalg.det(_attached_matrix(lam_arr.ravel(), mu, a, j))
+    return out.reshape(lam_arr.shape) if lam_arr.ndim else float(out[0])
+
+
+def attached_mass_roots(n_modes=2, *, mass_ratio, position, rotary_inertia=0.0):
+    """First ``n_modes`` roots lambda_n = beta_n L of :func:`attached_mass_equation`.
+
+    Examples
+    --------
+    >>> attached_mass_roots(2, mass_ratio=0.0, position=0.5).round(4)
+    array([1.8751, 4.6941])
+    """
+    mu, a, j = _attached_args(mass_ratio, position, rotary_inertia)
+    n_modes = check_int("n_modes", n_modes, 1, 20)
+    from scipy.optimize import brentq
+
+    def f(z):
+        return float(np.linalg.det(_attached_matrix(z, mu, a, j)))
+
+    grid = np.concatenate([np.geomspace(1e-3, 1.0, 120)[:-1],
+                           np.arange(1.0, (n_modes + 2) * math.pi, 0.02)])
+    vals = np.linalg.det(_attached_matrix(grid, mu, a, j))
+    idx = np.flatnonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) < 0)
+    roots = [brentq(f, grid[i], grid[i + 1], xtol=1e-14, rtol=1e-14) for i in idx[:n_modes]]
+    if len(roots) < n_modes:
+        raise RuntimeError("attached_mass_roots: fewer roots than requested were bracketed.")
+    return np.array(roots)
+
+
+@dataclass(frozen=True, repr=False)
+class AttachedMassModes(Result):
+    """Modes of a cantilever with a concentrated mass; see :func:`attached_mass_modes`.
+
+    Attributes
+    ----------
+    mass_ratio, position, rotary_inertia : float
+        mu = M/(rho A L), a = x_M/L, j = J/(rho A L^3).
+    lam : ndarray
+        beta_n L.
+    frequency_parameter : ndarray
+        (beta_n L)^2: omega_n = (beta_n L)^2 sqrt(EI/(rho A L^4)).
+    residuals : ndarray
+        Smallest/largest singular value of the 8 x 8 matrix at each root.
+    coefficients : ndarray, shape (n_modes, 8)
+        Null vectors (segment 1, then segment 2), scaled so that the modes are
+        mass-normalised: int_0^1 phi^2 dxi + mu phi(a)^2 + j phi'(a)^2 = 1, and signed
+        with phi''(0) > 0 (rising from the clamp, as :meth:`BeamModes.shapes`).
+    """
+
+    mass_ratio: float
+    position: float
+    rotary_inertia: float
+    lam: np.ndarray
+    frequency_parameter: np.ndarray
+    residuals: np.ndarray
+    coefficients: np.ndarray
+
+    def __repr__(self):
+        vals = ", ".join(f"{v:.6g}" for v in self.frequency_parameter)
+        return (f"AttachedMassModes(mu={self.mass_ratio:g}, a={self.position:g}, "
+                f"j={self.rotary_inertia:g}, (beta L)^2 = [{vals}])")
+
+    @property
+    def ratio(self):
+        """omega_2 / omega_1 (nan for a single mode)."""
+        f = self.frequency_parameter
+        return float(f[1] / f[0]) if f.size > 1 else float("nan")
+
+    def frequencies(self, E, I, rho_A, L):
+        """Natural frequencies in rad/s (Eq. 1.2.35); E in Pa, I in m^4, rho_A kg/m, L m."""
+        E = check_real("E", E, 0, low_open=True)
+        I = check_real("I", I, 0, low_open=True)
+        rho_A = check_real("rho_A", rho_A, 0, low_open=True)
+        L = check_real("L", L, 0, low_open=True)
+        return self.frequency_parameter * math.sqrt(E * I / (rho_A * L**4))
+
+    def shapes(self, xi, derivative=0, side="auto"):
+        """Mass-normalised mode shapes d^k phi_n/dxi^k at xi in [0, 1]; (n_modes, len(xi)).
+
+        ``side``: "auto" uses the segment each xi lies in (at xi = a the outer one, where
+        the third derivative -- and the second with rotary inertia -- jumps); "left" or
+        "right" evaluate the inner or outer segment's closed form everywhere (for
+        quadrature on one segment).
+        """
+        if side not in ("auto", "left", "right"):
+            raise ValueError(f"`side` must be 'auto', 'left' or 'right', got {side!r}.")
+        xi = check_array("xi", xi, ndim=1)
+        if xi.min() < 0 or xi.max() > 1:
+            raise ValueError("`xi` = x/L must lie in [0, 1].")
+        if isinstance(derivative, bool) or derivative not in (0, 1, 2, 3):
+            raise ValueError(f"`derivative` must be 0, 1, 2 or 3, got {derivative!r}.")
+        return np.array([_attached_shape(c, l, self.position, xi, int(derivative), side)
+                         for c, l in zip(self.coefficients, self.lam)])
+
+    def plot(self, ax=None, n_points=401, **kwargs):
+        """Draw the mode shapes against x/L and mark the mass; returns the lines."""
+        from .plotting import get_ax
+        ax = get_ax(ax)
+        xi = np.linspace(0, 1, n_points)
+        lines = []
+        for i, (phi, p) in enumerate(zip(self.shapes(xi), self.frequency_parameter)):
+            lines += ax.plot(xi, phi, label=f"mode {i + 1}: (βL)² = {p:.4g}", **kwargs)
+        ax.axhline(0, color="0.6", lw=0.8)
+        lines += ax.plot([self.position], [0.0], "ks", markersize=9, label="mass")
+        ax.set_xlabel("x / L")
+        ax.set_ylabel("φ(x)")
+        ax.legend(fontsize="small")
+        return lines
+
+
+def _attached_shape(coef, lam, a, xi, derivative=0, side="auto"):
+    out = np.empty_like(xi)
+    left = xi < a if side == "auto" else np.full(xi.shape, side == "left")
+    if left.any():
+        out[left] = coef[:4] @ _basis(lam * xi[left], derivative, lam * a)
+    if (~left).any():
+        out[~left] = coef[4:] @ _basis(lam * (xi[~left] - a), derivative, lam * (1 - a))
+    return lam**derivative * out
+
+
+def attached_mass_modes(n_modes=2, *, mass_ratio, position, rotary_inertia=0.0):
+    r"""Frequencies and mass-normalised modes of a cantilever carrying a concentrated mass.
+
+    Parameters
+    ----------
+    n_modes : int
+        1..20.
+    mass_ratio : float
+        mu = M/(rho A L) >= 0.
+    position : float
+        a = x_M / L in [0, 1] (``ValueError`` naming ``position`` otherwise).
+    rotary_inertia : float
+        j = J/(rho A L^3) >= 0 of the attached body.
+
+    Returns
+    -------
+    AttachedMassModes
+
+    Examples
+    --------
+    >>> m = attached_mass_modes(2, mass_ratio=0.5, position=1.0)
+    >>> bool(np.allclose(m.lam, beam_roots("cantilever", 2, mass_ratio=0.5)))
+    True
+    """
+    mu, a, j = _attached_args(mass_ratio, position, rotary_inertia)
+    lam = attached_mass_roots(n_modes, mass_ratio=mu, position=a, rotary_inertia=j)
+    nodes, weights = _gauss_legendre(120)
+    coefs, res = [], []
+    for l in lam:
+        _, sv, vt = np.linalg.svd(_attached_matrix(l, mu, a, j))
+        c = vt[-1]
+        res.append(sv[-1] / sv[0])
+        norm = 0.0
+        for lo, hi in ((0.0, a), (a, 1.0)):
+            if hi > lo:
+                x = lo + (hi - lo) * (nodes + 1) / 2
+                norm += 0.5 * (hi - lo) * weights @ _attached_shape(c, l, a, x) ** 2
+        pa = _attached_shape(c, l, a, np.array([a]))[0]
+        da = _attached_shape(c, l, a, np.array([a]), 1)[0]
+        c = c / math.sqrt(norm + mu * pa**2 + j * da**2)
+        if _attached_shape(c, l, a, np.array([0.0]), 2, "left")[0] < 0:
+            c = -c                                     # curvature at the clamp positive
+        coefs.append(c)
+    return AttachedMassModes(mass_ratio=mu, position=a, rotary_inertia=j, lam=lam,
+                             frequency_parameter=lam**2, residuals=np.array(res),
+                             coefficients=np.array(coefs))

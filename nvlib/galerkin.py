@@ -40,11 +40,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import check_array, check_real
-from .beams import end_condition, beam_modes
+from .beams import attached_mass_modes, end_condition, beam_modes
 from .results import Result
 from .systems import System
 
 __all__ = ["GalerkinModes", "ReducedModel", "ReducedSystem", "galerkin_modes",
+           "attached_mass_galerkin_modes",
            "reduce_stretched_beam", "reduce_string", "reduce_inextensible_cantilever",
            "MAX_MODES"]
 
@@ -152,11 +153,17 @@ class GalerkinModes(Result):
     mass_gram: np.ndarray
     stiffness_gram: np.ndarray
     slope_gram: np.ndarray
+    mass_position: float = 1.0
+    rotary_inertia: float = 0.0
+    split: int = 0
+    at_mass: np.ndarray | None = None
 
     def __repr__(self):
         vals = ", ".join(f"{v:.6g}" for v in self.frequencies)
-        return (f"GalerkinModes({self.bc!r}, mu={self.mass_ratio:g}, n_quad={self.xi.size}, "
-                f"omega = [{vals}])")
+        where = "" if self.at_mass is None else \
+            f", a={self.mass_position:g}, j={self.rotary_inertia:g}"
+        return (f"GalerkinModes({self.bc!r}, mu={self.mass_ratio:g}{where}, "
+                f"n_quad={self.xi.size}, omega = [{vals}])")
 
     @property
     def n_modes(self):
@@ -172,8 +179,18 @@ class GalerkinModes(Result):
         return np.asarray(values) @ self.weights
 
     def cumulative(self, values):
-        """Running integral ``int_0^xi values dxi'`` at every node (last axis)."""
-        return _cumulative(np.asarray(values, dtype=float), 2 * self.xi - 1)
+        """Running integral ``int_0^xi values dxi'`` at every node (last axis).
+
+        On a two-segment grid (a mass inside the span, ``split`` > 0) each segment is
+        integrated spectrally on its own and the second starts from the first's end.
+        """
+        values = np.asarray(values, dtype=float)
+        if not self.split:
+            return _cumulative(values, None)
+        k, a = self.split, self.mass_position
+        first = a * _cumulative(values[..., :k], None)
+        second = (1 - a) * _cumulative(values[..., k:], None) + first[..., -1:]
+        return np.concatenate([first, second], axis=-1)
 
     def plot(self, ax=None, derivative=0, **kwargs):
         """Draw the (derivatives of the) mode shapes against x/L; returns the lines."""
@@ -244,6 +261,61 @@ def galerkin_modes(bc, n_modes, *, mass_ratio=0.0, n_quad=2001):
     slope = (phi[1] * w) @ phi[1].T
     return GalerkinModes(bc=bc, mass_ratio=mu, lam=bm.lam, xi=xi, weights=w, phi=phi,
                          tip=tip, mass_gram=mass, stiffness_gram=stiff, slope_gram=slope)
+
+
+def attached_mass_galerkin_modes(n_modes, *, mass_ratio, mass_position, rotary_inertia=0.0,
+                                 n_quad=2001):
+    """Galerkin modes of a cantilever carrying a concentrated mass at xi = a.
+
+    The modes of :func:`nvlib.attached_mass_modes` on a two-segment Clenshaw-Curtis grid
+    ([0, a] and [a, 1], each with its own Chebyshev-Lobatto nodes, so the kink of the
+    shapes at the mass does not spoil the spectral accuracy), renormalised so that
+    ``int phi_i phi_j + mu phi_i(a) phi_j(a) + j phi_i'(a) phi_j'(a) = delta_ij`` with this
+    quadrature.  ``at_mass`` holds the derivatives 0..3 at xi = a (inner side).
+
+    Raises
+    ------
+    ValueError
+        For ``mass_position`` outside [0, 1] (off the beam), negative ``mass_ratio`` or
+        ``rotary_inertia``, ``n_modes`` or ``n_quad`` out of range.
+
+    Examples
+    --------
+    >>> modes = attached_mass_galerkin_modes(2, mass_ratio=1.0, mass_position=0.5)
+    >>> bool(np.allclose(modes.mass_gram, np.eye(2)))
+    True
+    """
+    n_modes = _modes_count(n_modes)
+    mu = check_real("mass_ratio", mass_ratio, 0.0)
+    a = check_real("mass_position", mass_position, 0.0, 1.0)
+    jr = check_real("rotary_inertia", rotary_inertia, 0.0)
+    n_quad = _quad_count(n_quad)
+    bm = attached_mass_modes(n_modes, mass_ratio=mu, position=a, rotary_inertia=jr)
+    segs = [(lo, hi, side) for lo, hi, side in ((0.0, a, "left"), (a, 1.0, "right"))
+            if hi > lo]
+    xs, ws, phis = [], [], []
+    for lo, hi, side in segs:
+        n = max(17, int(round(n_quad * (hi - lo))) | 1)
+        x, _, w = _chebyshev_nodes(n)
+        xs.append(lo + (hi - lo) * x)
+        ws.append((hi - lo) * w)
+        phis.append(np.array([bm.shapes(xs[-1], k, side=side) for k in range(4)]))
+    xi, w, phi = np.concatenate(xs), np.concatenate(ws), np.concatenate(phis, axis=-1)
+    side = "left" if a > 0 else "right"
+    at = np.array([bm.shapes(np.array([a]), k, side=side)[:, 0] for k in range(4)])
+    scale = 1.0 / np.sqrt((phi[0] ** 2) @ w + mu * at[0] ** 2 + jr * at[1] ** 2)
+    phi = phi * scale[None, :, None]
+    at = at * scale[None, :]
+    tip = phi[:, :, -1].copy()
+    mass = ((phi[0] * w) @ phi[0].T + mu * np.outer(at[0], at[0])
+            + jr * np.outer(at[1], at[1]))
+    stiff = (phi[2] * w) @ phi[2].T
+    slope = (phi[1] * w) @ phi[1].T
+    split = xs[0].size if len(segs) == 2 else 0
+    return GalerkinModes(bc="cantilever", mass_ratio=mu, lam=bm.lam, xi=xi, weights=w,
+                         phi=phi, tip=tip, mass_gram=mass, stiffness_gram=stiff,
+                         slope_gram=slope, mass_position=a, rotary_inertia=jr, split=split,
+                         at_mass=at)
 
 
 # -- reduced models ---------------------------------------------------------------------------
@@ -492,7 +564,8 @@ class ReducedModel:
 
 
 def _participation(modes):
-    return modes.integrate(modes.phi[0]) + modes.mass_ratio * modes.tip[0]
+    at = modes.tip if modes.at_mass is None else modes.at_mass
+    return modes.integrate(modes.phi[0]) + modes.mass_ratio * at[0]
 
 
 _IMMOVABLE = ("simply-supported", "clamped-clamped", "clamped-hinged")
@@ -621,8 +694,10 @@ def reduce_string(n_modes, *, stretching=0.5, n_quad=2001):
                            0.0, n_quad, eq)
 
 
-def reduce_inextensible_cantilever(n_modes, *, mass_ratio=0.0, n_quad=2001):
-    """Galerkin model of the nonlinear inextensible cantilever with a tip mass.
+def reduce_inextensible_cantilever(n_modes, *, mass_ratio=0.0, mass_position=None,
+                                   rotary_inertia=0.0, n_quad=2001):
+    """Galerkin model of the nonlinear inextensible cantilever with a tip mass, or with a
+    concentrated mass anywhere along it.
 
     The model
         Planar bending of a uniform, slender cantilever whose centre line does not
@@ -663,6 +738,15 @@ def reduce_inextensible_cantilever(n_modes, *, mass_ratio=0.0, n_quad=2001):
         1..:data:`MAX_MODES`.
     mass_ratio : float
         mu >= 0.
+    mass_position : float, optional
+        a = x_M/L in [0, 1] of the mass (``ValueError`` naming it off the beam).  None
+        (default): the mass sits at the tip and the single-segment tip-mass modes are used.
+        Given, the modes come from :func:`attached_mass_galerkin_modes` (the two-segment
+        characteristic equation) and the mass enters the energies at xi = a:
+        ``T += mu/2 (u_t^2 + v_t^2)|_a + j/2 theta_t^2|_a`` with the rotation
+        ``sin theta = v'``, i.e. ``Lambda += mu A(a) A(a) + j phi'(a)^4``.
+    rotary_inertia : float
+        j = J/(rho A L^3) >= 0 of the attached body (only with ``mass_position``).
     n_quad : int
         Quadrature nodes.
 
@@ -670,7 +754,7 @@ def reduce_inextensible_cantilever(n_modes, *, mass_ratio=0.0, n_quad=2001):
     -------
     ReducedModel
         ``frequencies`` are ``(beta_i L)^2`` of the tip-mass frequency equation
-        (:func:`nvlib.beam_roots`).
+        (:func:`nvlib.beam_roots`), or of :func:`nvlib.attached_mass_roots`.
 
     Notes
     -----
@@ -687,7 +771,17 @@ def reduce_inextensible_cantilever(n_modes, *, mass_ratio=0.0, n_quad=2001):
     """
     n_modes = _modes_count(n_modes)
     mu = check_real("mass_ratio", mass_ratio, 0.0)
-    modes = galerkin_modes("cantilever", n_modes, mass_ratio=mu, n_quad=n_quad)
+    jr = check_real("rotary_inertia", rotary_inertia, 0.0)
+    if mass_position is None:
+        if jr:
+            raise ValueError("`rotary_inertia` needs `mass_position` (e.g. 1.0 for the tip).")
+        modes = galerkin_modes("cantilever", n_modes, mass_ratio=mu, n_quad=n_quad)
+        where = "tip"
+    else:
+        modes = attached_mass_galerkin_modes(n_modes, mass_ratio=mu,
+                                             mass_position=mass_position,
+                                             rotary_inertia=jr, n_quad=n_quad)
+        where = f"position a = {modes.mass_position:g}, j = {jr:g}"
     d1, d2, w = modes.phi[1], modes.phi[2], modes.weights
     n = n_modes
     P1 = d1[:, None, :] * d1[None, :, :]              # phi_i' phi_j'
@@ -696,10 +790,17 @@ def reduce_inextensible_cantilever(n_modes, *, mass_ratio=0.0, n_quad=2001):
     Gamma = 2.0 * _sym4(G)
     A = modes.cumulative(P1)                          # (n, n, n_quad)
     A = 0.5 * (A + A.transpose(1, 0, 2))
-    Lam = np.einsum("ijs,kls,s->ijkl", A, A, w) + mu * np.einsum(
-        "ij,kl->ijkl", A[:, :, -1], A[:, :, -1])
+    if modes.at_mass is None:
+        Aa = A[:, :, -1]
+    else:
+        Aa = A[:, :, modes.split - 1] if modes.split else (
+            A[:, :, 0] if modes.mass_position == 0 else A[:, :, -1])
+    Lam = np.einsum("ijs,kls,s->ijkl", A, A, w) + mu * np.einsum("ij,kl->ijkl", Aa, Aa)
+    if jr:
+        s1 = modes.at_mass[1]
+        Lam = Lam + jr * np.einsum("i,j,k,l->ijkl", s1, s1, s1, s1)
     eq = ("v'' + v'''' + [v'(v'v'')']' + 1/2 [v' int_1^s d2/dtau2 int_0^s v'^2 ds ds]' = f  "
-          f"(tip mass ratio mu = {mu:g}; v in units of L, tau = t sqrt(EI/(m L^4)))")
+          f"(mass ratio mu = {mu:g} at the {where}; v in units of L, tau = t sqrt(EI/(m L^4)))")
     return ReducedModel(kind="inextensible cantilever", modes=modes,
                         stiffness=np.diag(modes.lam**4), cubic=Gamma, inertia=Lam,
                         participation=_participation(modes), equation=eq)
