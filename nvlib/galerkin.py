@@ -332,11 +332,104 @@ class _ReducedRule:
         self.zeta_idx, self.f_idx, self.om_idx = zeta_idx, f_idx, om_idx
         self.n = K.shape[0]
         self.has_inertia = bool(np.any(Lam))
+        n = self.n
+        # flattened contractions (index order j, k, l), far faster than einsum per call
+        self.G3 = np.ascontiguousarray(Gamma.reshape(n, n**3))
+        self.L3 = np.ascontiguousarray(Lam.reshape(n, n**3))
+        self.LM = np.ascontiguousarray(Lam.transpose(0, 3, 1, 2).reshape(n * n, n * n))
+        # monomial tables for the scalar path (one state): python floats, no numpy calls
+        cw = list(itertools.combinations_with_replacement(range(n), 3))
+        pairs = list(itertools.combinations_with_replacement(range(n), 2))
+        self._cubic = [[(j, k, l, float(sum(Gamma[(i,) + pp] for pp in
+                                             set(itertools.permutations((j, k, l))))))
+                        for j, k, l in cw] for i in range(n)]
+        self._qvv = [[(j, k, l, float(sum(Lam[i, j, a, b] for a, b in {(k, l), (l, k)})))
+                      for j in range(n) for k, l in pairs] for i in range(n)]
+        self._mass = [[[(j, k, float(sum(Lam[i, a, b, l] for a, b in {(j, k), (k, j)})))
+                        for j, k in pairs] for l in range(n)] for i in range(n)]
+        self._K = K.tolist()
+        self._scalar_ok = n <= 3
+        self._pidx = tuple(zeta_idx) + tuple(f_idx) + (om_idx,)
+        self._om = [float(w) for w in omega]
+
+    def _fast(self, t, q, v, p):
+        n = self.n
+        tail = q.shape[1:]
+        zeta = np.array([p[i] for i in self.zeta_idx])
+        force = np.array([p[i] for i in self.f_idx])
+        if q.ndim == 2:
+            zeta, force = zeta.reshape(-1, 1) if zeta.ndim == 1 else zeta, \
+                force.reshape(-1, 1) if force.ndim == 1 else force
+            omega = self.omega[:, None]
+        else:
+            omega = self.omega
+        qq = (q[:, None] * q[None, :]).reshape((n * n,) + tail)
+        qqq = (qq[:, None] * q[None, :]).reshape((n**3,) + tail)
+        rhs = (-(self.K @ q) - self.G3 @ qqq - 2 * zeta * omega * v
+               + force * np.cos(p[self.om_idx] * t))
+        if not self.has_inertia:
+            return rhs
+        vv = (v[:, None] * v[None, :]).reshape((n * n,) + tail)
+        qvv = (q[:, None] * vv[None, :]).reshape((n**3,) + tail)
+        rhs = rhs - self.L3 @ qvv
+        M = (self.LM @ qq).reshape((n, n) + tail)
+        if n == 1:
+            return rhs / (1.0 + M[0])
+        if n == 2:
+            a, b, c, d = 1.0 + M[0, 0], M[0, 1], M[1, 0], 1.0 + M[1, 1]
+            det = a * d - b * c
+            return np.array([(d * rhs[0] - b * rhs[1]) / det, (a * rhs[1] - c * rhs[0]) / det])
+        M = M + np.eye(n).reshape((n, n) + (1,) * len(tail))
+        if q.ndim == 1:
+            return np.linalg.solve(M, rhs)
+        return np.linalg.solve(np.moveaxis(M, (0, 1), (-2, -1)),
+                               np.moveaxis(rhs, 0, -1)[..., None])[..., 0].T
+
+    def _scalar(self, t, q, v, p):
+        n = self.n
+        cs = math.cos(p[self.om_idx] * t)
+        rhs = []
+        for i in range(n):
+            Ki = self._K[i]
+            r = - 2.0 * p[self.zeta_idx[i]] * self._om[i] * v[i] + p[self.f_idx[i]] * cs
+            for j in range(n):
+                r -= Ki[j] * q[j]
+            for j, k, l, c in self._cubic[i]:
+                r -= c * q[j] * q[k] * q[l]
+            for j, k, l, c in self._qvv[i]:
+                r -= c * q[j] * v[k] * v[l]
+            rhs.append(r)
+        if not self.has_inertia:
+            return rhs
+        M = []
+        for i in range(n):
+            row = []
+            for l in range(n):
+                m = 1.0 if i == l else 0.0
+                for j, k, c in self._mass[i][l]:
+                    m += c * q[j] * q[k]
+                row.append(m)
+            M.append(row)
+        if n == 1:
+            return [rhs[0] / M[0][0]]
+        if n == 2:
+            (a, b), (c, d) = M
+            det = a * d - b * c
+            return [(d * rhs[0] - b * rhs[1]) / det, (a * rhs[1] - c * rhs[0]) / det]
+        return list(np.linalg.solve(np.array(M), np.array(rhs)))
 
     def __call__(self, t, x, p):
+        if self._scalar_ok and getattr(x, "ndim", 1) == 1 and len(x) == 2 * self.n \
+                and all(type(p[i]) is float for i in self._pidx):
+            xs = x.tolist() if isinstance(x, np.ndarray) else [float(z) for z in x]
+            q, v = xs[:self.n], xs[self.n:]
+            return tuple(v) + tuple(self._scalar(float(t), q, v, p))
         x = np.asarray(x, dtype=float)
         n = self.n
         q, v = x[:n], x[n:]
+        if q.ndim <= 2 and all(np.ndim(p[i]) <= 1 for i in self.zeta_idx + self.f_idx) \
+                and np.ndim(p[self.om_idx]) == 0:
+            return tuple(v) + tuple(self._fast(t, q, v, p))
         zeta = np.array([p[i] for i in self.zeta_idx])
         force = np.array([p[i] for i in self.f_idx])
         zeta = zeta.reshape(zeta.shape + (1,) * (q.ndim - zeta.ndim))

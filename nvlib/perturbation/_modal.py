@@ -133,8 +133,12 @@ class ModalScales:
             out += sp.expand(c / den) * self.monomial(hk)
         return sp.expand(out)
 
-    def run(self):
-        """Solve order by order; sets ``us[i][k]`` and ``G[(i, k)]``."""
+    def run(self, last_particular=True):
+        """Solve order by order; sets ``us[i][k]`` and ``G[(i, k)]``.
+
+        ``last_particular=False`` skips the particular solutions of the last order, which
+        no secular condition needs (``us[i]`` then stops at order ``order - 1``).
+        """
         us = [[u0] for u0 in self.zeroth()]
         G = {}
         for k in range(1, self.order + 1):
@@ -147,6 +151,8 @@ class ModalScales:
                 if sp.simplify(coef + 2 * I * w) != 0:
                     raise RuntimeError(f"internal: unexpected coefficient {coef} of D_{k}A")
                 G[(i, k)] = sp.expand(-(sec - coef * Ak) / coef)
+            if k == self.order and not last_particular:
+                break
             for i, R in enumerate(Rs):
                 repl = {}
                 for j in range(self.n):
