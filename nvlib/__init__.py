@@ -61,6 +61,9 @@ from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, Cu
                           DuffingSlowFlow, EigenvalueCrossing, EigenvaluePath, FoldCurve, Hopf,
                           ImperfectPitchfork, Pitchfork, SaddleNode, Transcritical,
                           bifurcation_normal_form, continue_folds, eigenvalue_path)
+from .beams import (AttachedMassModes, attached_mass_equation, attached_mass_modes,
+                    attached_mass_roots, frequency_ratio_map, tuned_mass_positions)
+from .galerkin import attached_mass_galerkin_modes
 from . import numerics
 
 

@@ -25,7 +25,7 @@ from .results import Result
 
 __all__ = ["END_CONDITIONS", "characteristic_equation", "beam_roots", "beam_modes",
            "BeamModes", "attached_mass_equation", "attached_mass_roots", "attached_mass_modes",
-           "AttachedMassModes"]
+           "AttachedMassModes", "frequency_ratio_map", "tuned_mass_positions"]
 
 #: Canonical names of the six end conditions of Table 1.2.1 (left end first).
 END_CONDITIONS = ("simply-supported", "cantilever", "free-free", "clamped-clamped",
@@ -550,3 +550,65 @@ def attached_mass_modes(n_modes=2, *, mass_ratio, position, rotary_inertia=0.0):
     return AttachedMassModes(mass_ratio=mu, position=a, rotary_inertia=j, lam=lam,
                              frequency_parameter=lam**2, residuals=np.array(res),
                              coefficients=np.array(coefs))
+
+
+def frequency_ratio_map(mass_ratios, positions, *, rotary_inertia=0.0):
+    """omega_2/omega_1 of a cantilever with a concentrated mass, over masses and positions.
+
+    Parameters
+    ----------
+    mass_ratios : array_like, shape (m,)
+        mu values (>= 0).
+    positions : array_like, shape (n,)
+        a = x_M/L values in [0, 1].
+    rotary_inertia : float
+        j >= 0 (the same for every point).
+
+    Returns
+    -------
+    ndarray, shape (m, n)
+        (lambda_2/lambda_1)^2 at every (mu, a).
+    """
+    mus = check_array("mass_ratios", mass_ratios, ndim=1)
+    pos = check_array("positions", positions, ndim=1)
+    if mus.min() < 0:
+        raise ValueError("`mass_ratios` must be >= 0.")
+    if pos.min() < 0 or pos.max() > 1:
+        raise ValueError(f"`positions` must lie on the beam, in [0, 1]; got "
+                         f"[{pos.min():g}, {pos.max():g}].")
+    out = np.empty((mus.size, pos.size))
+    for i, mu in enumerate(mus):
+        for k, a in enumerate(pos):
+            lam = attached_mass_roots(2, mass_ratio=mu, position=a,
+                                      rotary_inertia=rotary_inertia)
+            out[i, k] = (lam[1] / lam[0]) ** 2
+    return out
+
+
+def tuned_mass_positions(mass_ratio, ratio=3.0, *, rotary_inertia=0.0, n_grid=41):
+    """Positions a in [0, 1] of a concentrated mass that make omega_2/omega_1 = ``ratio``.
+
+    Brackets sign changes of omega_2/omega_1 - ratio on ``n_grid`` positions and refines
+    each with Brent's method.  An empty array means the mass cannot tune the beam (for a
+    point mass on a uniform cantilever, 3:1 needs mu above about 5.4).
+
+    Examples
+    --------
+    >>> tuned_mass_positions(8.0).round(4)
+    array([0.1938, 0.2988])
+    >>> tuned_mass_positions(1.0).size
+    0
+    """
+    mu, _, j = _attached_args(mass_ratio, 0.5, rotary_inertia)
+    r = check_real("ratio", ratio, 1.0, low_open=True)
+    n_grid = check_int("n_grid", n_grid, 3, 2001)
+    from scipy.optimize import brentq
+
+    def g(a):
+        lam = attached_mass_roots(2, mass_ratio=mu, position=a, rotary_inertia=j)
+        return (lam[1] / lam[0]) ** 2 - r
+
+    grid = np.linspace(0.0, 1.0, n_grid)
+    vals = np.array([g(a) for a in grid])
+    idx = np.flatnonzero(np.sign(vals[:-1]) * np.sign(vals[1:]) < 0)
+    return np.array([brentq(g, grid[i], grid[i + 1], xtol=1e-13) for i in idx])

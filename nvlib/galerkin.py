@@ -622,6 +622,21 @@ class ReducedModel:
         label = name or f"{self.kind} ({n} mode{'s' if n > 1 else ''})"
         return ReducedSystem(self, rule, params, label)
 
+    def internal_resonance(self, damping=0.0, forcing=(0.0, 0.0)):
+        """The 1:3 internal-resonance slow flow of a two-mode model (omega2 ~ 3 omega1),
+        mode 1 forced near omega1: :func:`nvlib.perturbation.internal_resonance` with this
+        model's frequencies, ``cubic`` and ``inertia`` (imports sympy).
+
+        ``damping``: modal damping ratios; ``forcing``: modal force amplitudes (f1, f2),
+        e.g. ``-a * model.participation`` for a base acceleration of amplitude a.
+        """
+        if self.n_modes != 2:
+            raise ValueError(f"internal_resonance needs a two-mode model, this one has "
+                             f"{self.n_modes} mode(s).")
+        from .perturbation.internal_resonance import internal_resonance
+        return internal_resonance(np.sqrt(np.diag(self.stiffness)), self.cubic, self.inertia,
+                                  damping=damping, forcing=forcing)
+
     def equations_of_motion(self, tol=1e-12):
         """The reduced equations as a symbolic :class:`nvlib.mechanics.EquationsOfMotion`.
 

@@ -22,6 +22,8 @@ function                               result
 :func:`normal_form_hopf`               Hopf normal form, first Lyapunov coefficient
 :func:`intrinsic_harmonic_balance`     intrinsic multiple-scale harmonic balance
                                        (Huseyin & Lin): limit cycles near a Hopf point
+:func:`internal_resonance`             two modes, omega2 ~ 3 omega1, mode 1 forced:
+                                       slow flow, response of both modes, exchange
 =====================================  ===============================================
 
 Canonical symbols: ``u, v`` (velocity), ``t``, ``eps``, amplitude ``a``, phases ``beta``
@@ -40,9 +42,13 @@ from .multiple_scales import RESONANCES, MultipleScales, multiple_scales
 from .averaging import Averaging, averaging
 from .normal_forms import HopfNormalForm, NormalForm, mu, normal_form, normal_form_hopf
 from .intrinsic_hb import IntrinsicHarmonicBalance, intrinsic_harmonic_balance, theta
+from .internal_resonance import (EnergyExchange, InternalResonance, InternalResonanceResponse,
+                                 SimulationCheck, harmonic_amplitude, internal_resonance)
 
 __all__ = [
     "intrinsic_harmonic_balance", "IntrinsicHarmonicBalance", "theta",
+    "internal_resonance", "InternalResonance", "InternalResonanceResponse", "EnergyExchange",
+    "SimulationCheck", "harmonic_amplitude",
     "Oscillator", "Forcing", "SlowFlow", "ResponseCurve", "SteadyState", "NumericFunction",
     "straightforward_expansion", "StraightforwardExpansion",
     "lindstedt_poincare", "LindstedtPoincare",

@@ -49,7 +49,7 @@ from ._modal import ModalScales
 from ._symbols import eps
 
 __all__ = ["internal_resonance", "InternalResonance", "InternalResonanceResponse",
-           "EnergyExchange", "SLOW_FLOW_PARAMS"]
+           "EnergyExchange", "SimulationCheck", "harmonic_amplitude", "SLOW_FLOW_PARAMS"]
 
 I = sp.I
 #: Parameters of the slow-flow system (:meth:`InternalResonance.system`).
@@ -149,12 +149,60 @@ class _SlowFlowRule:
     def __init__(self, tables):
         # tables[i]: list of (monomial exponents (4,), const, lin (5,)) for equation i
         self.tables = tables
+        self._cache = (None, None)
+
+    def _coefficients(self, pv):
+        key, val = self._cache
+        if key == pv:
+            return val
+        val = [[(m, const + sum(l * v for l, v in zip(lin, pv))) for m, const, lin in rows]
+               for rows in self.tables]
+        self._cache = (pv, val)
+        return val
+
+    _KEYS = (((1, 0, 0, 0), (2, 1, 0, 0), (1, 0, 1, 1), (0, 2, 1, 0), (0, 0, 0, 0)),
+             ((0, 0, 1, 0), (1, 1, 1, 0), (0, 0, 2, 1), (3, 0, 0, 0)))
+
+    def _explicit(self, pv):
+        """The nine coefficients of the structured slow flow, or None."""
+        key, val = getattr(self, "_xcache", (None, None))
+        if key == pv:
+            return val
+        rows = self._coefficients(pv)
+        val = []
+        for i, keys in enumerate(self._KEYS):
+            table = dict(rows[i])
+            if set(table) - set(keys):
+                val = None
+                break
+            val += [complex(table.get(m, 0.0)) for m in keys]
+        self._xcache = (pv, val)
+        return val
 
     def __call__(self, t, x, p):
         x1, y1, x2, y2 = x
+        pv = (p.sigma, p.sigma2, p.mu1, p.mu2, p.f1)
+        if type(x1) is float or isinstance(x1, np.floating):
+            if all(type(v) is float for v in pv):
+                k = self._explicit(pv)
+                if k is not None:           # the structure of the module docstring
+                    a1, a2 = 0.5 * complex(x1, y1), 0.5 * complex(x2, y2)
+                    b1, b2 = a1.conjugate(), a2.conjugate()
+                    n1, n2 = a1 * b1, a2 * b2
+                    d1 = a1 * (k[0] + k[1] * n1 + k[2] * n2) + k[3] * b1 * b1 * a2 + k[4]
+                    d2 = a2 * (k[5] + k[6] * n1 + k[7] * n2) + k[8] * a1 * a1 * a1
+                    return (2 * d1.real, 2 * d1.imag, 2 * d2.real, 2 * d2.imag)
+                A = (0.5 * complex(x1, y1), 0.5 * complex(x1, -y1),
+                     0.5 * complex(x2, y2), 0.5 * complex(x2, -y2))
+                out = []
+                for rows in self._coefficients(pv):
+                    d = 0j
+                    for m, coef in rows:
+                        d += coef * A[0] ** m[0] * A[1] ** m[1] * A[2] ** m[2] * A[3] ** m[3]
+                    out.append(2 * d)
+                return (out[0].real, out[0].imag, out[1].real, out[1].imag)
         A = (0.5 * (x1 + 1j * y1), 0.5 * (x1 - 1j * y1), 0.5 * (x2 + 1j * y2),
              0.5 * (x2 - 1j * y2))
-        pv = (p.sigma, p.sigma2, p.mu1, p.mu2, p.f1)
         out = []
         for rows in self.tables:
             d = 0.0 * A[0]
@@ -345,14 +393,16 @@ class InternalResonance(Result):
         x0 = s.check_state(x0, "x0")
         x, info, ier, msg = fsolve(lambda z: np.array(s.rule(0.0, z, s.p)), x0,
                                    full_output=True, xtol=1e-13)
-        if ier != 1 or np.max(np.abs(s.rule(0.0, x, s.p))) > 1e-9:
+        scale = max(float(np.max(np.abs(x))), 1e-12)
+        if np.max(np.abs(s.rule(0.0, x, s.p))) > 1e-10 * max(scale, 1.0) or \
+                not np.all(np.isfinite(x)):
             raise ValueError(f"No fixed point found from `x0` = {list(x0)} at sigma = "
                              f"{sigma:g}: {msg}")
         ev = np.linalg.eigvals(s.jacobian(0.0, x))
         return x, ev, bool(np.all(ev.real < 0))
 
     # -- frequency response ------------------------------------------------------------
-    def frequency_response(self, sigma_range, *, ds=0.005, ds_max=0.02, max_steps=4000,
+    def frequency_response(self, sigma_range, *, ds=0.002, ds_max=0.004, max_steps=4000,
                            **params):
         """Fixed points of the slow flow against the forcing frequency, by continuation.
 
@@ -383,7 +433,10 @@ class InternalResonance(Result):
         w1, mu1, f1 = self.omega1, s.p.mu1, s.p.f1
         # linear response of mode 1: A1 = -i f1 / (4 w1 (mu1 + i sigma))
         A1 = -1j * f1 / (4 * w1 * (mu1 + 1j * lo))
-        x0 = self.fixed_point(lo, [2 * A1.real, 2 * A1.imag, 0.0, 0.0], **params)[0]
+        A2 = 1j * self.coefficients["c23"] / (6 * w1) * A1**3 / (
+            s.p.mu2 + 1j * (3 * lo - s.p.sigma2))
+        x0 = self.fixed_point(lo, [2 * A1.real, 2 * A1.imag, 2 * A2.real, 2 * A2.imag],
+                              **params)[0]
         br = continue_equilibria(s, "sigma", x0, (lo, hi), ds=ds, ds_max=ds_max,
                                  max_steps=max_steps, direction=+1)
         a = self.amplitudes(br.u)
@@ -542,3 +595,114 @@ def _named_coefficients(tables, w1):
             "c13": get(0, (0, 2, 1, 0)) * k1, "c22": get(1, (0, 0, 2, 1)) * k2,
             "c21": get(1, (1, 1, 1, 0)) * k2, "c23": get(1, (3, 0, 0, 0)) * k2}
     return {k: float(np.real_if_close(v).real) for k, v in vals.items()}
+
+
+@dataclass(frozen=True, repr=False)
+class SimulationCheck(Result):
+    """Slow-flow amplitudes against a simulation of the modal equations; see
+    :meth:`InternalResonance.confirm`.
+
+    Attributes
+    ----------
+    Omega : float
+        Forcing frequency.
+    predicted, simulated : ndarray, shape (2,)
+        (a1, a2): amplitude of q1 at Omega and of q2 at 3 Omega, from the slow flow and
+        from a least-squares fit of the simulated steady state.
+    trajectory : Trajectory
+        The recorded part of the simulation.
+    """
+
+    Omega: float
+    predicted: np.ndarray
+    simulated: np.ndarray
+    trajectory: object
+
+    def __repr__(self):
+        p = ", ".join(f"{v:.5g}" for v in self.predicted)
+        s = ", ".join(f"{v:.5g}" for v in self.simulated)
+        return f"SimulationCheck(Omega={self.Omega:.6g}, predicted=[{p}], simulated=[{s}])"
+
+    @property
+    def relative_error(self):
+        """|simulated - predicted| / predicted for each mode."""
+        return np.abs(self.simulated - self.predicted) / np.abs(self.predicted)
+
+    def plot(self, ax=None):
+        """The recorded q1(t), q2(t); returns the lines."""
+        from ..plotting import get_ax
+        ax = get_ax(ax)
+        tr = self.trajectory
+        lines = ax.plot(tr.t, tr.x[0], label="q₁") + ax.plot(tr.t, tr.x[1], label="q₂")
+        ax.set_xlabel("t")
+        ax.legend(fontsize="small")
+        return lines
+
+
+def harmonic_amplitude(t, x, frequency):
+    """Amplitude sqrt(a^2 + b^2) of the least-squares fit x ~ c + a cos(w t) + b sin(w t).
+
+    Parameters
+    ----------
+    t, x : array_like, shape (n,)
+        Samples (a record of whole periods or many periods, so the other harmonics
+        average out).
+    frequency : float
+        w in rad/s (> 0).
+    """
+    t = check_array("t", t, ndim=1)
+    x = check_array("x", x, shape=t.shape)
+    w = check_real("frequency", frequency, 0.0, low_open=True)
+    X = np.column_stack([np.ones_like(t), np.cos(w * t), np.sin(w * t)])
+    c = np.linalg.lstsq(X, x, rcond=None)[0]
+    return float(np.hypot(c[1], c[2]))
+
+
+def _initial_state(x, Omega):
+    x1, y1, x2, y2 = x
+    return np.array([x1, x2, -Omega * y1, -3 * Omega * y2])
+
+
+def _confirm(self, system, sigma, x0, *, n_transient=20, n_record=10, rtol=1e-8,
+             atol=1e-11):
+    """Simulate the modal equations at Omega = omega1 + sigma from the slow-flow state.
+
+    Parameters
+    ----------
+    system : System
+        The two-mode equations, states (q1, q2, q1_dot, q2_dot) and a parameter
+        ``Omega`` (e.g. ``ReducedModel.to_system``), with the same damping and forcing.
+    sigma : float
+        Detuning of the forcing.
+    x0 : array_like, shape (4,)
+        A fixed point (x1, y1, x2, y2) of the slow flow at sigma (e.g. from
+        :meth:`InternalResonance.frequency_response` ``.mode1.state_at``); it sets the
+        initial state q_i, q_i' of the simulation, so the transient is short.
+    n_transient, n_record : int
+        Forcing periods discarded and recorded.
+
+    Returns
+    -------
+    SimulationCheck
+    """
+    from .._validation import check_int
+    from ..simulate import simulate
+    sigma = check_real("sigma", sigma)
+    x_slow, _, _ = self.fixed_point(sigma, x0)
+    Om = self.omega1 + sigma
+    n_transient = check_int("n_transient", n_transient, 0)
+    n_record = check_int("n_record", n_record, 1)
+    s = system.with_params(Omega=Om)
+    T = 2 * math.pi / Om
+    tr = simulate(s, _initial_state(x_slow, Om), (0.0, (n_transient + n_record) * T),
+                  t_eval=np.linspace(n_transient * T, (n_transient + n_record) * T,
+                                     64 * n_record + 1), rtol=rtol, atol=atol)
+    sim = np.array([harmonic_amplitude(tr.t, tr.x[0], Om),
+                    harmonic_amplitude(tr.t, tr.x[1], 3 * Om)])
+    return SimulationCheck(Omega=Om, predicted=self.amplitudes(x_slow), simulated=sim,
+                           trajectory=tr)
+
+
+InternalResonance.confirm = _confirm
+InternalResonance.initial_state = staticmethod(
+    lambda x, Omega: _initial_state(np.asarray(x, dtype=float), Omega))
