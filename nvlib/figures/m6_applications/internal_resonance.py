@@ -38,7 +38,7 @@ def mass_position_figure(mass_ratio=8.0, position=0.1938, masses=(1.0, 3.0, 5.4,
         raise ValueError(f"`position` = {position!r} is off the beam; allowed [0, 1].")
     pos, table = _ratio_table(masses, int(n_positions))
 
-    def draw(axes, mass_ratio, position):
+    def draw(axes, position, mass_ratio):
         from ...beams import attached_mass_modes
         ax, bx = axes
         for m, row in zip(masses, table):
@@ -57,8 +57,8 @@ def mass_position_figure(mass_ratio=8.0, position=0.1938, masses=(1.0, 3.0, 5.4,
         bx.set_title(f"μ = {mass_ratio:g}: (β₁L)², (β₂L)² = "
                      f"{modes.frequency_parameter[0]:.4f}, {modes.frequency_parameter[1]:.4f}")
 
-    controls = {"mass_ratio": Choice("mass ratio μ", list(masses), float(mass_ratio)),
-                "position": Slider("position a", float(position), 0.0, 1.0, 0.002)}
+    controls = {"position": Slider("position a", float(position), 0.0, 1.0, 0.002),
+                "mass_ratio": Choice("mass ratio μ", list(masses), float(mass_ratio))}
     return Figure(draw, controls, ncols=2, figsize=(11.0, 4.0), name="mass_position_figure",
                   lecture=LECTURE)
 
