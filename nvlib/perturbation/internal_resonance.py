@@ -488,6 +488,31 @@ class InternalResonance(Result):
         return EnergyExchange(t=tr.t, amplitudes=a, energy_fraction=share, period=period,
                               max_transfer=float(other.max()))
 
+    def confirm(self, system, sigma, x0, *, n_transient=20, n_record=10, rtol=1e-8,
+                atol=1e-11):
+        """Simulate the modal equations at Omega = omega1 + sigma from the slow-flow state
+        and compare the amplitudes (q1 at Omega, q2 at 3 Omega); see :func:`_confirm`
+        for the parameters.  Returns a :class:`SimulationCheck`.
+
+        Examples
+        --------
+        >>> beam = nv.reduce_inextensible_cantilever(2, mass_ratio=8.0,
+        ...                                          mass_position=0.1937965)  # doctest: +SKIP
+        >>> ir = beam.internal_resonance(0.002, -0.001 * beam.participation)  # doctest: +SKIP
+        >>> r = ir.frequency_response((-0.05, 0.05))                           # doctest: +SKIP
+        >>> W = r.mode1.peak[0]                                                # doctest: +SKIP
+        >>> ir.confirm(beam.to_system(0.002, -0.001 * beam.participation), W - ir.omega1,
+        ...            r.mode1.state_at(W)[0]).relative_error < 0.05           # doctest: +SKIP
+        """
+        return _confirm(self, system, sigma, x0, n_transient=n_transient, n_record=n_record,
+                        rtol=rtol, atol=atol)
+
+    @staticmethod
+    def initial_state(x, Omega):
+        """(q1, q2, q1', q2') at t = 0 of the motion q1 = x1 cos Omega t - y1 sin Omega t,
+        q2 = x2 cos 3 Omega t - y2 sin 3 Omega t given by a slow-flow state x."""
+        return _initial_state(np.asarray(x, dtype=float), Omega)
+
     def duffing_limit(self):
         """(alpha_eff_1, alpha_eff_2): the single-mode cubic coefficients, i.e. mode i
         alone obeys the Duffing primary-resonance relation
@@ -663,7 +688,7 @@ def _initial_state(x, Omega):
     return np.array([x1, x2, -Omega * y1, -3 * Omega * y2])
 
 
-def _confirm(self, system, sigma, x0, *, n_transient=20, n_record=10, rtol=1e-8,
+def _confirm(ir, system, sigma, x0, *, n_transient=20, n_record=10, rtol=1e-8,
              atol=1e-11):
     """Simulate the modal equations at Omega = omega1 + sigma from the slow-flow state.
 
@@ -688,8 +713,8 @@ def _confirm(self, system, sigma, x0, *, n_transient=20, n_record=10, rtol=1e-8,
     from .._validation import check_int
     from ..simulate import simulate
     sigma = check_real("sigma", sigma)
-    x_slow, _, _ = self.fixed_point(sigma, x0)
-    Om = self.omega1 + sigma
+    x_slow, _, _ = ir.fixed_point(sigma, x0)
+    Om = ir.omega1 + sigma
     n_transient = check_int("n_transient", n_transient, 0)
     n_record = check_int("n_record", n_record, 1)
     s = system.with_params(Omega=Om)
@@ -699,10 +724,6 @@ def _confirm(self, system, sigma, x0, *, n_transient=20, n_record=10, rtol=1e-8,
                                      64 * n_record + 1), rtol=rtol, atol=atol)
     sim = np.array([harmonic_amplitude(tr.t, tr.x[0], Om),
                     harmonic_amplitude(tr.t, tr.x[1], 3 * Om)])
-    return SimulationCheck(Omega=Om, predicted=self.amplitudes(x_slow), simulated=sim,
+    return SimulationCheck(Omega=Om, predicted=ir.amplitudes(x_slow), simulated=sim,
                            trajectory=tr)
 
-
-InternalResonance.confirm = _confirm
-InternalResonance.initial_state = staticmethod(
-    lambda x, Omega: _initial_state(np.asarray(x, dtype=float), Omega))
