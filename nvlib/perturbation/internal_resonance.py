@@ -91,9 +91,9 @@ def _derivation():
     def pterms(expr):
         out = {}
         for term in sp.Add.make_args(expr):
-            key = tuple(int(sp.degree(term, s)) for s in _U + _V)
-            coeff = term / _mono(key)
-            out[key] = out.get(key, sp.S.Zero) + coeff
+            powers = term.as_powers_dict()
+            key = tuple(int(powers.get(x, 0)) for x in _U + _V)
+            out[key] = out.get(key, sp.S.Zero) + term / _mono(key)
         return out
 
     eng = ModalScales([pterms(F[0]), pterms(F[1])], (B,), (w1,),
