@@ -11,6 +11,12 @@ the well-conditioned basis {cos s, sin s, e^{-s}, e^{-(lambda - s)}}, s = lambda
 instead of cosh/sinh, which lose all digits for higher modes.  A root of the
 characteristic equation and a singular boundary matrix are two independent statements
 of the same condition; :class:`BeamModes` keeps the residual of the second as a check.
+
+A cantilever carrying a concentrated mass (and rotary inertia) at any x = aL (lecture
+6.12) is two such segments joined by interface conditions: an 8 x 8 matrix in the same
+basis (:func:`attached_mass_equation`, :func:`attached_mass_roots`,
+:func:`attached_mass_modes`); :func:`frequency_ratio_map` and
+:func:`tuned_mass_positions` find where the mass makes omega_2/omega_1 = 3.
 """
 from __future__ import annotations
 

@@ -194,3 +194,27 @@ def test_bad_input():
         nv.reduce_inextensible_cantilever(1).internal_resonance()
     with pytest.raises(ValueError, match="Unknown slow-flow"):
         ir.system(0.0, zeta=0.1)
+
+
+def test_mode_two_alone_is_an_invariant_motion():
+    """The coupling of mode 1 is c13 A1bar^2 A2: with A1 = 0 it vanishes, so a free motion
+    started in mode 2 alone stays there (the exchange needs a seed in mode 1)."""
+    m = nv.reduce_inextensible_cantilever(2, mass_ratio=MU, mass_position=A_IN)
+    ir = m.internal_resonance()
+    alone = ir.energy_exchange(0.03, 500.0, mode=2)
+    assert np.max(alone.energy_fraction[0]) < 1e-20
+    seeded = ir.energy_exchange(0.03, 500.0, mode=2, seed_amplitude=1e-3)
+    assert np.max(seeded.energy_fraction[0]) > 1e-4
+
+
+def test_ratio_map_and_plots():
+    r = nv.frequency_ratio_map([0.0, 8.0], [0.0, A_IN, 1.0])
+    assert np.allclose(r[0], (4.6940911330 / 1.8751040687) ** 2, rtol=1e-9)
+    assert abs(r[1, 1] - 3.0) < 1e-9 and r[1, 2] > 6.27
+    import matplotlib
+    matplotlib.use("Agg")
+    G = np.zeros((2, 2, 2, 2))
+    G[0, 0, 0, 0] = 0.5
+    ir = internal_resonance((1.0, 3.0), G, damping=0.02, forcing=(0.05, 0.0))
+    assert ir.plot() and ir.energy_exchange(0.3, 50.0).plot()
+    assert "InternalResonance(" in repr(ir)
