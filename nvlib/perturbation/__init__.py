@@ -22,8 +22,6 @@ function                               result
 :func:`normal_form_hopf`               Hopf normal form, first Lyapunov coefficient
 :func:`intrinsic_harmonic_balance`     intrinsic multiple-scale harmonic balance
                                        (Huseyin & Lin): limit cycles near a Hopf point
-:func:`internal_resonance`             two modes, omega2 ~ 3 omega1, mode 1 forced:
-                                       slow flow, response of both modes, exchange
 =====================================  ===============================================
 
 Canonical symbols: ``u, v`` (velocity), ``t``, ``eps``, amplitude ``a``, phases ``beta``
@@ -47,8 +45,6 @@ from .internal_resonance import (EnergyExchange, InternalResonance, InternalReso
 
 __all__ = [
     "intrinsic_harmonic_balance", "IntrinsicHarmonicBalance", "theta",
-    "internal_resonance", "InternalResonance", "InternalResonanceResponse", "EnergyExchange",
-    "SimulationCheck", "harmonic_amplitude",
     "Oscillator", "Forcing", "SlowFlow", "ResponseCurve", "SteadyState", "NumericFunction",
     "straightforward_expansion", "StraightforwardExpansion",
     "lindstedt_poincare", "LindstedtPoincare",
