@@ -54,6 +54,7 @@ parts:
     chapters:
       - file: modules/m6-applications
       - file: lectures/m6-applications/l35-primary-resonance
+      - file: lectures/m6-applications/l42-internal-resonance
   - caption: "Reference"
     chapters:
       - file: lectures/index

@@ -65,6 +65,9 @@ from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, Cu
 from .resonance import (BasinSeparation, ForceResponse, ResonanceDashboard, curve_separates_basins,
                         duffing_cusp, duffing_force_response, duffing_mms_slow_flow,
                         force_response_folds, mms_parameters, resonance_dashboard)
+from .beams import (AttachedMassModes, attached_mass_equation, attached_mass_modes,
+                    attached_mass_roots, frequency_ratio_map, tuned_mass_positions)
+from .galerkin import attached_mass_galerkin_modes
 from . import numerics
 
 

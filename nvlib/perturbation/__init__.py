@@ -40,6 +40,8 @@ from .multiple_scales import RESONANCES, MultipleScales, multiple_scales
 from .averaging import Averaging, averaging
 from .normal_forms import HopfNormalForm, NormalForm, mu, normal_form, normal_form_hopf
 from .intrinsic_hb import IntrinsicHarmonicBalance, intrinsic_harmonic_balance, theta
+from .internal_resonance import (EnergyExchange, InternalResonance, InternalResonanceResponse,
+                                 SimulationCheck, harmonic_amplitude, internal_resonance)
 
 __all__ = [
     "intrinsic_harmonic_balance", "IntrinsicHarmonicBalance", "theta",
