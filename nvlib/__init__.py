@@ -61,6 +61,11 @@ from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, Cu
                           DuffingSlowFlow, EigenvalueCrossing, EigenvaluePath, FoldCurve, Hopf,
                           ImperfectPitchfork, Pitchfork, SaddleNode, Transcritical,
                           bifurcation_normal_form, continue_folds, eigenvalue_path)
+from .models import StandardMathieu
+from .floquet import ensemble_monodromy
+from .parametric import (HillConvergence, StabilityChart, damped_threshold, hill_convergence,
+                         hill_trace, hill_trace_convergence, ince_strutt_chart, mathieu_characteristic,
+                         mathieu_parametric_amplitude, min_hill_harmonics)
 from . import numerics
 
 

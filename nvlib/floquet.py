@@ -45,7 +45,7 @@ from .results import Result
 from .systems import System, numerical_jacobian
 
 __all__ = ["monodromy", "FloquetResult", "classify_multipliers", "CROSSINGS",
-           "simulate_variational", "VariationalSolution"]
+           "simulate_variational", "VariationalSolution", "ensemble_monodromy"]
 
 #: The values :func:`classify_multipliers` returns.
 CROSSINGS = ("stable", "+1", "-1", "complex pair", "undefined")
@@ -597,3 +597,121 @@ def _linear_in_state(system, t0, x0, period):
         return True
     except Exception:                                          # noqa: BLE001 - be safe
         return False
+
+
+# ---------------------------------------------------------------------------------------
+# Monodromy matrices of a linear periodic system at many parameter values at once
+# ---------------------------------------------------------------------------------------
+def _ensemble_chunk(args):
+    system, swept, period, t0, n_steps, max_amplitude = args
+    from .ensemble import integrate_ensemble
+    n = system.n_states
+    n_pts = next(iter(swept.values())).size if swept else 1
+    x0 = np.tile(np.eye(n), (1, n_pts))                         # columns e_1..e_n per point
+    params = {k: np.repeat(v, n) for k, v in swept.items()}
+    res = integrate_ensemble(system, x0, (t0, t0 + period), period / n_steps, params=params,
+                             max_amplitude=max_amplitude, max_work=1e12)
+    xT = res.final_state.reshape(n, n_pts, n)                   # (row i, point, column j)
+    return np.transpose(xT, (0, 2, 1))                           # (i, j, point)
+
+
+def ensemble_monodromy(system, params=None, period=None, *, steps_per_period=None, t0=0.0,
+                       max_amplitude=1e200, chunk_size=20000, executor=None, progress=False):
+    r"""Monodromy matrices of a *linear* periodic system at many parameter values at once.
+
+    For :math:`\dot{\mathbf x} = \mathbf A(t; \mathbf p)\,\mathbf x` with
+    :math:`\mathbf A` of period :math:`T`, the columns of
+    :math:`\mathbf M(\mathbf p) = \boldsymbol\Phi(t_0 + T)` are the solutions started from
+    the unit vectors.  All of them, for every parameter point, are integrated as one
+    ensemble (:func:`nvlib.integrate_ensemble`, fixed-step RK4, the compiled kernel when the
+    rule compiles): ``n_states`` members per point.
+
+    Parameters
+    ----------
+    system : System
+        Linear and homogeneous in the state (e.g. :class:`~nvlib.models.StandardMathieu`
+        with ``gamma = 0``); checked at one point.
+    params : dict of array_like, optional
+        Parameter values per point (each of shape (N,), or scalars broadcast to the
+        longest); default: the system's own values (N = 1).
+    period : float, optional
+        Period :math:`T` in s (> 0); default ``system.period``.
+    steps_per_period : int, optional
+        RK4 steps per period (>= 4); default from the fastest frequency scale of
+        :math:`\mathbf A` (about 0.05 rad per step), at least 64.
+    t0 : float
+        Initial time in s.
+    max_amplitude : float
+        Escape box of the ensemble (members beyond it give NaN entries).
+    chunk_size : int
+        Points per ensemble call (> 0); the chunks go to ``executor`` when one is given.
+    executor : concurrent.futures.Executor-like, optional
+        Runs the chunks (default: serially).
+    progress : bool
+        Show a progress bar over the chunks.
+
+    Returns
+    -------
+    ndarray, shape (n_states, n_states, N)
+        ``M[:, :, k]`` is the monodromy matrix at point k.
+
+    Examples
+    --------
+    >>> import nvlib as nv
+    >>> M = nv.ensemble_monodromy(nv.StandardMathieu(), {"a": [1.0, 4.0], "q": 0.0})
+    >>> np.round(np.trace(M), 6)                                  # 2 cos(pi sqrt(a))
+    array([-2.,  2.])
+    """
+    from ._validation import check_int, progress_bar
+    if not isinstance(system, System):
+        raise ValueError(f"`system` must be an nvlib System, got {type(system).__name__}.")
+    if period is None:
+        period = system.period
+        if period is None:
+            raise ValueError("`period` is required: the system has no period; pass T in s (> 0).")
+    period = check_real("period", period, 0, low_open=True)
+    t0 = check_real("t0", t0)
+    chunk_size = check_int("chunk_size", chunk_size, 1)
+    params = dict(params or {})
+    arrays = {}
+    for key, val in params.items():
+        system.check_param(key, "params")
+        arrays[key] = check_array(f"params[{key!r}]", val, ndim=(0, 1), min_size=1)
+    N = max([a.size for a in arrays.values()], default=1)
+    for key, arr in arrays.items():
+        if arr.size not in (1, N):
+            raise ValueError(f"`params[{key!r}]` must have 1 or {N} values, got {arr.size}.")
+        arrays[key] = np.broadcast_to(arr.ravel(), (N,)).astype(float)
+    n = system.n_states
+    x_test = np.linspace(0.3, 1.1, n)
+    probe = system.with_params(**{k: float(v[0]) for k, v in arrays.items()}) if arrays else system
+    if not _linear_in_state(probe, t0, x_test, period):
+        raise ValueError(f"`system` must be linear in the state (its Jacobian may not depend on "
+                         f"x) for ensemble_monodromy; {system.name} is not: use "
+                         "nv.monodromy along a periodic orbit instead.")
+    if steps_per_period is None:
+        scale = 0.0
+        # fastest rate: the Jacobian's largest eigenvalue modulus over a period, at the
+        # points where any swept parameter is largest in magnitude (and the two ends)
+        idx = np.unique([0, N - 1] + [int(np.argmax(np.abs(v))) for v in arrays.values()])
+        for k in idx:
+            sysk = system.with_params(**{kk: float(v[k]) for kk, v in arrays.items()})
+            for t in np.linspace(t0, t0 + period, 9):
+                J = np.asarray(sysk.jacobian(t, x_test), dtype=float)
+                scale = max(scale, float(np.abs(np.linalg.eigvals(J)).max()))
+        steps_per_period = max(64, int(math.ceil(period * scale / 0.05)))
+    else:
+        from ._validation import check_steps_per_period
+        steps_per_period = check_steps_per_period(steps_per_period)
+    max_amplitude = check_real("max_amplitude", max_amplitude, 0, low_open=True)
+    starts = list(range(0, N, chunk_size))
+    jobs = [(system, {k: v[s:s + chunk_size] for k, v in arrays.items()}, period, t0,
+             steps_per_period, max_amplitude) for s in starts]
+    if executor is None:
+        parts = [_ensemble_chunk(j) for j in progress_bar(jobs, progress, total=len(jobs),
+                                                           desc="monodromy")]
+    else:
+        futures = [executor.submit(_ensemble_chunk, j) for j in jobs]
+        parts = [f.result() for f in progress_bar(futures, progress, total=len(jobs),
+                                                  desc="monodromy")]
+    return np.concatenate(parts, axis=2)

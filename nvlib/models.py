@@ -620,6 +620,33 @@ class Mathieu(Model):
     def period(self):
         return _period(self.p.Omega)
 
+    @classmethod
+    def standard(cls, a=1.0, q=0.0, mu=0.0, gamma=0.0):
+        r"""Mathieu's equation in the standard form, for any real ``a`` and ``q``.
+
+        .. math:: y'' + 2\mu y' + (a - 2q\cos 2t)\,y + \gamma y^3 = 0
+
+        (DLMF 28.2.1 with optional damping and cubic terms; period :math:`\pi`).  Returns a
+        :class:`StandardMathieu`, whose ``a`` may be negative (the left part of the
+        Ince-Strutt chart), which the form with ``omega_n > 0`` cannot hold.
+
+        Examples
+        --------
+        >>> Mathieu.standard(a=-0.5, q=1.0).period
+        3.141592653589793
+        """
+        return StandardMathieu(a=a, q=q, mu=mu, gamma=gamma)
+
+    def standard_form(self):
+        r"""``(a, q)`` of this equation in the standard form, with the time :math:`\tau = \Omega t/2`.
+
+        x'' + (omega_n^2 + 2 eps f cos Omega t) x = 0 becomes
+        :math:`y'' + (a - 2q\cos 2\tau)y = 0` with :math:`a = 4\omega_n^2/\Omega^2` and
+        :math:`q = -4\varepsilon f/\Omega^2`.
+        """
+        p = self.p
+        return 4.0 * p.omega_n**2 / p.Omega**2, -4.0 * p.eps * p.f / p.Omega**2
+
 
 class DuffingMathieu(Model):
     """Mathieu equation with cubic stiffness and external forcing, Eq. (1.3.15).
@@ -820,3 +847,46 @@ class DecayLawOscillator(Model):
         u_, v_ = x
         return (v_, -u_ + p.eps * (-2.0 * p.kv * v_ - p.kq * v_ * np.abs(v_)
                                    - p.kc * np.sign(v_) + p.kp * (1.0 - u_ * u_) * v_))
+
+
+# --- Lecture 39: parametric excitation ---
+class StandardMathieu(Model):
+    r"""Mathieu's equation in the standard form, damped and with a cubic term (lecture 6.9).
+
+    .. math:: y'' + 2\mu y' + (a - 2q\cos 2t)\,y + \gamma y^3 = 0
+
+    ``a`` and ``q`` are any real numbers (DLMF 28.2.1; Ince-Strutt chart in the (q, a)
+    plane); ``mu`` (1/s, time in units of half the excitation period over pi) is the
+    viscous damping and ``gamma`` the cubic stiffness.  The coefficient has period
+    :math:`\pi`.  ``Mathieu.standard(a, q)`` builds one.
+
+    Examples
+    --------
+    >>> m = StandardMathieu(a=1.0, q=0.2)
+    >>> m.rhs(0.0, [1.0, 0.0])
+    array([ 0. , -0.6])
+    """
+
+    states = ("y", "v")
+    parameters = (
+        Param("a", 1.0, doc="characteristic parameter (mean stiffness), any real"),
+        Param("q", 0.2, doc="parametric amplitude, any real"),
+        Param("mu", 0.0, **_NONNEG, unit="1/s", doc="viscous damping (2 mu y')"),
+        Param("gamma", 0.0, doc="cubic stiffness (gamma y^3)"),
+    )
+
+    @staticmethod
+    def rule(t, x, p):
+        y, v = x
+        return (v, -2.0 * p.mu * v - (p.a - 2.0 * p.q * np.cos(2.0 * t)) * y
+                - p.gamma * y * y * y)
+
+    @staticmethod
+    def jacobian_rule(t, x, p):
+        y, v = x
+        return ((0.0, 1.0),
+                (-(p.a - 2.0 * p.q * np.cos(2.0 * t)) - 3.0 * p.gamma * y * y, -2.0 * p.mu))
+
+    @property
+    def period(self):
+        return math.pi

@@ -1,5 +1,7 @@
 """Explorer test arguments of nvlib.widgets.m6_applications.parametric (see __init__)."""
 import nvlib as nv  # noqa: F401
 
-EXPLORERS = {}
+EXPLORERS = {
+    "ince_strutt": lambda w: w.ince_strutt_explorer(),
+}
 FIGURE_ARGS = {}
