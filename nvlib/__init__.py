@@ -62,10 +62,13 @@ from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, Cu
                           ImperfectPitchfork, Pitchfork, SaddleNode, Transcritical,
                           bifurcation_normal_form, continue_folds, eigenvalue_path)
 from .models import StandardMathieu
+from .models import ParametricTwoDOF
 from .floquet import ensemble_monodromy
 from .parametric import (HillConvergence, StabilityChart, damped_threshold, hill_convergence,
                          hill_trace, hill_trace_convergence, ince_strutt_chart, mathieu_characteristic,
-                         mathieu_parametric_amplitude, min_hill_harmonics)
+                         mathieu_parametric_amplitude, min_hill_harmonics, SandwichBeam,
+                         InstabilityChart, parametric_instability_chart, bolotin_boundaries,
+                         combination_boundaries)
 from . import numerics
 
 

@@ -890,3 +890,66 @@ class StandardMathieu(Model):
     @property
     def period(self):
         return math.pi
+
+
+# --- Lecture 40: sandwich beam under a periodic axial load ---
+class ParametricTwoDOF(Model):
+    r"""Two coupled Mathieu-Hill oscillators in the excitation's phase :math:`\tau = \Omega t`.
+
+    .. math:: \ddot{\mathbf q} + \mathbf B\dot{\mathbf q}
+              + (\mathbf A - \mathbf E\cos\Omega t)\,\mathbf q = 0
+
+    (:math:`\mathbf A = \mathbf M^{-1}(\mathbf K - P_0\mathbf G)`,
+    :math:`\mathbf B = \mathbf M^{-1}\mathbf C`, :math:`\mathbf E = P_1\mathbf M^{-1}\mathbf G`
+    of a Galerkin model, e.g. :class:`nvlib.parametric.SandwichBeam`), written in
+    :math:`\tau` so that the period is :math:`2\pi` whatever ``Omega``: with
+    :math:`\mathbf v = d\mathbf q/d\tau`,
+    :math:`d\mathbf v/d\tau = -\mathbf B\mathbf v/\Omega - (\mathbf A - \mathbf E\cos\tau)
+    \mathbf q/\Omega^2`.  States ``q1, q2, v1, v2``; the multipliers are those of the
+    equation in t (the scaling of v is a similarity).
+
+    Examples
+    --------
+    >>> ParametricTwoDOF(a11=1.0, a22=4.0, Omega=2.0).period
+    6.283185307179586
+    """
+
+    states = ("q1", "q2", "v1", "v2")
+    parameters = (
+        Param("a11", 1.0, unit="1/s^2", doc="stiffness matrix M^-1 (K - P0 G), entry 11"),
+        Param("a12", 0.0, unit="1/s^2", doc="entry 12"),
+        Param("a21", 0.0, unit="1/s^2", doc="entry 21"),
+        Param("a22", 1.0, unit="1/s^2", doc="entry 22"),
+        Param("b11", 0.0, unit="1/s", doc="damping matrix M^-1 C, entry 11"),
+        Param("b12", 0.0, unit="1/s", doc="entry 12"),
+        Param("b21", 0.0, unit="1/s", doc="entry 21"),
+        Param("b22", 0.0, unit="1/s", doc="entry 22"),
+        Param("e11", 0.0, unit="1/s^2", doc="parametric matrix P1 M^-1 G, entry 11"),
+        Param("e12", 0.0, unit="1/s^2", doc="entry 12"),
+        Param("e21", 0.0, unit="1/s^2", doc="entry 21"),
+        Param("e22", 0.0, unit="1/s^2", doc="entry 22"),
+        Param("Omega", 2.0, **_POS, unit="rad/s", doc="excitation frequency"),
+    )
+
+    @staticmethod
+    def rule(t, x, p):
+        q1, q2, v1, v2 = x
+        c = np.cos(t)
+        w = 1.0 / p.Omega
+        w2 = w * w
+        f1 = -(p.b11 * v1 + p.b12 * v2) * w - ((p.a11 - p.e11 * c) * q1 + (p.a12 - p.e12 * c) * q2) * w2
+        f2 = -(p.b21 * v1 + p.b22 * v2) * w - ((p.a21 - p.e21 * c) * q1 + (p.a22 - p.e22 * c) * q2) * w2
+        return (v1, v2, f1, f2)
+
+    @staticmethod
+    def jacobian_rule(t, x, p):
+        c = np.cos(t)
+        w = 1.0 / p.Omega
+        w2 = w * w
+        return ((0.0, 0.0, 1.0, 0.0), (0.0, 0.0, 0.0, 1.0),
+                (-(p.a11 - p.e11 * c) * w2, -(p.a12 - p.e12 * c) * w2, -p.b11 * w, -p.b12 * w),
+                (-(p.a21 - p.e21 * c) * w2, -(p.a22 - p.e22 * c) * w2, -p.b21 * w, -p.b22 * w))
+
+    @property
+    def period(self):
+        return 2.0 * math.pi

@@ -46,7 +46,9 @@ from .results import Result
 __all__ = ["mathieu_characteristic", "hill_trace", "hill_convergence", "HillConvergence",
            "hill_trace_convergence",
            "ince_strutt_chart", "StabilityChart", "damped_threshold",
-           "mathieu_parametric_amplitude", "min_hill_harmonics"]
+           "mathieu_parametric_amplitude", "min_hill_harmonics", "SandwichBeam",
+           "InstabilityChart", "parametric_instability_chart", "bolotin_boundaries",
+           "combination_boundaries"]
 
 
 # ---------------------------------------------------------------------------------------
@@ -634,3 +636,384 @@ def mathieu_parametric_amplitude(a, q, mu=0.0, gamma=1.0, branch="upper"):
     A2 = (2 * np.sqrt(a) * (1 - np.sqrt(a)) + s * root) * 4.0 / (3.0 * gamma)
     out = np.sqrt(np.where(A2 >= 0, A2, np.nan))
     return float(out) if out.ndim == 0 else out
+
+
+# ---------------------------------------------------------------------------------------
+# Lecture 40: the simply supported sandwich beam under P(t) = P0 + P1 cos(Omega t)
+# ---------------------------------------------------------------------------------------
+_BEAM_FIELDS = ("length", "width", "face_thickness", "core_thickness", "face_modulus",
+                "core_shear_modulus", "face_density", "core_density")
+
+
+@dataclass(frozen=True)
+class SandwichBeam:
+    r"""Simply supported sandwich beam with thin faces, a shear-deformable core and a point mass.
+
+    Two thin, stiff faces (thickness :math:`t_f`, modulus :math:`E_f`, density
+    :math:`\rho_f`) on a light core (thickness :math:`c`, shear modulus :math:`G_c`,
+    density :math:`\rho_c`), width :math:`b`, span :math:`L`, :math:`d = c + t_f` between
+    the face centroids; a point mass :math:`m_p` at :math:`x_p` (an attached instrument)
+    and a compressive axial load :math:`P(t) = P_0 + P_1\cos\Omega t`.  Allen's thin-face
+    sandwich (Allen 1969, ch. 2, 3 and 8): bending stiffness :math:`D = E_f b t_f d^2/2`,
+    shear stiffness :math:`S = G_c b d^2/c`, mass :math:`m = b(2\rho_f t_f + \rho_c c)` per
+    length, rotary inertia neglected.  With the deflection :math:`w` and the rotation
+    :math:`\psi` of the faces' normal,
+
+    .. math::
+
+        m\ddot w - S(w'' - \psi') + P(t)\,w'' = 0, \qquad D\psi'' + S(w' - \psi) = 0 .
+
+    Galerkin with the simply supported modes :math:`w = \sum_i q_i\sin k_i x`,
+    :math:`\psi = \sum_i \Psi_i\cos k_i x`, :math:`k_i = i\pi/L`, i = 1, 2; the second
+    equation gives :math:`\Psi_i = S k_i q_i/(S + Dk_i^2)` exactly (static condensation of
+    the core shear), and the first, with the point mass,
+    :math:`\mathbf M\ddot{\mathbf q} + \mathbf C\dot{\mathbf q} + (\mathbf K - P(t)\mathbf G)
+    \mathbf q = 0`:
+
+    .. math::
+
+        M_{ij} = \tfrac{mL}{2}\delta_{ij} + m_p\sin k_i x_p\sin k_j x_p,\quad
+        K_{ij} = \tfrac L2 k_i^2 P_i\,\delta_{ij},\quad G_{ij} = \tfrac L2 k_i^2\delta_{ij},
+        \quad \frac1{P_i} = \frac1{k_i^2 D} + \frac1S,
+
+    :math:`\mathbf C = 2\zeta\omega_1\mathbf M`.  :math:`P_1` (i = 1) is the static buckling
+    load (Engesser's formula, Allen 1969, eq. 8.3): the shear-soft core lowers it below the
+    Euler load :math:`P_E = \pi^2 D/L^2`.  The point mass couples the two modes, which
+    makes the combination resonance :math:`\Omega \approx \omega_1 + \omega_2` possible.
+
+    Parameters (SI units)
+    ----------
+    length, width, face_thickness, core_thickness : float
+        m, > 0.
+    face_modulus, core_shear_modulus : float
+        Pa, > 0.
+    face_density, core_density : float
+        kg/m^3, > 0.
+    point_mass : float
+        kg, >= 0.
+    mass_position : float
+        x_p / L, in (0, 1).
+    damping_ratio : float
+        Of the first mode, in [0, 1).
+
+    Examples
+    --------
+    >>> beam = SandwichBeam()
+    >>> round(beam.buckling_load() / 1e3, 3)                         # kN
+    12.792
+    """
+
+    length: float = 0.5
+    width: float = 0.05
+    face_thickness: float = 1.0e-3
+    core_thickness: float = 0.02
+    face_modulus: float = 70e9
+    core_shear_modulus: float = 20e6
+    face_density: float = 2700.0
+    core_density: float = 100.0
+    point_mass: float = 0.1
+    mass_position: float = 0.3
+    damping_ratio: float = 0.0
+
+    def __post_init__(self):
+        for name in _BEAM_FIELDS:
+            object.__setattr__(self, name, check_real(name, getattr(self, name), 0,
+                                                      low_open=True))
+        object.__setattr__(self, "point_mass", check_real("point_mass", self.point_mass, 0))
+        object.__setattr__(self, "mass_position", check_real(
+            "mass_position", self.mass_position, 0, 1, low_open=True, high_open=True))
+        object.__setattr__(self, "damping_ratio",
+                           check_real("damping_ratio", self.damping_ratio, 0, 1, high_open=True))
+
+    # -- section properties ----------------------------------------------------------------
+    @property
+    def face_distance(self):
+        """d = c + t_f (m)."""
+        return self.core_thickness + self.face_thickness
+
+    @property
+    def bending_stiffness(self):
+        """D = E_f b t_f d^2 / 2 (N m^2)."""
+        return self.face_modulus * self.width * self.face_thickness * self.face_distance ** 2 / 2
+
+    @property
+    def shear_stiffness(self):
+        """S = G_c b d^2 / c (N)."""
+        return self.core_shear_modulus * self.width * self.face_distance ** 2 / self.core_thickness
+
+    @property
+    def mass_per_length(self):
+        """m = b (2 rho_f t_f + rho_c c) (kg/m)."""
+        return self.width * (2 * self.face_density * self.face_thickness
+                             + self.core_density * self.core_thickness)
+
+    def euler_load(self, n=1):
+        """P_E = (n pi / L)^2 D (N): the buckling load without core shear."""
+        k = check_int("n", n, 1) * math.pi / self.length
+        return k * k * self.bending_stiffness
+
+    def buckling_load(self, n=1, *, method="closed form"):
+        """Static buckling load (N): ``"closed form"`` 1/(1/P_E + 1/S) of wavenumber n, or
+        ``"matrix"``: the smallest root of det(K - P G) = 0 of the two-mode model."""
+        if method == "closed form":
+            return 1.0 / (1.0 / self.euler_load(n) + 1.0 / self.shear_stiffness)
+        if method != "matrix":
+            raise ValueError(f"`method` must be 'closed form' or 'matrix', got {method!r}.")
+        from scipy.linalg import eigh
+        _, _, K, G = self.matrices()
+        return float(eigh(K, G, eigvals_only=True)[0])
+
+    def matrices(self):
+        """(M, C, K, G) of the two-mode Galerkin model, each 2 x 2 (kg, N s/m, N/m, 1/m)."""
+        L = self.length
+        k = np.array([1.0, 2.0]) * math.pi / L
+        phi = np.sin(k * self.mass_position * L)
+        M = self.mass_per_length * L / 2 * np.eye(2) + self.point_mass * np.outer(phi, phi)
+        Pn = np.array([self.buckling_load(1), self.buckling_load(2)])
+        K = np.diag(L / 2 * k * k * Pn)
+        G = np.diag(L / 2 * k * k)
+        w1 = self._frequencies(M, K)[0]
+        C = 2.0 * self.damping_ratio * w1 * M
+        return M, C, K, G
+
+    @staticmethod
+    def _frequencies(M, K):
+        from scipy.linalg import eigh
+        lam = eigh(K, M, eigvals_only=True)
+        return np.sqrt(np.maximum(lam, 0.0))
+
+    def _check_P0(self, P0):
+        return check_real("P0", P0, 0, self.buckling_load(), high_open=True)
+
+    def natural_frequencies(self, P0=0.0):
+        """Both natural frequencies (rad/s, ascending) under the static load P0 (N)."""
+        M, _, K, G = self.matrices()
+        return self._frequencies(M, K - self._check_P0(P0) * G)
+
+    def modes(self, P0=0.0):
+        """(frequencies, mass-normalised mode shapes as columns) under P0."""
+        from scipy.linalg import eigh
+        M, _, K, G = self.matrices()
+        lam, phi = eigh(K - self._check_P0(P0) * G, M)
+        return np.sqrt(lam), phi
+
+    def system(self, P0, P1, Omega):
+        """The :class:`~nvlib.models.ParametricTwoDOF` of M q'' + C q' + (K - P(t) G) q = 0."""
+        from .models import ParametricTwoDOF
+        return ParametricTwoDOF(**self._params(self._check_P0(P0), P1, Omega))
+
+    def _params(self, P0, P1, Omega):
+        M, C, K, G = self.matrices()
+        Mi = np.linalg.inv(M)
+        A, B, E = Mi @ (K - P0 * G), Mi @ C, P1 * (Mi @ G)
+        out = {"Omega": Omega}
+        for name, X in (("a", A), ("b", B), ("e", E)):
+            for i in range(2):
+                for j in range(2):
+                    out[f"{name}{i + 1}{j + 1}"] = float(X[i, j])
+        return out
+
+
+@dataclass(frozen=True, repr=False)
+class InstabilityChart(Result):
+    r"""Parametric instability of :math:`\mathbf M\ddot{\mathbf q} + \mathbf C\dot{\mathbf q}
+    + (\mathbf K - (P_0 + P_1\cos\Omega t)\mathbf G)\mathbf q = 0` on an (Omega, P1) grid.
+
+    Arrays of shape ``(len(P1), len(Omega))``.  ``growth`` is the largest real part of the
+    Floquet exponents (1/s): unstable where it is > ``tol``.
+    """
+
+    Omega: np.ndarray
+    P1: np.ndarray
+    P0: float
+    method: str
+    growth: np.ndarray
+    tol: float = 1e-6
+    n_harmonics: int | None = None
+
+    @property
+    def stable(self):
+        return ~(self.growth > self.tol)
+
+    def agreement(self, other):
+        """Fraction of points classified alike by ``self`` and ``other`` (same grid)."""
+        if self.growth.shape != other.growth.shape:
+            raise ValueError("`other` must be on the same grid.")
+        return float(np.mean(self.stable == other.stable))
+
+    def __repr__(self):
+        return (f"InstabilityChart({self.method}, {self.P1.size} x {self.Omega.size}, "
+                f"P0={self.P0:.4g}, unstable fraction={float(np.mean(~self.stable)):.3f})")
+
+    def plot(self, ax=None, Omega_scale=1.0, P_scale=1.0, cmap="Greys", **kwargs):
+        """Unstable points shaded in the (Omega/Omega_scale, P1/P_scale) plane."""
+        if ax is None:
+            import matplotlib.pyplot as plt
+            ax = plt.figure(figsize=(6, 4)).gca()
+        art = ax.pcolormesh(self.Omega / Omega_scale, self.P1 / P_scale,
+                            (~self.stable).astype(float), cmap=cmap, vmin=0, vmax=2.5,
+                            shading="nearest", rasterized=True, **kwargs)
+        ax.set_xlabel("Ω" if Omega_scale == 1 else "Ω / scale")
+        ax.set_ylabel("P1" if P_scale == 1 else "P1 / scale")
+        return [art]
+
+
+def _hill_growth(A0, A1, Omega, H):
+    """Largest Re of the Floquet exponents of y' = (A0 + 2 A1 cos Omega t) y by Hill's
+    method in the real Fourier basis: y = e^{st}(Y0 + sum_j C_j cos j Omega t + S_j sin j
+    Omega t), j <= H; stacks A0, A1 of shape (..., n, n), Omega (...).  Copies of one exponent
+    differ by i j Omega and share its real part; the truncation's spurious eigenvalues sit
+    near |Im s| = H Omega, so only those with |Im s| < 0.75 Omega are kept."""
+    n = A0.shape[-1]
+    m = 2 * H + 1
+    batch = A0.shape[:-2]
+    L = np.zeros(batch + (n * m, n * m))
+    I = np.eye(n)
+
+    def blk(i):                                   # 0: Y0, 2j-1: C_j, 2j: S_j
+        return slice(i * n, (i + 1) * n)
+    L[..., blk(0), blk(0)] = A0
+    L[..., blk(0), blk(1)] = A1
+    for j in range(1, H + 1):
+        c, s_ = 2 * j - 1, 2 * j
+        w = (j * Omega)[..., None, None] * I
+        L[..., blk(c), blk(c)] = A0
+        L[..., blk(s_), blk(s_)] = A0
+        L[..., blk(c), blk(s_)] = -w
+        L[..., blk(s_), blk(c)] = w
+        if j == 1:
+            L[..., blk(c), blk(0)] = 2 * A1
+        else:
+            L[..., blk(c), blk(c - 2)] = A1
+            L[..., blk(s_), blk(s_ - 2)] = A1
+        if j < H:
+            L[..., blk(c), blk(c + 2)] = A1
+            L[..., blk(s_), blk(s_ + 2)] = A1
+    lam = np.linalg.eigvals(L)
+    keep = np.abs(lam.imag) < 0.75 * Omega[..., None]
+    return np.where(keep, lam.real, -np.inf).max(axis=-1)
+
+
+def parametric_instability_chart(beam, Omega, P1, *, P0=0.0, method="floquet",
+                                 n_harmonics=4, steps_per_period=None, executor=None,
+                                 progress=False):
+    r"""Instability regions of the sandwich beam (or any 2-DOF Mathieu-Hill system) in (Omega, P1).
+
+    ``method="floquet"``: the monodromy of every grid point in one compiled ensemble
+    (:func:`nvlib.ensemble_monodromy` on :class:`~nvlib.models.ParametricTwoDOF`, four
+    members per point), exponents :math:`\ln|\rho|/T`.  ``method="hill"``: Hill's (Bolotin's)
+    harmonic method, the eigenvalues of the truncated infinite matrix of
+    :math:`\mathbf y = e^{st}\sum_{|j|\le H}\mathbf Y_j e^{ij\Omega t}` (Bolotin 1964,
+    ch. 2), no integration.
+
+    Parameters
+    ----------
+    beam : SandwichBeam
+    Omega : array_like, 1-D
+        Excitation frequencies (rad/s, > 0).
+    P1 : array_like, 1-D
+        Load amplitudes (N, >= 0).
+    P0 : float
+        Static load (N), 0 <= P0 < the buckling load.
+    method : {"floquet", "hill"}
+    n_harmonics : int
+        Hill truncation H (>= 2).
+    steps_per_period, executor, progress
+        Of :func:`nvlib.ensemble_monodromy`.
+
+    Returns
+    -------
+    InstabilityChart
+    """
+    if not isinstance(beam, SandwichBeam):
+        raise ValueError(f"`beam` must be a SandwichBeam, got {type(beam).__name__}.")
+    Omega = _check_axis("Omega", Omega)
+    P1 = _check_axis("P1", P1)
+    if np.any(Omega <= 0):
+        raise ValueError("`Omega` must be > 0 (rad/s).")
+    if np.any(P1 < 0):
+        raise ValueError("`P1` must be >= 0 (N).")
+    P0 = beam._check_P0(P0)
+    if method not in ("floquet", "hill"):
+        raise ValueError(f"`method` must be 'floquet' or 'hill', got {method!r}.")
+    W, P = np.meshgrid(Omega, P1)
+    M, C, K, G = beam.matrices()
+    Mi = np.linalg.inv(M)
+    if method == "hill":
+        H = check_int("n_harmonics", n_harmonics, 2)
+        z = np.zeros((2, 2))
+        A0 = np.block([[z, np.eye(2)], [-Mi @ (K - P0 * G), -Mi @ C]])
+        A1u = np.block([[z, z], [Mi @ G, z]]) / 2.0
+        A0s = np.broadcast_to(A0, W.shape + (4, 4))
+        A1s = P[..., None, None] * A1u
+        growth = _hill_growth(A0s, A1s, W, H)
+        return InstabilityChart(Omega=Omega, P1=P1, P0=P0, method="hill", growth=growth,
+                                n_harmonics=H)
+    from .floquet import ensemble_monodromy
+    E1 = Mi @ G
+    params = {"Omega": W.ravel()}
+    for i in range(2):
+        for j in range(2):
+            params[f"e{i + 1}{j + 1}"] = P.ravel() * E1[i, j]
+    system = beam.system(P0, 0.0, float(Omega[0]))
+    Ms = ensemble_monodromy(system, params, steps_per_period=steps_per_period,
+                            executor=executor, progress=progress)
+    Ms = np.moveaxis(Ms, 2, 0)
+    with np.errstate(all="ignore"):
+        rho = np.abs(np.linalg.eigvals(np.where(np.isfinite(Ms), Ms, 0.0))).max(axis=-1)
+        T = 2 * np.pi / W.ravel()
+        growth = np.log(rho) / T
+    growth = np.where(np.all(np.isfinite(Ms), axis=(1, 2)), growth, np.inf).reshape(W.shape)
+    return InstabilityChart(Omega=Omega, P1=P1, P0=P0, method="floquet", growth=growth)
+
+
+def bolotin_boundaries(beam, P1, *, P0=0.0):
+    r"""Bolotin's first approximation of the principal instability regions (undamped).
+
+    A solution of period :math:`2T` with one harmonic, :math:`\mathbf q = \mathbf a\sin\Omega t/2
+    + \mathbf b\cos\Omega t/2`, exists where
+
+    .. math:: \det\bigl(\mathbf K - (P_0 \pm \tfrac12 P_1)\mathbf G - \tfrac14\Omega^2\mathbf M\bigr) = 0
+
+    (Bolotin 1964, sec. 2.10): for each sign and mode j, :math:`\Omega = 2\omega_j(P_0 \pm P_1/2)`.
+    The region of mode j lies between them.
+
+    Returns
+    -------
+    ndarray, shape (2 modes, 2 edges, len(P1))
+        ``[j, 0]`` lower edge (P0 + P1/2), ``[j, 1]`` upper edge (P0 - P1/2); NaN where the
+        load exceeds the buckling load.
+    """
+    P1 = _check_axis("P1", P1)
+    P0 = beam._check_P0(P0)
+    M, _, K, G = beam.matrices()
+    out = np.full((2, 2, P1.size), np.nan)
+    Pcr = beam.buckling_load()
+    for e, sign in enumerate((1.0, -1.0)):
+        for i, p in enumerate(P1):
+            load = P0 + sign * p / 2
+            if load < Pcr:
+                out[:, e, i] = 2 * SandwichBeam._frequencies(M, K - load * G)
+    return out
+
+
+def combination_boundaries(beam, P1, *, P0=0.0):
+    r"""First-order boundaries of the sum combination region :math:`\Omega \approx \omega_1 + \omega_2`.
+
+    In mass-normalised modes :math:`\boldsymbol\phi_j` at :math:`P_0`, with
+    :math:`g_{12} = \boldsymbol\phi_1^T\mathbf G\boldsymbol\phi_2`, multiple scales give the
+    region (undamped; Nayfeh & Mook 1979, sec. 5.8)
+
+    .. math:: |\Omega - \omega_1 - \omega_2| < \frac{P_1\,|g_{12}|}{2\sqrt{\omega_1\omega_2}} .
+
+    Returns
+    -------
+    ndarray, shape (2, len(P1))
+        Lower and upper edge (rad/s).
+    """
+    P1 = _check_axis("P1", P1)
+    w, phi = beam.modes(P0)
+    _, _, _, G = beam.matrices()
+    g12 = float(phi[:, 0] @ G @ phi[:, 1])
+    half = P1 * abs(g12) / (2 * math.sqrt(w[0] * w[1]))
+    return np.array([w[0] + w[1] - half, w[0] + w[1] + half])

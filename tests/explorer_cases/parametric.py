@@ -3,5 +3,6 @@ import nvlib as nv  # noqa: F401
 
 EXPLORERS = {
     "ince_strutt": lambda w: w.ince_strutt_explorer(),
+    "sandwich_beam": lambda w: w.sandwich_beam_explorer(),
 }
 FIGURE_ARGS = {}

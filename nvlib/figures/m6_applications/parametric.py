@@ -5,6 +5,10 @@ r"""Figures of Module 6, lectures 39-40: parametric excitation, the sandwich bea
   precomputed once; damping shifts a by :math:`\mu^2` and raises the threshold to
   :math:`|\Delta| = 2\cosh\mu\pi`) with a cursor at (a, q), and the Floquet multipliers
   there (:func:`draw_ince_strutt`).
+* Lecture 40 · 6.10: :func:`sandwich_beam_figure` -- Bolotin's first-approximation
+  principal regions and the first-order combination region of the two-mode sandwich beam
+  under P0 + P1 cos(Omega t), against the static load and the core
+  (:func:`draw_sandwich_beam`).
 
 Nothing here imports ipywidgets.
 """
@@ -15,9 +19,11 @@ import math
 import numpy as np
 
 from ..core import Figure, Slider
-from ...parametric import hill_trace, mathieu_characteristic
+from ...parametric import (SandwichBeam, bolotin_boundaries, combination_boundaries, hill_trace,
+                           mathieu_characteristic)
 
-__all__ = ["ince_strutt_figure", "draw_ince_strutt", "ince_strutt_table"]
+__all__ = ["ince_strutt_figure", "draw_ince_strutt", "ince_strutt_table",
+           "sandwich_beam_figure", "draw_sandwich_beam"]
 
 
 def ince_strutt_table(a_range=(-2.0, 12.0), q_max=6.0, mu_max=0.5, n_a=281, n_q=121):
@@ -107,3 +113,74 @@ def ince_strutt_figure(mu=0.1, a=1.0, q=1.0, a_range=(-2.0, 12.0), q_max=6.0):
 
     return Figure(draw, controls, ncols=2, figsize=(10.0, 4.0), name="ince_strutt_figure",
                   lecture="Lecture 39 · 6.9")
+
+
+def draw_sandwich_beam(axes, P0_ratio, core_shear_modulus, core_thickness, beam):
+    """(a) Instability regions in (Omega / omega_1(0), P1 / P_cr): Bolotin's principal
+    regions of both modes (red, between the curves) and the sum combination region
+    (blue); (b) the two natural frequencies against the static load, with the cursor.
+
+    ``core_shear_modulus`` in MPa and ``core_thickness`` in mm.  Returns the beam drawn."""
+    ax, bx = axes
+    b = SandwichBeam(**{**beam.__dict__, "core_shear_modulus": core_shear_modulus * 1e6,
+                        "core_thickness": core_thickness * 1e-3})
+    Pcr = b.buckling_load()
+    w_ref = b.natural_frequencies(0.0)[0]
+    P0 = P0_ratio * Pcr
+    P1_max = min(0.9, 2 * (1 - P0_ratio) * 0.98)
+    P1 = np.linspace(0.0, P1_max, 41) * Pcr
+    bb = bolotin_boundaries(b, P1, P0=P0) / w_ref
+    cb = combination_boundaries(b, P1, P0=P0) / w_ref
+    for j, color in ((0, "tab:red"), (1, "darkred")):
+        ax.fill_betweenx(P1 / Pcr, bb[j, 0], bb[j, 1], color=color, alpha=0.25, lw=0)
+        ax.plot(bb[j, 0], P1 / Pcr, color=color, lw=1)
+        ax.plot(bb[j, 1], P1 / Pcr, color=color, lw=1)
+    ax.fill_betweenx(P1 / Pcr, cb[0], cb[1], color="tab:blue", alpha=0.35, lw=0)
+    ax.plot(cb[0], P1 / Pcr, color="tab:blue", lw=1)
+    ax.plot(cb[1], P1 / Pcr, color="tab:blue", lw=1)
+    ax.set_xlim(0.0, 7.0)
+    ax.set_ylim(0.0, 0.9)
+    ax.set_xlabel("Ω / ω1(P0 = 0)")
+    ax.set_ylabel("P1 / Pcr")
+    w = b.natural_frequencies(P0)
+    ax.set_title(f"2ω1, ω1+ω2, 2ω2 = {2 * w[0] / w_ref:.2f}, {(w[0] + w[1]) / w_ref:.2f}, "
+                 f"{2 * w[1] / w_ref:.2f}", fontsize="medium")
+    r = np.linspace(0.0, 0.99, 60)
+    ws = np.array([b.natural_frequencies(x * Pcr) for x in r]) / w_ref
+    bx.plot(r, ws[:, 0], color="tab:red", label="ω1")
+    bx.plot(r, ws[:, 1], color="darkred", label="ω2")
+    bx.plot(r, np.sqrt(1 - r), "k:", lw=1, label="√(1 − P0/Pcr)")
+    bx.axvline(P0_ratio, color="tab:orange")
+    bx.set_xlim(0, 1)
+    bx.set_ylim(0, max(4.0, float(ws[0, 1]) * 1.1))
+    bx.set_xlabel("P0 / Pcr")
+    bx.set_ylabel("ω / ω1(0)")
+    bx.legend(fontsize="small", loc="upper right")
+    bx.set_title(f"Pcr = {Pcr / 1e3:.2f} kN (Euler {b.euler_load() / 1e3:.1f} kN)",
+                 fontsize="medium")
+    return b
+
+
+def sandwich_beam_figure(P0_ratio=0.0, core_shear_modulus=20.0, core_thickness=20.0, beam=None):
+    r"""Lecture 40 · 6.10: instability regions of the sandwich beam under P0 + P1 cos(Omega t).
+
+    Sliders: the static load P0 / P_cr in [0, 0.9], the core shear modulus G_c in [2, 200]
+    MPa and the core thickness c in [5, 40] mm, of ``beam`` (default
+    :class:`nvlib.SandwichBeam`()).  Left: Bolotin's first approximation of the principal
+    regions Omega ~ 2 omega_j (between the red curves) and the first-order sum combination
+    region Omega ~ omega_1 + omega_2 (blue), frequencies scaled by omega_1 at P0 = 0; right:
+    both natural frequencies against P0 (omega_1 falls like sqrt(1 - P0/P_cr) when the
+    point mass is small).  Closed forms only, so a redraw is instant.
+    """
+    beam = SandwichBeam() if beam is None else beam
+    if not isinstance(beam, SandwichBeam):
+        raise ValueError(f"`beam` must be a SandwichBeam, got {type(beam).__name__}.")
+    controls = {"P0_ratio": Slider("static load P0/Pcr", P0_ratio, 0.0, 0.9, 0.01),
+                "core_shear_modulus": Slider("core Gc (MPa)", core_shear_modulus, 2.0, 200.0, 1.0),
+                "core_thickness": Slider("core c (mm)", core_thickness, 5.0, 40.0, 0.5)}
+
+    def draw(axes, P0_ratio, core_shear_modulus, core_thickness):
+        draw_sandwich_beam(axes, P0_ratio, core_shear_modulus, core_thickness, beam)
+
+    return Figure(draw, controls, ncols=2, figsize=(11.0, 4.0), name="sandwich_beam_figure",
+                  lecture="Lecture 40 · 6.10")
