@@ -641,6 +641,18 @@ def mathieu_parametric_amplitude(a, q, mu=0.0, gamma=1.0, branch="upper"):
 # ---------------------------------------------------------------------------------------
 # Lecture 40: the simply supported sandwich beam under P(t) = P0 + P1 cos(Omega t)
 # ---------------------------------------------------------------------------------------
+def _gen_frequencies(M, K):
+    """sqrt of the generalised eigenvalues of (K, M), ascending (rad/s)."""
+    from scipy.linalg import eigh
+    lam = eigh(K, M, eigvals_only=True)
+    return np.sqrt(np.maximum(lam, 0.0))
+
+
+def _check_load(beam, P0):
+    """P0 (N) checked against [0, the buckling load)."""
+    return check_real("P0", P0, 0, beam.buckling_load(), high_open=True)
+
+
 _BEAM_FIELDS = ("length", "width", "face_thickness", "core_thickness", "face_modulus",
                 "core_shear_modulus", "face_density", "core_density")
 
@@ -772,35 +784,27 @@ class SandwichBeam:
         Pn = np.array([self.buckling_load(1), self.buckling_load(2)])
         K = np.diag(L / 2 * k * k * Pn)
         G = np.diag(L / 2 * k * k)
-        w1 = self._frequencies(M, K)[0]
+        w1 = _gen_frequencies(M, K)[0]
         C = 2.0 * self.damping_ratio * w1 * M
         return M, C, K, G
 
-    @staticmethod
-    def _frequencies(M, K):
-        from scipy.linalg import eigh
-        lam = eigh(K, M, eigvals_only=True)
-        return np.sqrt(np.maximum(lam, 0.0))
-
-    def _check_P0(self, P0):
-        return check_real("P0", P0, 0, self.buckling_load(), high_open=True)
 
     def natural_frequencies(self, P0=0.0):
         """Both natural frequencies (rad/s, ascending) under the static load P0 (N)."""
         M, _, K, G = self.matrices()
-        return self._frequencies(M, K - self._check_P0(P0) * G)
+        return _gen_frequencies(M, K - _check_load(self, P0) * G)
 
     def modes(self, P0=0.0):
         """(frequencies, mass-normalised mode shapes as columns) under P0."""
         from scipy.linalg import eigh
         M, _, K, G = self.matrices()
-        lam, phi = eigh(K - self._check_P0(P0) * G, M)
+        lam, phi = eigh(K - _check_load(self, P0) * G, M)
         return np.sqrt(lam), phi
 
     def system(self, P0, P1, Omega):
         """The :class:`~nvlib.models.ParametricTwoDOF` of M q'' + C q' + (K - P(t) G) q = 0."""
         from .models import ParametricTwoDOF
-        return ParametricTwoDOF(**self._params(self._check_P0(P0), P1, Omega))
+        return ParametricTwoDOF(**self._params(_check_load(self, P0), P1, Omega))
 
     def _params(self, P0, P1, Omega):
         M, C, K, G = self.matrices()
@@ -820,7 +824,9 @@ class InstabilityChart(Result):
     + (\mathbf K - (P_0 + P_1\cos\Omega t)\mathbf G)\mathbf q = 0` on an (Omega, P1) grid.
 
     Arrays of shape ``(len(P1), len(Omega))``.  ``growth`` is the largest real part of the
-    Floquet exponents (1/s): unstable where it is > ``tol``.
+    Floquet exponents (1/s); a point is unstable where the largest multiplier modulus
+    exceeds 1 by more than ``tol``, i.e. ``growth * 2 pi / Omega > tol`` (so the RK4 error
+    of the Floquet route, far below it, does not count as growth).
     """
 
     Omega: np.ndarray
@@ -833,7 +839,8 @@ class InstabilityChart(Result):
 
     @property
     def stable(self):
-        return ~(self.growth > self.tol)
+        """Boolean array: no multiplier beyond 1 + tol."""
+        return ~(self.growth * (2 * np.pi / self.Omega) > self.tol)
 
     def agreement(self, other):
         """Fraction of points classified alike by ``self`` and ``other`` (same grid)."""
@@ -933,7 +940,7 @@ def parametric_instability_chart(beam, Omega, P1, *, P0=0.0, method="floquet",
         raise ValueError("`Omega` must be > 0 (rad/s).")
     if np.any(P1 < 0):
         raise ValueError("`P1` must be >= 0 (N).")
-    P0 = beam._check_P0(P0)
+    P0 = _check_load(beam, P0)
     if method not in ("floquet", "hill"):
         raise ValueError(f"`method` must be 'floquet' or 'hill', got {method!r}.")
     W, P = np.meshgrid(Omega, P1)
@@ -985,7 +992,7 @@ def bolotin_boundaries(beam, P1, *, P0=0.0):
         load exceeds the buckling load.
     """
     P1 = _check_axis("P1", P1)
-    P0 = beam._check_P0(P0)
+    P0 = _check_load(beam, P0)
     M, _, K, G = beam.matrices()
     out = np.full((2, 2, P1.size), np.nan)
     Pcr = beam.buckling_load()
@@ -993,7 +1000,7 @@ def bolotin_boundaries(beam, P1, *, P0=0.0):
         for i, p in enumerate(P1):
             load = P0 + sign * p / 2
             if load < Pcr:
-                out[:, e, i] = 2 * SandwichBeam._frequencies(M, K - load * G)
+                out[:, e, i] = 2 * _gen_frequencies(M, K - load * G)
     return out
 
 
