@@ -144,3 +144,14 @@ def test_parametric_amplitude_closed_form_and_simulation():
 def test_bad_input_names_the_argument(call, name):
     with pytest.raises(ValueError, match=f"`?{name}`?"):
         call()
+
+
+def test_ensemble_monodromy_executor_and_chunks_match_serial():
+    from concurrent.futures import ThreadPoolExecutor
+    params = {"a": np.linspace(-1, 6, 7), "q": np.linspace(0, 3, 7)}
+    serial = nv.ensemble_monodromy(nv.StandardMathieu(), params)
+    with ThreadPoolExecutor(2) as ex:
+        pooled = nv.ensemble_monodromy(nv.StandardMathieu(), params, chunk_size=3, executor=ex)
+    assert np.allclose(serial, pooled, rtol=1e-12, atol=1e-12)
+    chart = nv.ince_strutt_chart([1.0, 2.5], [0.2, 0.4], executor=ThreadPoolExecutor(1))
+    assert chart.stable.shape == (2, 2)

@@ -49,9 +49,9 @@ def test_combination_region_exists():
     b = nv.SandwichBeam(point_mass=0.3)
     w1 = b.natural_frequencies()[0]
     Pcr = b.buckling_load()
-    lo, hi = nv.combination_boundaries(b, [0.6 * Pcr])[:, 0]
+    lo, hi = nv.combination_boundaries(b, [0.1 * Pcr])[:, 0]
     mid = (lo + hi) / 2
-    fl = nv.parametric_instability_chart(b, [mid, hi + 3 * (hi - lo)], [0.6 * Pcr])
+    fl = nv.parametric_instability_chart(b, [mid, hi + 3 * (hi - lo)], [0.1 * Pcr])
     assert not fl.stable[0, 0] and fl.stable[0, 1]
     assert 0 < hi - lo < 0.5 * w1
 
