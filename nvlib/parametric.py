@@ -407,8 +407,11 @@ class StabilityChart(Result):
 
     def disagreements_near_boundaries(self, other, cells=1.5):
         """True when every point classified differently lies within ``cells`` grid steps
-        (in a) of a characteristic curve a_r(q - shifted by mu^2) or b_r: the two methods
-        then differ only by where a boundary cuts a cell."""
+        (in a) of a characteristic curve a_r(q) or b_r(q): the two methods then differ only
+        by where a boundary cuts a cell.  Undamped charts only."""
+        if self.mu != 0 or other.mu != 0:
+            raise ValueError("`disagreements_near_boundaries` needs undamped charts (mu = 0): "
+                             "the damped boundaries are not characteristic curves.")
         bad = np.argwhere(self.stable != other.stable)
         if bad.size == 0:
             return True
@@ -416,7 +419,7 @@ class StabilityChart(Result):
         curves = self.boundaries()
         for iq, ia in bad:
             d = min(abs(self.a[ia] - c[iq]) for c in curves.values())
-            if not (d <= cells * da or self.mu > 0):
+            if d > cells * da:
                 return False
         return True
 
