@@ -68,6 +68,14 @@ from .resonance import (BasinSeparation, ForceResponse, ResonanceDashboard, curv
 from .beams import (AttachedMassModes, attached_mass_equation, attached_mass_modes,
                     attached_mass_roots, frequency_ratio_map, tuned_mass_positions)
 from .galerkin import attached_mass_galerkin_modes
+from .models import StandardMathieu
+from .models import ParametricTwoDOF
+from .floquet import ensemble_monodromy
+from .parametric import (HillConvergence, StabilityChart, damped_threshold, hill_convergence,
+                         hill_trace, hill_trace_convergence, ince_strutt_chart, mathieu_characteristic,
+                         mathieu_parametric_amplitude, min_hill_harmonics, SandwichBeam,
+                         InstabilityChart, parametric_instability_chart, bolotin_boundaries,
+                         combination_boundaries)
 from . import numerics
 
 

@@ -620,6 +620,33 @@ class Mathieu(Model):
     def period(self):
         return _period(self.p.Omega)
 
+    @classmethod
+    def standard(cls, a=1.0, q=0.0, mu=0.0, gamma=0.0):
+        r"""Mathieu's equation in the standard form, for any real ``a`` and ``q``.
+
+        .. math:: y'' + 2\mu y' + (a - 2q\cos 2t)\,y + \gamma y^3 = 0
+
+        (DLMF 28.2.1 with optional damping and cubic terms; period :math:`\pi`).  Returns a
+        :class:`StandardMathieu`, whose ``a`` may be negative (the left part of the
+        Ince-Strutt chart), which the form with ``omega_n > 0`` cannot hold.
+
+        Examples
+        --------
+        >>> Mathieu.standard(a=-0.5, q=1.0).period
+        3.141592653589793
+        """
+        return StandardMathieu(a=a, q=q, mu=mu, gamma=gamma)
+
+    def standard_form(self):
+        r"""``(a, q)`` of this equation in the standard form, with the time :math:`\tau = \Omega t/2`.
+
+        x'' + (omega_n^2 + 2 eps f cos Omega t) x = 0 becomes
+        :math:`y'' + (a - 2q\cos 2\tau)y = 0` with :math:`a = 4\omega_n^2/\Omega^2` and
+        :math:`q = -4\varepsilon f/\Omega^2`.
+        """
+        p = self.p
+        return 4.0 * p.omega_n**2 / p.Omega**2, -4.0 * p.eps * p.f / p.Omega**2
+
 
 class DuffingMathieu(Model):
     """Mathieu equation with cubic stiffness and external forcing, Eq. (1.3.15).
@@ -820,3 +847,109 @@ class DecayLawOscillator(Model):
         u_, v_ = x
         return (v_, -u_ + p.eps * (-2.0 * p.kv * v_ - p.kq * v_ * np.abs(v_)
                                    - p.kc * np.sign(v_) + p.kp * (1.0 - u_ * u_) * v_))
+
+
+# --- Lecture 39: parametric excitation ---
+class StandardMathieu(Model):
+    r"""Mathieu's equation in the standard form, damped and with a cubic term (lecture 6.9).
+
+    .. math:: y'' + 2\mu y' + (a - 2q\cos 2t)\,y + \gamma y^3 = 0
+
+    ``a`` and ``q`` are any real numbers (DLMF 28.2.1; Ince-Strutt chart in the (q, a)
+    plane); ``mu`` (1/s, time in units of half the excitation period over pi) is the
+    viscous damping and ``gamma`` the cubic stiffness.  The coefficient has period
+    :math:`\pi`.  ``Mathieu.standard(a, q)`` builds one.
+
+    Examples
+    --------
+    >>> m = StandardMathieu(a=1.0, q=0.2)
+    >>> m.rhs(0.0, [1.0, 0.0])
+    array([ 0. , -0.6])
+    """
+
+    states = ("y", "v")
+    parameters = (
+        Param("a", 1.0, doc="characteristic parameter (mean stiffness), any real"),
+        Param("q", 0.2, doc="parametric amplitude, any real"),
+        Param("mu", 0.0, **_NONNEG, unit="1/s", doc="viscous damping (2 mu y')"),
+        Param("gamma", 0.0, doc="cubic stiffness (gamma y^3)"),
+    )
+
+    @staticmethod
+    def rule(t, x, p):
+        y, v = x
+        return (v, -2.0 * p.mu * v - (p.a - 2.0 * p.q * np.cos(2.0 * t)) * y
+                - p.gamma * y * y * y)
+
+    @staticmethod
+    def jacobian_rule(t, x, p):
+        y, v = x
+        return ((0.0, 1.0),
+                (-(p.a - 2.0 * p.q * np.cos(2.0 * t)) - 3.0 * p.gamma * y * y, -2.0 * p.mu))
+
+    @property
+    def period(self):
+        return math.pi
+
+
+# --- Lecture 40: sandwich beam under a periodic axial load ---
+class ParametricTwoDOF(Model):
+    r"""Two coupled Mathieu-Hill oscillators in the excitation's phase :math:`\tau = \Omega t`.
+
+    .. math:: \ddot{\mathbf q} + \mathbf B\dot{\mathbf q}
+              + (\mathbf A - \mathbf E\cos\Omega t)\,\mathbf q = 0
+
+    (:math:`\mathbf A = \mathbf M^{-1}(\mathbf K - P_0\mathbf G)`,
+    :math:`\mathbf B = \mathbf M^{-1}\mathbf C`, :math:`\mathbf E = P_1\mathbf M^{-1}\mathbf G`
+    of a Galerkin model, e.g. :class:`nvlib.parametric.SandwichBeam`), written in
+    :math:`\tau` so that the period is :math:`2\pi` whatever ``Omega``: with
+    :math:`\mathbf v = d\mathbf q/d\tau`,
+    :math:`d\mathbf v/d\tau = -\mathbf B\mathbf v/\Omega - (\mathbf A - \mathbf E\cos\tau)
+    \mathbf q/\Omega^2`.  States ``q1, q2, v1, v2``; the multipliers are those of the
+    equation in t (the scaling of v is a similarity).
+
+    Examples
+    --------
+    >>> ParametricTwoDOF(a11=1.0, a22=4.0, Omega=2.0).period
+    6.283185307179586
+    """
+
+    states = ("q1", "q2", "v1", "v2")
+    parameters = (
+        Param("a11", 1.0, unit="1/s^2", doc="stiffness matrix M^-1 (K - P0 G), entry 11"),
+        Param("a12", 0.0, unit="1/s^2", doc="entry 12"),
+        Param("a21", 0.0, unit="1/s^2", doc="entry 21"),
+        Param("a22", 1.0, unit="1/s^2", doc="entry 22"),
+        Param("b11", 0.0, unit="1/s", doc="damping matrix M^-1 C, entry 11"),
+        Param("b12", 0.0, unit="1/s", doc="entry 12"),
+        Param("b21", 0.0, unit="1/s", doc="entry 21"),
+        Param("b22", 0.0, unit="1/s", doc="entry 22"),
+        Param("e11", 0.0, unit="1/s^2", doc="parametric matrix P1 M^-1 G, entry 11"),
+        Param("e12", 0.0, unit="1/s^2", doc="entry 12"),
+        Param("e21", 0.0, unit="1/s^2", doc="entry 21"),
+        Param("e22", 0.0, unit="1/s^2", doc="entry 22"),
+        Param("Omega", 2.0, **_POS, unit="rad/s", doc="excitation frequency"),
+    )
+
+    @staticmethod
+    def rule(t, x, p):
+        q1, q2, v1, v2 = x
+        c = np.cos(t)
+        w = 1.0 / p.Omega
+        w2 = w * w
+        f1 = -(p.b11 * v1 + p.b12 * v2) * w - ((p.a11 - p.e11 * c) * q1 + (p.a12 - p.e12 * c) * q2) * w2
+        f2 = -(p.b21 * v1 + p.b22 * v2) * w - ((p.a21 - p.e21 * c) * q1 + (p.a22 - p.e22 * c) * q2) * w2
+        return (v1, v2, f1, f2)
+
+    @staticmethod
+    def jacobian_rule(t, x, p):
+        c = np.cos(t)
+        w = 1.0 / p.Omega
+        w2 = w * w
+        return ((0.0, 0.0, 1.0, 0.0), (0.0, 0.0, 0.0, 1.0),
+                (-(p.a11 - p.e11 * c) * w2, -(p.a12 - p.e12 * c) * w2, -p.b11 * w, -p.b12 * w),
+                (-(p.a21 - p.e21 * c) * w2, -(p.a22 - p.e22 * c) * w2, -p.b21 * w, -p.b22 * w))
+
+    @property
+    def period(self):
+        return 2.0 * math.pi
