@@ -61,6 +61,9 @@ from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, Cu
                           DuffingSlowFlow, EigenvalueCrossing, EigenvaluePath, FoldCurve, Hopf,
                           ImperfectPitchfork, Pitchfork, SaddleNode, Transcritical,
                           bifurcation_normal_form, continue_folds, eigenvalue_path)
+from .models import CubicTwoDOF
+from .nnm import (Backbone, NNMFirstOrder, internal_resonance_energy, nnm_backbone,
+                  nnm_first_order)
 from . import numerics
 
 

@@ -820,3 +820,77 @@ class DecayLawOscillator(Model):
         u_, v_ = x
         return (v_, -u_ + p.eps * (-2.0 * p.kv * v_ - p.kq * v_ * np.abs(v_)
                                    - p.kc * np.sign(v_) + p.kp * (1.0 - u_ * u_) * v_))
+
+
+# --- Lecture 38: MDOF nonlinear normal modes ---
+class CubicTwoDOF(Model):
+    r"""Two masses with linear and cubic springs to ground and between them (lecture 38).
+
+    .. math::
+        m_1\ddot x_1 + c_1\dot x_1 + k_1 x_1 + k_c (x_1 - x_2) + g_1 x_1^3
+            + g_c (x_1 - x_2)^3 = 0 \\
+        m_2\ddot x_2 + c_2\dot x_2 + k_2 x_2 + k_c (x_2 - x_1) + g_2 x_2^3
+            + g_c (x_2 - x_1)^3 = 0
+
+    The defaults are the classic system of Kerschen, Peeters, Golinval & Vakakis (2009,
+    MSSP 23): :math:`\ddot x_1 + (2x_1 - x_2) + 0.5x_1^3 = 0`,
+    :math:`\ddot x_2 + (2x_2 - x_1) = 0`, linear frequencies 1 and :math:`\sqrt3` rad/s.
+    States ``(x1, v1, x2, v2)``; with ``c1 = c2 = 0`` the system is conservative with
+    :meth:`energy`.
+
+    Examples
+    --------
+    >>> sys2 = CubicTwoDOF()
+    >>> sys2.rhs(0.0, [1.0, 0.0, 0.0, 0.0])
+    array([ 0. , -2.5,  0. ,  1. ])
+    """
+
+    states = ("x1", "v1", "x2", "v2")
+    parameters = (
+        Param("m1", 1.0, **_POS, unit="kg", doc="mass 1"),
+        Param("m2", 1.0, **_POS, unit="kg", doc="mass 2"),
+        Param("k1", 1.0, **_NONNEG, unit="N/m", doc="grounding spring of mass 1"),
+        Param("k2", 1.0, **_NONNEG, unit="N/m", doc="grounding spring of mass 2"),
+        Param("kc", 1.0, **_NONNEG, unit="N/m", doc="coupling spring"),
+        Param("g1", 0.5, unit="N/m^3", doc="cubic grounding spring of mass 1"),
+        Param("g2", 0.0, unit="N/m^3", doc="cubic grounding spring of mass 2"),
+        Param("gc", 0.0, unit="N/m^3", doc="cubic coupling spring"),
+        Param("c1", 0.0, **_NONNEG, unit="N s/m", doc="damper to ground at mass 1"),
+        Param("c2", 0.0, **_NONNEG, unit="N s/m", doc="damper to ground at mass 2"),
+    )
+
+    @staticmethod
+    def rule(t, x, p):
+        x1, v1, x2, v2 = x
+        s = x1 - x2
+        fc = p.kc * s + p.gc * s * s * s
+        a1 = -(p.c1 * v1 + p.k1 * x1 + p.g1 * x1 * x1 * x1 + fc) / p.m1
+        a2 = -(p.c2 * v2 + p.k2 * x2 + p.g2 * x2 * x2 * x2 - fc) / p.m2
+        return (v1, a1, v2, a2)
+
+    @staticmethod
+    def jacobian_rule(t, x, p):
+        x1, v1, x2, v2 = x
+        s = x1 - x2
+        dc = p.kc + 3.0 * p.gc * s * s
+        return ((0.0, 1.0, 0.0, 0.0),
+                (-(p.k1 + 3.0 * p.g1 * x1 * x1 + dc) / p.m1, -p.c1 / p.m1, dc / p.m1, 0.0),
+                (0.0, 0.0, 0.0, 1.0),
+                (dc / p.m2, 0.0, -(p.k2 + 3.0 * p.g2 * x2 * x2 + dc) / p.m2, -p.c2 / p.m2))
+
+    def matrices(self):
+        """Linear mass, damping and stiffness matrices (M, C, K)."""
+        p = self.p
+        M = np.diag([p.m1, p.m2])
+        C = np.diag([p.c1, p.c2])
+        K = np.array([[p.k1 + p.kc, -p.kc], [-p.kc, p.k2 + p.kc]])
+        return M, C, K
+
+    def energy(self, x):
+        """Mechanical energy (kinetic + potential of all springs) in J, states (4, ...)."""
+        p = self.p
+        x1, v1, x2, v2 = np.asarray(x, dtype=float)
+        s = x1 - x2
+        return (0.5 * (p.m1 * v1**2 + p.m2 * v2**2)
+                + 0.5 * (p.k1 * x1**2 + p.k2 * x2**2 + p.kc * s**2)
+                + 0.25 * (p.g1 * x1**4 + p.g2 * x2**4 + p.gc * s**4))
