@@ -273,9 +273,18 @@ class Backbone(ResponseCurve):
 
     def frequency_at(self, energy):
         """Frequencies (rad/s) of every point of the family at one energy (J), in the
-        order of :meth:`amplitudes_at`; linear interpolation in the branch index, so
-        keep the branch dense or use the points themselves for checks."""
-        p = self._crossings(energy)
+        order of :meth:`amplitudes_at`.  On a branch whose energy increases throughout,
+        a cubic spline in log E (error far below the continuation step); otherwise
+        linear interpolation along each crossing segment."""
+        E = self._check_value(energy)
+        if self.energy.size >= 4 and np.all(np.diff(self.energy) > 0):
+            if not self.energy[0] <= E <= self.energy[-1]:
+                return np.zeros(0)
+            from scipy.interpolate import CubicSpline
+            if "spline" not in self._cache:
+                self._cache["spline"] = CubicSpline(np.log(self.energy), self.frequency)
+            return np.array([float(self._cache["spline"](np.log(E)))])
+        p = self._crossings(E)
         return np.array([float(self._interp(self.frequency, q)) for q in p])
 
     def _state(self, i, s, value):

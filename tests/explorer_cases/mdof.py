@@ -1,5 +1,11 @@
 """Explorer test arguments of nvlib.widgets.m6_applications.mdof (see __init__)."""
 import nvlib as nv  # noqa: F401
 
-EXPLORERS = {}
-FIGURE_ARGS = {}
+EXPLORERS = {
+    "nnm": lambda w: w.nnm_explorer(kc_values=(1.0,), n_harmonics=3),
+    "absorber": lambda w: w.absorber_explorer(F_values=(0.005, 0.02), n_harmonics=3),
+}
+FIGURE_ARGS = {
+    "nnm": "kc_values=(1.0,), n_harmonics=3",
+    "absorber": "F_values=(0.005, 0.02), n_harmonics=3",
+}
