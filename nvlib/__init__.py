@@ -63,7 +63,7 @@ from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, Cu
                           bifurcation_normal_form, continue_folds, eigenvalue_path)
 from .models import CubicTwoDOF
 from .nnm import (Backbone, NNMFirstOrder, internal_resonance_energy, nnm_backbone,
-                  nnm_first_order)
+                  nnm_branch_switch, nnm_first_order)
 from . import numerics
 
 

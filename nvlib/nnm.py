@@ -458,9 +458,20 @@ class _HarmonicNNM:
         return J
 
     def _jac_samples(self, Z):
+        """Jacobians (n_s, n_s, N) of the rule at the N samples (one vectorised call when
+        the rule's Jacobian broadcasts, else one call per sample)."""
         p = self.system.p
-        out = np.empty((Z.shape[0], Z.shape[0], Z.shape[1]))
-        for j in range(Z.shape[1]):
+        n_s, N = Z.shape
+        try:
+            J = self.jac_fn(0.0, Z, p)
+            out = np.array([[np.broadcast_to(np.asarray(e, dtype=float), (N,)) for e in row]
+                            for row in J])
+            if out.shape == (n_s, n_s, N):
+                return out
+        except (TypeError, ValueError):
+            pass
+        out = np.empty((n_s, n_s, N))
+        for j in range(N):
             out[:, :, j] = np.asarray(self.jac_fn(0.0, Z[:, j], p), dtype=float)
         return out
 

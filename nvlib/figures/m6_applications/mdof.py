@@ -90,7 +90,7 @@ def nnm_figure(g1=0.5, kc=1.0, log_energy=0.0, kc_values=(0.5, 1.0, 2.0), n_harm
                   lecture="Lecture 38 · 6.8")
 
 
-def absorber_figure(F=0.02, k3=0.2, F_values=(0.005, 0.02, 0.04), n_harmonics=3,
+def absorber_figure(Omega=0.9, F=0.02, k3=0.2, F_values=(0.005, 0.02, 0.04), n_harmonics=3,
                     Omega_range=(0.7, 1.3)):
     r"""Lecture 38 · 6.8: frequency response of a primary mass with a cubic absorber.
 
@@ -101,8 +101,9 @@ def absorber_figure(F=0.02, k3=0.2, F_values=(0.005, 0.02, 0.04), n_harmonics=3,
     normalised by F; the dotted curve is the linear absorber's closed form
     (:func:`nvlib.harmonic_response`), which they approach as F -> 0.
 
-    Parameters: the forcing F (one of ``F_values``, precomputed) in N; the mass shown
-    (primary x1 or absorber x2).
+    Parameters: a frequency cursor Omega in ``Omega_range`` (rad/s; the amplitudes there
+    are marked, filled when stable); the forcing F (one of ``F_values``, precomputed) in N;
+    the mass shown (primary x1 or absorber x2).
     """
     import nvlib as nv
     Fs = tuple(float(v) for v in F_values)
@@ -111,16 +112,19 @@ def absorber_figure(F=0.02, k3=0.2, F_values=(0.005, 0.02, 0.04), n_harmonics=3,
     base = nv.TunedAbsorber(m1=1.0, k1=1.0, c1=0.01, m2=0.1, k2=0.0826, c2=0.0305, k3=k3,
                             omega=Omega_range[0])
     curves = {v: nv.harmonic_balance_response(base.with_params(F=v), Omega_range,
-                                              n_harmonics=n_harmonics, dof=0, ds_max=0.03,
+                                              n_harmonics=n_harmonics, dof=0, ds_max=0.05,
                                               max_steps=800) for v in Fs}
     M, C, K = base.matrices()
     W = np.linspace(*Omega_range, 400)
     X = np.abs(nv.harmonic_response(M, C, K, [1.0, 0.0], W))
-    controls = {"F": Choice("forcing F (N)", list(Fs), float(F)),
+    controls = {"Omega": Slider("frequency Ω (rad/s)", Omega, Omega_range[0], Omega_range[1],
+                                (Omega_range[1] - Omega_range[0]) / 200),
+                "F": Choice("forcing F (N)", list(Fs), float(F)),
                 "dof": Choice("mass", [("primary x1", 0), ("absorber x2", 1)], 0,
                               style="toggle")}
 
-    def draw(ax, F, dof):
+    def draw(ax, Omega, F, dof):
+        from nvlib.continuation import branch_values_at
         from nvlib.plotting import plot_branch
         fr = curves[float(F)]
         a = np.asarray(fr.max_amplitude)[dof]
@@ -129,6 +133,9 @@ def absorber_figure(F=0.02, k3=0.2, F_values=(0.005, 0.02, 0.04), n_harmonics=3,
         ax.plot(W, X[dof], ":", color="k", label="linear tuned absorber (closed form)")
         for sp in fr.special("fold"):
             ax.axvline(sp.value, color="0.8", lw=0.8)
+        ax.axvline(Omega, color="C1", lw=0.8)
+        for y, st in zip(branch_values_at(fr.values, a, Omega), fr.stable_at(Omega)):
+            ax.plot([Omega], [y / F], "o", color="C1", mfc="C1" if st else "white")
         ax.set_xlabel("forcing frequency Ω (rad/s)")
         ax.set_ylabel(f"amplitude / F of x{dof + 1} (m/N)")
         ax.set_title("nonlinear absorber: primary response by harmonic balance")
