@@ -37,3 +37,20 @@ def test_nonlinearity_detunes_the_absorber():
     fr = nv.harmonic_balance_response(TA, (0.7, 1.3), n_harmonics=3, dof=0, ds_max=0.05)
     X = np.abs(nv.harmonic_response(*TA.matrices(), [1.0, 0.0], fr.values)[0])
     assert fr.peak[1] / 0.02 > 1.2 * X.max()          # the hardening spring breaks equal peaks
+
+
+def test_fold_window_stability_by_monodromy():
+    # a stiffer absorber spring: a fold pair, the middle branch unstable
+    ta = TA.with_params(k3=2.0, F=0.01, omega=0.85)
+    fr = nv.harmonic_balance_response(ta, (0.85, 1.0), n_harmonics=9, dof=0, ds_max=0.02)
+    lo, hi = fr.fold_window()
+    assert 0.91 < lo < hi < 0.94
+    W = 0.5 * (lo + hi)
+    sols, stab = fr.state_at(W), fr.stable_at(W)
+    assert stab.tolist() == [True, False, True]
+    for sol, st in zip(sols, stab):
+        orb = nv.shoot(ta.with_params(omega=W), sol.state0)
+        assert orb.success
+        assert np.max(np.abs(orb.x0 - sol.state0)) < 1e-4      # H = 9 truncation
+        assert orb.stable == st
+        assert (np.abs(orb.floquet.multipliers).max() > 1) == (not st)
