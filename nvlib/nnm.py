@@ -245,7 +245,7 @@ class Backbone(ResponseCurve):
         return (f"mode={self.mode}, method={self.method!r}, n_points={self.energy.size}, "
                 f"E=[{self.energy.min():.3g}, {self.energy.max():.3g}] J, "
                 f"omega=[{self.frequency.min():.6g}, {self.frequency.max():.6g}] rad/s, "
-                f"folds={len(self.special_points)}")
+                f"special_points={len(self.special_points)}")
 
     @property
     def values(self):
@@ -338,9 +338,9 @@ class Backbone(ResponseCurve):
         col = artists[0].get_color()
         if annotate:
             for sp in self.special_points:
-                i = min(max(sp.index, 0), self.energy.size - 2)
-                artists += ax.plot([sp.value], [self._interp(self.frequency, i + 0.5)], "o",
-                                   color=col, ms=4)
+                u = np.asarray(sp.u, dtype=float)
+                w = u[-1] if self.method == "harmonic_balance" else 2 * np.pi / u[-1]
+                artists += ax.plot([sp.value], [w], "o", color=col, ms=4)
         ax.set_xlabel("energy E (J)")
         ax.set_ylabel("frequency ω (rad/s)")
         return artists
