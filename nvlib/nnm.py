@@ -179,8 +179,8 @@ def nnm_first_order(system, mode=0):
     phi_hat = phi / np.sqrt(m_modal)
     V1 = float(system.energy(_state(phi_hat, pos, vel)))
     gamma = 4.0 * (V1 - 0.5 * w[mode] ** 2)
-    return NNMFirstOrder(mode=mode, omega0=float(w[mode]), shape=phi.copy(), gamma=gamma,
-                         slope=3.0 * gamma / (4.0 * w[mode] ** 3))
+    return NNMFirstOrder(mode=mode, omega0=float(w[mode]), shape=phi.copy(), gamma=float(gamma),
+                         slope=float(3.0 * gamma / (4.0 * w[mode] ** 3)))
 
 
 # --------------------------------------------------------------------------- backbone
@@ -652,7 +652,7 @@ def internal_resonance_energy(low, high, ratio=3):
     frequency of backbone ``high``: :math:`r\,\omega_{low}(E) = \omega_{high}(E)`.
 
     Both backbones are read along their first monotone stretch in energy (before any
-    fold), by linear interpolation in :math:`\log E`, and the crossing is located by
+    fold), by cubic splines in :math:`\log E`, and the crossing is located by
     Brent's method.  Near this energy a tongue of :math:`r{:}1` internal resonance
     branches off backbone ``low`` (the orbits of ``high`` seen with period :math:`rT`).
 
@@ -673,6 +673,8 @@ def internal_resonance_energy(low, high, ratio=3):
         if not isinstance(b, Backbone) or b.energy.size < 2:
             raise ValueError(f"`{name}` must be a Backbone with at least 2 points.")
 
+    from scipy.interpolate import CubicSpline
+
     def mono(b):
         d = np.diff(b.energy)
         k = np.flatnonzero(d <= 0)
@@ -681,12 +683,16 @@ def internal_resonance_energy(low, high, ratio=3):
 
     l1, f1 = mono(low)
     l2, f2 = mono(high)
+    if min(l1.size, l2.size) < 2:
+        return float("nan")
     a, b = max(l1[0], l2[0]), min(l1[-1], l2[-1])
     if not a < b:
         return float("nan")
+    s1 = CubicSpline(l1, f1) if l1.size >= 4 else (lambda s: np.interp(s, l1, f1))
+    s2 = CubicSpline(l2, f2) if l2.size >= 4 else (lambda s: np.interp(s, l2, f2))
 
     def g(s):
-        return ratio * np.interp(s, l1, f1) - np.interp(s, l2, f2)
+        return ratio * s1(s) - s2(s)
 
     s = np.linspace(a, b, 400)
     gs = g(s)

@@ -78,3 +78,60 @@ def test_bad_input():
         nv.nnm_backbone(nv.TunedAbsorber(F=1.0), 0)
     with pytest.raises(ValueError, match="method"):
         nv.nnm_backbone(SYS, 0, method="galerkin")
+
+
+def test_model_rule_vectorised_jacobian_and_energy():
+    s = nv.CubicTwoDOF(g2=0.2, gc=0.3, c1=0.0)
+    rng = np.random.default_rng(1)
+    X = rng.normal(size=(4, 5))
+    batch = np.array(s.rule(0.0, X, s.p))
+    for j in range(5):
+        assert np.allclose(batch[:, j], s.rhs(0.0, X[:, j]))
+        J = s.jacobian(0.0, X[:, j])
+        Jn = np.empty((4, 4))
+        for i in range(4):
+            e = np.zeros(4)
+            e[i] = 1e-6
+            Jn[:, i] = (s.rhs(0.0, X[:, j] + e) - s.rhs(0.0, X[:, j] - e)) / 2e-6
+        assert np.allclose(J, Jn, atol=1e-7)
+    tr = nv.simulate(s, [1.0, 0.0, -0.5, 0.3], 20.0, rtol=1e-11, atol=1e-12)
+    E = s.energy(tr.x)
+    assert np.ptp(E) < 1e-8 * E[0]
+
+
+def test_three_to_one_tongue_by_branch_switching():
+    hb1 = nv.nnm_backbone(SYS, 0, (0.1, 600.0), method="harmonic_balance", n_harmonics=11,
+                          ds_max=0.5)
+    hb2 = nv.nnm_backbone(SYS, 1, (0.1, 600.0), method="harmonic_balance", n_harmonics=11,
+                          ds_max=0.5)
+    E31 = nv.internal_resonance_energy(hb1, hb2, 3)
+    w1, w2 = hb1.frequency_at(E31)[0], hb2.frequency_at(E31)[0]
+    assert abs(3 * w1 - w2) < 1e-4
+    s31 = nv.nnm_backbone(SYS, 1, (0.1, 600.0), method="harmonic_balance", n_harmonics=39,
+                          period_multiple=3, ds_max=0.5)
+    lp2 = nv.nnm_first_order(SYS, 1)                      # S31 at omega_2 / 3
+    assert s31.frequency[0] == pytest.approx(lp2.frequency(s31.energy[0]) / 3, abs=1e-4)
+    bp = s31.special("branch point")[0]
+    # Floquet: NNM 2 has the multipliers exp(+-2 pi i / 3) over its own period there
+    x = np.zeros(4)
+    x[0::2] = np.asarray(bp.u[:-1]).reshape(2, -1).sum(axis=1)
+    mu = np.linalg.eigvals(nv.simulate_variational(SYS, x, 2 * np.pi / (3 * bp.u[-1]))
+                           .fundamental_matrix)
+    assert np.min(np.abs(mu - np.exp(2j * np.pi / 3))) < 1e-4
+    tg = nv.nnm_branch_switch(s31, bp, side=1, energy_range=(1.0, 400.0), ds_max=0.5)
+    assert tg.success and tg.energy.max() > 350
+    assert np.abs(tg.coefficients[:, 0, -1]).max() > 5          # harmonic 1 switched on
+    assert tg.periodicity_error(tg.n_points // 2) < 1e-5
+
+
+def test_branch_switch_bad_input():
+    hb = nv.nnm_backbone(SYS, 0, (1e-3, 0.1), method="harmonic_balance", n_harmonics=3)
+    with pytest.raises(ValueError, match="branch point"):
+        nv.nnm_branch_switch(hb)
+    sh = nv.nnm_backbone(SYS, 0, (1e-3, 0.01), method="shooting")
+    with pytest.raises(ValueError, match="backbone"):
+        nv.nnm_branch_switch(sh)
+    with pytest.raises(ValueError, match="period_multiple"):
+        nv.nnm_backbone(SYS, 1, method="shooting", period_multiple=3)
+    with pytest.raises(ValueError, match="ratio"):
+        nv.internal_resonance_energy(hb, hb, ratio=1)
