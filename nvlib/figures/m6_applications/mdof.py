@@ -1,6 +1,8 @@
 """Figures of Module 6, lecture 38: nonlinear normal modes, the nonlinear absorber."""
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 
 from ..core import Choice, Figure, Slider
@@ -21,6 +23,27 @@ def _mode_series(bb, logE_ref, n_points=121):
     return coef @ np.cos(np.outer(bb.harmonics, tau))
 
 
+@lru_cache(maxsize=16)
+def _nnm_backbones(kc, n_harmonics):
+    """Both HB backbones and first-order limits of CubicTwoDOF(kc, g1 = 0.5) (cached: the
+    static figure and its explorer share them)."""
+    import nvlib as nv
+    s = nv.CubicTwoDOF(kc=kc, g1=_G_REF)
+    bbs = [nv.nnm_backbone(s, m, (1e-3, 60.0), method="harmonic_balance",
+                           n_harmonics=n_harmonics, ds_max=0.3) for m in (0, 1)]
+    return bbs, [nv.nnm_first_order(s, m) for m in (0, 1)]
+
+
+@lru_cache(maxsize=16)
+def _absorber_curve(F, k3, n_harmonics, Omega_range):
+    """HB response of the lecture's absorber at one forcing (cached)."""
+    import nvlib as nv
+    ta = nv.TunedAbsorber(m1=1.0, k1=1.0, c1=0.01, m2=0.1, k2=0.0826, c2=0.0305, k3=k3,
+                          F=F, omega=Omega_range[0])
+    return nv.harmonic_balance_response(ta, Omega_range, n_harmonics=n_harmonics, dof=0,
+                                        ds_max=0.05, max_steps=800)
+
+
 def nnm_figure(g1=0.5, kc=1.0, log_energy=0.0, kc_values=(0.5, 1.0, 2.0), n_harmonics=5):
     r"""Lecture 38 · 6.8: backbones and modal lines of the 2-DOF system with a cubic spring.
 
@@ -36,17 +59,10 @@ def nnm_figure(g1=0.5, kc=1.0, log_energy=0.0, kc_values=(0.5, 1.0, 2.0), n_harm
     coupling for g1 = 0.5; another g1 is the exact rescaling x -> x sqrt(0.5/g1),
     E -> 0.5 E / g1 of the same curves, so a redraw computes nothing.
     """
-    import nvlib as nv
     kcs = tuple(float(k) for k in kc_values)
     if float(kc) not in kcs:
         raise ValueError(f"`kc` = {kc!r} must be one of `kc_values` {kcs}.")
-    data = {}
-    for k in kcs:
-        s = nv.CubicTwoDOF(kc=k, g1=_G_REF)
-        bbs = [nv.nnm_backbone(s, m, (1e-3, 60.0), method="harmonic_balance",
-                               n_harmonics=n_harmonics, ds_max=0.3) for m in (0, 1)]
-        lps = [nv.nnm_first_order(s, m) for m in (0, 1)]
-        data[k] = (bbs, lps)
+    data = {k: _nnm_backbones(k, int(n_harmonics)) for k in kcs}
     controls = {"g1": Slider("nonlinearity g1", g1, 0.1, 2.5, 0.05),
                 "kc": Choice("coupling kc", list(kcs), float(kc)),
                 "log_energy": Slider("log10 energy", log_energy, -2.0, 1.0, 0.05)}
@@ -111,9 +127,8 @@ def absorber_figure(Omega=0.9, F=0.02, k3=0.2, F_values=(0.005, 0.02, 0.04), n_h
         raise ValueError(f"`F` = {F!r} must be one of `F_values` {Fs}.")
     base = nv.TunedAbsorber(m1=1.0, k1=1.0, c1=0.01, m2=0.1, k2=0.0826, c2=0.0305, k3=k3,
                             omega=Omega_range[0])
-    curves = {v: nv.harmonic_balance_response(base.with_params(F=v), Omega_range,
-                                              n_harmonics=n_harmonics, dof=0, ds_max=0.05,
-                                              max_steps=800) for v in Fs}
+    rng = (float(Omega_range[0]), float(Omega_range[1]))
+    curves = {v: _absorber_curve(v, float(k3), int(n_harmonics), rng) for v in Fs}
     M, C, K = base.matrices()
     W = np.linspace(*Omega_range, 400)
     X = np.abs(nv.harmonic_response(M, C, K, [1.0, 0.0], W))
