@@ -539,8 +539,10 @@ def nnm_backbone(system, mode=0, energy_range=(1e-3, 1.0), *, method="shooting",
     mode : int
         0-based index of the linear mode the backbone starts from (ascending frequency).
     energy_range : (float, float)
-        Energies in J, 0 < low < high: the backbone starts at the linear mode at ``low``
-        and stops on reaching ``high`` (or after ``max_steps``).
+        Energies in J, 0 < low < high: the backbone runs from ``low`` to ``high`` (or
+        stops after ``max_steps``).  It is started from the linear mode at ``low``, or,
+        when the nonlinearity is not small there, at a lower energy from which a first
+        continuation climbs to ``low``.
     method : {"shooting", "harmonic_balance"}
     n_harmonics : int
         Highest harmonic H of the harmonic-balance series (>= ``period_multiple``).
@@ -594,9 +596,15 @@ def nnm_backbone(system, mode=0, energy_range=(1e-3, 1.0), *, method="shooting",
     ds_max = check_real("ds_max", ds_max, ds)
     w, P = _linear_modes(system, pos, vel)
     phi = P[:, mode]
+    # V(a phi) = A a^2 + B a^4 (+ ...): start where the nonlinear part is ~1e-4 of the
+    # linear one, so the linear mode is a good guess; climb to `lo` first if it is higher
     V1 = float(system.energy(_state(phi, pos, vel)))
-    a = np.sqrt(lo / V1)
-    lam0 = np.log10(lo)
+    V2 = float(system.energy(_state(2 * phi, pos, vel)))
+    A, B = (16 * V1 - V2) / 12, (V2 - 4 * V1) / 12
+    E_lin = A * (1e-4 * A / abs(B)) if abs(B) > 1e-14 * abs(A) else np.inf
+    E_start = min(lo, E_lin)
+    a = np.sqrt(E_start / V1)
+    lam0 = np.log10(E_start)
     N = 0
     if method == "shooting":
         prob = _ShootingNNM(system, pos, vel, rtol, atol)
@@ -615,6 +623,14 @@ def nnm_backbone(system, mode=0, energy_range=(1e-3, 1.0), *, method="shooting",
                              "series of this odd system does not hold.")
         A0[:, int(np.flatnonzero(ks == r)[0])] = a * phi
         u0 = np.concatenate([A0.ravel(), [w[mode] / r]])
+    if E_start < lo:
+        pre = continuation(prob.F, u0, lam0, jac=prob.jac, lam_range=(lam0, np.log10(lo)),
+                           kind="algebraic", ds=ds, ds_min=min(1e-7, ds), ds_max=ds_max,
+                           max_steps=max_steps, tol=tol, param_name="log10 E")
+        if not (pre.success and abs(pre.lam[-1] - np.log10(lo)) < 1e-9):
+            raise ValueError(f"`energy_range` low end {lo:g} J could not be reached from the "
+                             f"linear mode ({pre.reason}); lower it.")
+        u0, lam0 = np.asarray(pre.u[:, -1], dtype=float), float(np.log10(lo))
     br = continuation(prob.F, u0, lam0, jac=prob.jac, lam_range=(lam0, np.log10(hi)),
                       kind="algebraic", ds=ds, ds_min=min(1e-7, ds), ds_max=ds_max,
                       max_steps=max_steps, tol=tol, param_name="log10 E")

@@ -135,3 +135,10 @@ def test_branch_switch_bad_input():
         nv.nnm_backbone(SYS, 1, method="shooting", period_multiple=3)
     with pytest.raises(ValueError, match="ratio"):
         nv.internal_resonance_energy(hb, hb, ratio=1)
+
+
+def test_high_energy_start_climbs_from_the_linear_mode():
+    far = nv.nnm_backbone(SYS, 0, (100.0, 300.0), method="harmonic_balance", n_harmonics=11)
+    near = nv.nnm_backbone(SYS, 0, (1e-2, 300.0), method="harmonic_balance", n_harmonics=11)
+    assert far.energy[0] == pytest.approx(100.0) and far.success
+    assert far.frequency_at(200.0)[0] == pytest.approx(near.frequency_at(200.0)[0], abs=1e-6)
