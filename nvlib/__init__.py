@@ -76,6 +76,9 @@ from .parametric import (HillConvergence, StabilityChart, damped_threshold, hill
                          mathieu_parametric_amplitude, min_hill_harmonics, SandwichBeam,
                          InstabilityChart, parametric_instability_chart, bolotin_boundaries,
                          combination_boundaries)
+from .models import CubicTwoDOF
+from .nnm import (Backbone, NNMFirstOrder, internal_resonance_energy, nnm_backbone,
+                  nnm_branch_switch, nnm_first_order)
 from . import numerics
 
 
