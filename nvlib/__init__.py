@@ -61,6 +61,10 @@ from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, Cu
                           DuffingSlowFlow, EigenvalueCrossing, EigenvaluePath, FoldCurve, Hopf,
                           ImperfectPitchfork, Pitchfork, SaddleNode, Transcritical,
                           bifurcation_normal_form, continue_folds, eigenvalue_path)
+from .models import HardForcedOscillator
+from .resonances import (HARD_RESONANCES, Entrainment, HardResonance, ResonanceResponse,
+                         ResonanceState, HarmonicMap, entrainment, hard_resonance,
+                         harmonic_map)
 from . import numerics
 
 

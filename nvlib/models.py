@@ -820,3 +820,48 @@ class DecayLawOscillator(Model):
         u_, v_ = x
         return (v_, -u_ + p.eps * (-2.0 * p.kv * v_ - p.kq * v_ * np.abs(v_)
                                    - p.kc * np.sign(v_) + p.kp * (1.0 - u_ * u_) * v_))
+
+
+# --- Lecture 36: non-resonant hard excitation ---
+class HardForcedOscillator(Model):
+    r"""Hard-forced oscillator with quadratic and cubic stiffness (lectures 36, 37).
+
+    .. math:: \ddot x + 2\mu\dot x + \omega_0^2x + \alpha_2x^2 + \alpha_3x^3 = F\cos\Omega t
+
+    with the forcing of order one (hard) and damping and nonlinearity small: the ordering
+    of the super- and subharmonic resonances (Eq. 1.3.9 with ``eps`` absorbed;
+    :func:`nvlib.hard_resonance` gives its multiple-scales slow flows).  ``alpha2 = 0`` is
+    the Duffing oscillator of lecture 36.  States ``x``, ``v``.
+
+    Examples
+    --------
+    >>> osc = HardForcedOscillator(mu=0.02, alpha3=0.2, F=4.0, Omega=3.2)
+    >>> round(osc.period, 6)
+    1.963495
+    """
+
+    states = ("x", "v")
+    parameters = (
+        Param("omega0", 1.0, **_POS, unit="rad/s", doc="linear natural frequency"),
+        Param("mu", 0.02, **_NONNEG, unit="1/s", doc="damping (2 mu x')"),
+        Param("alpha2", 0.0, doc="quadratic stiffness coefficient"),
+        Param("alpha3", 0.1, doc="cubic stiffness coefficient"),
+        Param("F", 1.0, doc="forcing amplitude (per unit mass)"),
+        Param("Omega", 1.0, **_POS, unit="rad/s", doc="forcing frequency"),
+    )
+
+    @staticmethod
+    def rule(t, x, p):
+        x_, v = x
+        return (v, p.F * np.cos(p.Omega * t) - 2.0 * p.mu * v - p.omega0**2 * x_
+                - p.alpha2 * x_ * x_ - p.alpha3 * x_ * x_ * x_)
+
+    @staticmethod
+    def jacobian_rule(t, x, p):
+        x_, v = x
+        return ((0.0, 1.0), (-p.omega0**2 - 2.0 * p.alpha2 * x_ - 3.0 * p.alpha3 * x_ * x_,
+                             -2.0 * p.mu))
+
+    @property
+    def period(self):
+        return _period(self.p.Omega) if self.p.F != 0 else None
