@@ -62,7 +62,7 @@ HARD_RESONANCES = (("superharmonic", 3), ("subharmonic", 3), ("superharmonic", 2
 
 
 @dataclass(frozen=True, repr=False)
-class ResonanceState:
+class ResonanceState(Result):
     """One fixed point of a hard-resonance slow flow (a periodic response).
 
     Attributes
@@ -95,6 +95,8 @@ class ResonanceState:
     kind: str = "subharmonic"
     n: int = 3
     Lambda: float = 0.0
+
+    _no_plot_hint = "Plot the response curve it belongs to (HardResonance.response_curve)."
 
     @property
     def subharmonic(self):

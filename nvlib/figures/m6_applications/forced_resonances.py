@@ -79,12 +79,12 @@ def hard_excitation_figure(kind="subharmonic", mu=0.01, alpha3=0.05, F=None, Ome
     Omega = d["Omega"][kind] if Omega is None else Omega
     lo, hi = _RANGE[kind]
     controls = {
-        "kind": Choice("resonance", ["superharmonic", "subharmonic"], kind, style="toggle"),
         "mu": Slider("damping μ", mu, 0.002, 0.05, 0.001, readout_format=".3f"),
         "alpha3": Slider("cubic α₃", alpha3, -0.1, 0.1, 0.005, readout_format=".3f"),
         "F": Slider("forcing F", F, 0.2, 12.0, 0.1, readout_format=".2f"),
-        "Omega": Slider("cursor Ω / resonance", Omega / (lo + hi) * 2, 0.9, 1.1, 0.002,
+        "Omega": Slider("cursor Ω / window centre", Omega / (lo + hi) * 2, 0.9, 1.1, 0.002,
                         readout_format=".3f"),
+        "kind": Choice("resonance", ["superharmonic", "subharmonic"], kind, style="toggle"),
     }
 
     def draw(axes, kind, mu, alpha3, F, Omega):
@@ -130,7 +130,7 @@ def subharmonic_region_figure(mu=0.01, alpha3=0.05, F=6.0, harmonic_map=None):
     is drawn underneath only at its own parameters (the sliders' defaults), so a redraw
     never simulates.
     """
-    if harmonic_map is not None and harmonic_map.ratio != 1 / 3:
+    if harmonic_map is not None and (harmonic_map.ratio.numerator, harmonic_map.ratio.denominator) != (1, 3):
         raise ValueError("`harmonic_map` must map the 1/3 line (ratio=(1, 3)).")
     mu0, al0 = mu, alpha3
     controls = {
