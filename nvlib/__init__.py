@@ -63,8 +63,8 @@ from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, Cu
                           bifurcation_normal_form, continue_folds, eigenvalue_path)
 from .models import HardForcedOscillator
 from .resonances import (HARD_RESONANCES, Entrainment, HardResonance, ResonanceResponse,
-                         ResonanceState, HarmonicMap, entrainment, hard_resonance,
-                         harmonic_map)
+                         ResonanceState, HarmonicMap, compare_regions, entrainment,
+                         hard_resonance, harmonic_map)
 from . import numerics
 
 

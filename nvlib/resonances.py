@@ -31,11 +31,15 @@ between :math:`\Lambda_\pm^2 = \tfrac{4\omega_0}{63\alpha_3}[\sigma \pm
 \sqrt{\sigma^2 - 63\mu^2}]`, and never for :math:`\sigma < \sqrt{63}\,\mu`.
 
 **Forced van der Pol** (:func:`entrainment`).  For :math:`\ddot x - \varepsilon(1 - x^2)
-\dot x + \omega_0^2x = F\cos\Omega t`, first-order averaging with :math:`x = a\cos(\Omega t
-+ \varphi)` gives, with :math:`\rho = a^2/4`, :math:`\Delta = (\Omega^2 - \omega_0^2)/
-(\varepsilon\Omega)` and :math:`G = [F/(2\varepsilon\Omega)]^2`,
-:math:`\rho[(1 - \rho)^2 + \Delta^2] = G`; a locked (entrained) response is stable when
-:math:`\rho > 1/2` (trace) and :math:`(1 - \rho)(1 - 3\rho) + \Delta^2 > 0` (determinant).
+\dot x + \omega_0^2x = F\cos\Omega t` with :math:`\Omega - \omega_0` and F of order
+:math:`\varepsilon`, first-order averaging with :math:`x = a\cos(\Omega t + \varphi)` gives
+:math:`\dot a = \tfrac{\varepsilon a}{2}(1 - \tfrac{a^2}{4}) - \tfrac{F}{2\omega_0}\sin\varphi`,
+:math:`a\dot\varphi = -(\Omega - \omega_0)a - \tfrac{F}{2\omega_0}\cos\varphi` (the slow flow
+of ``nvlib.perturbation.averaging`` with resonance="primary").  With :math:`\rho = a^2/4`,
+:math:`\Delta = 2(\Omega - \omega_0)/\varepsilon` and :math:`G = [F/(2\varepsilon\omega_0)]^2`,
+the locked (entrained) states satisfy :math:`\rho[(1 - \rho)^2 + \Delta^2] = G`; one is
+stable when :math:`\rho > 1/2` (trace) and :math:`(1 - \rho)(1 - 3\rho) + \Delta^2 > 0`
+(determinant).
 The locking region is bounded by the saddle-node curve where the upper root is born,
 :math:`\rho_+ = [2 + \sqrt{1 - 3\Delta^2}]/3`, :math:`G = 2\rho_+^2(1 - \rho_+)`, and by
 the Hopf curve :math:`G = (\Delta^2 + 1/4)/2` (:math:`\rho = 1/2`), whichever is lower
@@ -54,7 +58,7 @@ from ._validation import check_array, check_int, check_real, check_steps_per_per
 from .results import Result, ResponseCurve
 
 __all__ = ["HardResonance", "hard_resonance", "ResonanceState", "ResonanceResponse",
-           "HarmonicMap", "harmonic_map", "Entrainment", "entrainment", "HARD_RESONANCES"]
+           "HarmonicMap", "harmonic_map", "compare_regions", "Entrainment", "entrainment", "HARD_RESONANCES"]
 
 #: (kind, n) cases of :func:`hard_resonance`.
 HARD_RESONANCES = (("superharmonic", 3), ("subharmonic", 3), ("superharmonic", 2),
@@ -596,25 +600,10 @@ class HarmonicMap(Result):
         return float(np.mean(predicted == self.exists))
 
     def mismatch_distance(self, predicted):
-        """Largest grid distance (in cells, Chebyshev) from a point where ``exists`` and the
-        mask ``predicted`` disagree to the nearest boundary cell of ``predicted`` (a cell
-        with a neighbour of the other value); 0 when they agree everywhere."""
-        predicted = np.asarray(predicted, bool)
+        """Largest grid distance (cells) from a disagreement with the mask ``predicted`` to
+        the boundary of ``predicted`` (see :func:`compare_regions`)."""
         self.agreement(predicted)                          # shape check
-        pad = np.pad(predicted, 1, mode="edge")
-        edge = np.zeros_like(predicted)
-        n2, n1 = predicted.shape
-        for di in (-1, 0, 1):
-            for dj in (-1, 0, 1):
-                edge |= pad[1 + di:1 + di + n2, 1 + dj:1 + dj + n1] != predicted
-        bad = np.argwhere(predicted != self.exists)
-        if bad.size == 0:
-            return 0
-        good = np.argwhere(edge)
-        if good.size == 0:
-            return int(max(n1, n2))
-        d = np.abs(bad[:, None, :] - good[None, :, :]).max(axis=2).min(axis=1)
-        return int(d.max())
+        return compare_regions(self.exists, predicted)[1]
 
     def plot(self, ax=None, **kwargs):
         """The line's amplitude as a colour map, its existence contour in white."""
@@ -629,6 +618,45 @@ class HarmonicMap(Result):
         ax.set_xlabel("forcing frequency Ω")
         ax.set_ylabel("forcing amplitude F")
         return art
+
+
+def compare_regions(simulated, predicted):
+    """Agreement of two boolean masks on one grid, and where they disagree.
+
+    Parameters
+    ----------
+    simulated, predicted : array_like of bool, same 2-D shape
+        E.g. ``HarmonicMap.exists`` or ``ArnoldTongues.locked(1, 1)``, and a closed-form
+        mask (``HardResonance.exists``, ``Entrainment.locked``).
+
+    Returns
+    -------
+    (float, int)
+        The fraction of grid points where they agree, and the largest grid distance
+        (Chebyshev, in cells) from a disagreement to the nearest boundary cell of
+        ``predicted`` (a cell with a neighbour of the other value); 0 when they agree
+        everywhere.  A small distance means the two regions differ only by a shift of
+        their boundary.
+    """
+    sim = np.asarray(simulated, bool)
+    pred = np.asarray(predicted, bool)
+    if sim.ndim != 2 or sim.shape != pred.shape:
+        raise ValueError(f"`simulated` and `predicted` must be 2-D masks of one shape, got "
+                         f"{sim.shape} and {pred.shape}.")
+    pad = np.pad(pred, 1, mode="edge")
+    edge = np.zeros_like(pred)
+    n2, n1 = pred.shape
+    for di in (-1, 0, 1):
+        for dj in (-1, 0, 1):
+            edge |= pad[1 + di:1 + di + n2, 1 + dj:1 + dj + n1] != pred
+    bad = np.argwhere(pred != sim)
+    if bad.size == 0:
+        return 1.0, 0
+    good = np.argwhere(edge)
+    if good.size == 0:
+        return float(np.mean(pred == sim)), int(max(n1, n2))
+    d = np.abs(bad[:, None, :] - good[None, :, :]).max(axis=2).min(axis=1)
+    return float(np.mean(pred == sim)), int(d.max())
 
 
 def _harmonic_column(job):
@@ -773,9 +801,8 @@ class Entrainment(Result):
 
     :math:`\ddot x - \varepsilon(1 - x^2)\dot x + \omega_0^2x = F\cos\Omega t`,
     :math:`x = a\cos(\Omega t + \varphi)`:
-    :math:`\dot a = \tfrac{\varepsilon a}{2}(1 - \tfrac{a^2}{4}) - \tfrac{F}{2\Omega}\sin
-    \varphi`, :math:`a\dot\varphi = -\tfrac{\Omega^2 - \omega_0^2}{2\Omega}a -
-    \tfrac{F}{2\Omega}\cos\varphi`.
+    :math:`\dot a = \tfrac{\varepsilon a}{2}(1 - \tfrac{a^2}{4}) - \tfrac{F}{2\omega_0}\sin
+    \varphi`, :math:`a\dot\varphi = -(\Omega - \omega_0)a - \tfrac{F}{2\omega_0}\cos\varphi`.
 
     Attributes
     ----------
@@ -789,10 +816,10 @@ class Entrainment(Result):
         return f"eps={self.eps:g}, omega0={self.omega0:g}"
 
     def scaled(self, Omega, F):
-        r"""(Delta, G): :math:`\Delta = (\Omega^2 - \omega_0^2)/(\varepsilon\Omega)`,
-        :math:`G = [F/(2\varepsilon\Omega)]^2` (arrays)."""
-        W = np.asarray(Omega, float)
-        return (W**2 - self.omega0**2) / (self.eps * W), (np.asarray(F, float) / (2 * self.eps * W))**2
+        r"""(Delta, G): :math:`\Delta = 2(\Omega - \omega_0)/\varepsilon`,
+        :math:`G = [F/(2\varepsilon\omega_0)]^2` (arrays of the broadcast shape)."""
+        W, F = np.broadcast_arrays(np.asarray(Omega, float), np.asarray(F, float))
+        return 2 * (W - self.omega0) / self.eps, (F / (2 * self.eps * self.omega0))**2
 
     def states(self, Omega, F):
         """Locked (1:1) steady states at one (Omega, F): list of dicts with ``amplitude``,
@@ -806,8 +833,9 @@ class Entrainment(Result):
         e = self.eps
         for r in rho:
             a = 2 * math.sqrt(r)
-            s = (e * a / 2 * (1 - a * a / 4)) * 2 * Omega / F if F else 0.0
-            c = -((Omega**2 - self.omega0**2) / (2 * Omega)) * a * 2 * Omega / F if F else 0.0
+            k = F / (2 * self.omega0)
+            s = (e * a / 2 * (1 - a * a / 4)) / k if F else 0.0
+            c = -(Omega - self.omega0) * a / k if F else 0.0
             phi = math.atan2(s, c)
             tr = e * (1 - 2 * r)
             det = (e * e / 4) * ((1 - 3 * r) * (1 - r) + D * D)
@@ -834,11 +862,11 @@ class Entrainment(Result):
 
     def locking_boundary(self, Omega):
         r"""Smallest F that entrains at each ``Omega`` (closed form): the lower of the
-        saddle-node and Hopf curves (module docstring); :math:`F = 2\varepsilon\Omega
+        saddle-node and Hopf curves (module docstring); :math:`F = 2\varepsilon\omega_0
         \sqrt{G}`."""
         W = np.asarray(Omega, float)
         D, _ = self.scaled(W, 0.0)
-        out = 2 * self.eps * W * np.sqrt(self._G_boundary(D))
+        out = 2 * self.eps * self.omega0 * np.sqrt(self._G_boundary(D))
         return float(out) if np.ndim(Omega) == 0 else out
 
     def locked_state(self, Omega, F):
@@ -856,6 +884,41 @@ class Entrainment(Result):
                              f"region (F must exceed {self.locking_boundary(Omega):.6g} at this "
                              "Omega): no entrained response, the motion is quasi-periodic.")
         return st[-1]
+
+    def rotation_number(self, Omega, F, n_cycles=20):
+        r"""Rotation number predicted by the averaged flow: 1 when locked, else
+        :math:`\rho = 1 + \langle\dot\varphi\rangle/\Omega`, the mean drift of the phase
+        over ``n_cycles`` slip cycles (the averaged equations integrated with
+        ``scipy.integrate.solve_ivp`` from the free limit cycle a = 2).
+
+        A quasi-periodic response has an irrational rho: the free oscillation runs at
+        :math:`\rho\Omega`, pulled from :math:`\omega_0` towards the forcing frequency.
+        """
+        from scipy.integrate import solve_ivp
+        Omega = check_real("Omega", Omega, 0, low_open=True)
+        F = check_real("F", F)
+        n_cycles = check_int("n_cycles", n_cycles, 1)
+        if self.locked(Omega, F):
+            return 1.0
+        e, nu, k = self.eps, Omega - self.omega0, F / (2 * self.omega0)
+
+        def rhs(t, y):
+            a, phi = y
+            return [e * a / 2 * (1 - a * a / 4) - k * math.sin(phi),
+                    -nu - k * math.cos(phi) / a]
+
+        T_slip = 2 * math.pi / max(abs(nu), 1e-12)
+        warm = solve_ivp(rhs, (0, 3 * T_slip + 10 / e), [2.0, 0.0], rtol=1e-10, atol=1e-12)
+        y0 = warm.y[:, -1]
+
+        def slipped(t, y):                                 # one full turn of the phase
+            return abs(y[1] - y0[1]) - 2 * math.pi * n_cycles
+        slipped.terminal = True
+        run = solve_ivp(rhs, (0, 10 * n_cycles * T_slip), y0, events=slipped, rtol=1e-10,
+                        atol=1e-12)
+        t_end = run.t_events[0][0] if run.t_events[0].size else run.t[-1]
+        drift = math.copysign(2 * math.pi * n_cycles, run.y[1, -1] - y0[1]) / t_end
+        return 1.0 + drift / Omega
 
     def plot(self, ax=None, values=None, **kwargs):
         """The locking boundary F(Omega)."""
@@ -885,7 +948,7 @@ def entrainment(eps, omega0=1.0):
     >>> import nvlib as nv
     >>> ent = nv.entrainment(0.1)
     >>> round(ent.locking_boundary(1.0), 6), round(ent.locking_boundary(1.05), 6)
-    (0.0, 0.162865)
+    (0.0, 0.158114)
     """
     eps = check_real("eps", eps, 0, low_open=True)
     omega0 = check_real("omega0", omega0, 0, low_open=True)

@@ -148,7 +148,7 @@ def test_entrainment_closed_form():
     W = np.linspace(0.9, 1.1, 2001)
     D, _ = ent.scaled(W, 0.0)
     Fb = ent.locking_boundary(W)
-    G = (Fb / (2 * 0.1 * W))**2
+    G = (Fb / (2 * 0.1))**2
     assert np.all(np.diff(G[W > 1]) > 0) and ent.locking_boundary(1.0) == 0.0
     k = np.argmin(np.abs(D - 0.5))          # at |Delta| = 1/2: saddle-node rho+ = 5/6
     assert G[k] == pytest.approx(2 * (5 / 6)**2 / 6, abs=2e-3)
@@ -162,8 +162,11 @@ def test_entrainment_closed_form():
     # a locked state satisfies the averaged equations
     s = ent.locked_state(1.03, 0.2)
     a, phi, Om = s["amplitude"], s["phase"], 1.03
-    assert abs(0.05 * a * (1 - a * a / 4) - 0.2 / (2 * Om) * math.sin(phi)) < 1e-12
-    assert abs(-(Om**2 - 1) / (2 * Om) * a - 0.2 / (2 * Om) * math.cos(phi)) < 1e-12
+    assert abs(0.05 * a * (1 - a * a / 4) - 0.2 / 2 * math.sin(phi)) < 1e-12
+    assert abs(-(Om - 1) * a - 0.2 / 2 * math.cos(phi)) < 1e-12
+    # far outside the tongue the free oscillation runs at omega0: rho -> omega0 / Omega
+    assert ent.rotation_number(1.2, 1e-3) == pytest.approx(1 / 1.2, abs=1e-6)
+    assert ent.rotation_number(1.0, 0.05) == 1.0
     assert bool(ent.locked(1.03, 0.2)) and not bool(ent.locked(1.1, 0.05))
     with pytest.raises(ValueError, match="`Omega`.*`F`"):
         ent.locked_state(1.1, 0.05)
