@@ -885,40 +885,74 @@ class Entrainment(Result):
                              "Omega): no entrained response, the motion is quasi-periodic.")
         return st[-1]
 
-    def rotation_number(self, Omega, F, n_cycles=20):
-        r"""Rotation number predicted by the averaged flow: 1 when locked, else
-        :math:`\rho = 1 + \langle\dot\varphi\rangle/\Omega`, the mean drift of the phase
-        over ``n_cycles`` slip cycles (the averaged equations integrated with
-        ``scipy.integrate.solve_ivp`` from the free limit cycle a = 2).
+    def rotation_number(self, Omega, F, t_record=None, dt=None):
+        r"""Rotation number predicted by the averaged flow (array-valued in ``Omega``).
 
-        A quasi-periodic response has an irrational rho: the free oscillation runs at
-        :math:`\rho\Omega`, pulled from :math:`\omega_0` towards the forcing frequency.
+        1 where a stable locked state exists; elsewhere :math:`\rho = 1 +
+        \langle\dot\varphi\rangle/\Omega`, the mean drift of the phase of the averaged
+        equations over the whole slip cycles completed in ``t_record`` (after a transient
+        of :math:`20/\varepsilon`, from the free limit cycle a = 2).  The averaged flow is
+        integrated by fixed-step RK4 (step ``dt``, default :math:`0.2/\max(\varepsilon,
+        |\Omega - \omega_0|, F/2\omega_0)`) for all frequencies at once.  A quasi-periodic response has
+        an irrational rho: the free oscillation runs at :math:`\rho\Omega`, pulled from
+        :math:`\omega_0` towards the forcing frequency.
+
+        Parameters
+        ----------
+        Omega : float or array_like
+        F : float
+        t_record : float, optional
+            Length of the averaging record, s (default 20 slip periods of the fastest
+            slipping member, at least 100/eps).  A member that completes no slip cycle
+            in it is reported as locked.
+        dt : float, optional
         """
-        from scipy.integrate import solve_ivp
-        Omega = check_real("Omega", Omega, 0, low_open=True)
+        W = np.atleast_1d(check_array("Omega", Omega, ndim=(0, 1))).astype(float)
+        if np.any(W <= 0):
+            raise ValueError("`Omega` must be > 0.")
         F = check_real("F", F)
-        n_cycles = check_int("n_cycles", n_cycles, 1)
-        if self.locked(Omega, F):
-            return 1.0
-        e, nu, k = self.eps, Omega - self.omega0, F / (2 * self.omega0)
+        e, k = self.eps, F / (2 * self.omega0)
+        nu = W - self.omega0
+        free = ~np.asarray(self.locked(W, F), bool)
+        if not free.any():
+            return float(1.0) if np.ndim(Omega) == 0 else np.ones(W.size)
+        rate = max(e, float(np.max(np.abs(nu))), abs(k))
+        h = 0.2 / rate if dt is None else check_real("dt", dt, 0, low_open=True)
+        if t_record is None:
+            t_record = max(100 / e, 20 * 2 * math.pi / float(np.max(np.abs(nu[free]))))
+        t_record = check_real("t_record", t_record, 0, low_open=True)
+        n_w, n_r = int(math.ceil(20 / e / h)), int(math.ceil(t_record / h))
+        if (n_w + n_r) * W.size > 5e7:
+            raise ValueError(f"`t_record` = {t_record:g} with `dt` = {h:g} needs "
+                             f"{(n_w + n_r) * W.size:.3g} steps: shorten it or enlarge dt.")
 
-        def rhs(t, y):
-            a, phi = y
-            return [e * a / 2 * (1 - a * a / 4) - k * math.sin(phi),
-                    -nu - k * math.cos(phi) / a]
+        def rhs(a, phi):
+            return e * a / 2 * (1 - a * a / 4) - k * np.sin(phi), -nu - k * np.cos(phi) / a
 
-        T_slip = 2 * math.pi / max(abs(nu), 1e-12)
-        warm = solve_ivp(rhs, (0, 3 * T_slip + 10 / e), [2.0, 0.0], rtol=1e-10, atol=1e-12)
-        y0 = warm.y[:, -1]
-
-        def slipped(t, y):                                 # one full turn of the phase
-            return abs(y[1] - y0[1]) - 2 * math.pi * n_cycles
-        slipped.terminal = True
-        run = solve_ivp(rhs, (0, 10 * n_cycles * T_slip), y0, events=slipped, rtol=1e-10,
-                        atol=1e-12)
-        t_end = run.t_events[0][0] if run.t_events[0].size else run.t[-1]
-        drift = math.copysign(2 * math.pi * n_cycles, run.y[1, -1] - y0[1]) / t_end
-        return 1.0 + drift / Omega
+        a, phi = np.full(W.size, 2.0), np.zeros(W.size)
+        phis = np.empty((n_r + 1, W.size))
+        for i in range(n_w + n_r):
+            k1 = rhs(a, phi)
+            k2 = rhs(a + h / 2 * k1[0], phi + h / 2 * k1[1])
+            k3 = rhs(a + h / 2 * k2[0], phi + h / 2 * k2[1])
+            k4 = rhs(a + h * k3[0], phi + h * k3[1])
+            a = a + h / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0])
+            phi = phi + h / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])
+            if i >= n_w - 1:
+                phis[i - n_w + 1] = phi
+        d = phis - phis[0]
+        cycles = np.floor(np.abs(d[-1]) / (2 * math.pi))
+        rho = np.ones(W.size)
+        for j in range(W.size):
+            if cycles[j] < 1:
+                continue                                   # no slip: locked
+            target = 2 * math.pi * cycles[j]
+            i = int(np.argmax(np.abs(d[:, j]) >= target))
+            lo = abs(d[i - 1, j])
+            t_hit = h * (i - 1 + (target - lo) / (abs(d[i, j]) - lo))
+            rho[j] = 1.0 + math.copysign(target, d[-1, j]) / t_hit / W[j]
+        rho = np.where(self.locked(W, F), 1.0, rho)
+        return float(rho[0]) if np.ndim(Omega) == 0 else rho
 
     def plot(self, ax=None, values=None, **kwargs):
         """The locking boundary F(Omega)."""
