@@ -198,3 +198,26 @@ def test_bad_input():
         sub.stable_response(3.05)
     with pytest.raises(ValueError, match="`eps`"):
         nv.entrainment(0.0)
+
+
+def test_compare_regions():
+    pred = np.zeros((6, 6), bool)
+    pred[:, 3:] = True
+    sim = pred.copy()
+    assert nv.compare_regions(sim, pred) == (1.0, 0)
+    sim[2, 2] = True                                    # next to the boundary
+    agree, far = nv.compare_regions(sim, pred)
+    assert agree == pytest.approx(35 / 36) and far == 0
+    sim[0, 0] = True                                    # two cells from the boundary cells
+    assert nv.compare_regions(sim, pred)[1] == 2
+    with pytest.raises(ValueError, match="`simulated`"):
+        nv.compare_regions(sim[:3], pred)
+
+
+def test_rotation_number_array_and_bad_input():
+    ent = nv.entrainment(0.1)
+    W = np.array([0.9, 1.0, 1.12])
+    rho = ent.rotation_number(W, 0.1)
+    assert rho.shape == (3,) and rho[1] == 1.0 and rho[0] > 1 > rho[2]
+    with pytest.raises(ValueError, match="`Omega`"):
+        ent.rotation_number([-1.0], 0.1)
