@@ -221,3 +221,14 @@ def test_rotation_number_array_and_bad_input():
     assert rho.shape == (3,) and rho[1] == 1.0 and rho[0] > 1 > rho[2]
     with pytest.raises(ValueError, match="`Omega`"):
         ent.rotation_number([-1.0], 0.1)
+
+
+def test_harmonic_map_executor_matches_serial():
+    from concurrent.futures import ThreadPoolExecutor
+    sys_ = nv.HardForcedOscillator(mu=0.02, alpha3=0.2)
+    grid = ([3.2, 3.3, 3.4], [2.0, 4.0])
+    serial = nv.harmonic_map(sys_, grid, x0_amplitude=3.0, n_transient=60)
+    with ThreadPoolExecutor(2) as ex:
+        threaded = nv.harmonic_map(sys_, grid, x0_amplitude=3.0, n_transient=60, executor=ex)
+    assert np.array_equal(serial.component, threaded.component)
+    assert serial.component.shape == (2, 3)
