@@ -79,6 +79,10 @@ from .parametric import (HillConvergence, StabilityChart, damped_threshold, hill
 from .models import CubicTwoDOF
 from .nnm import (Backbone, NNMFirstOrder, internal_resonance_energy, nnm_backbone,
                   nnm_branch_switch, nnm_first_order)
+from .models import HardForcedOscillator
+from .resonances import (HARD_RESONANCES, Entrainment, HardResonance, ResonanceResponse,
+                         ResonanceState, HarmonicMap, compare_regions, entrainment,
+                         hard_resonance, harmonic_map)
 from . import numerics
 
 
