@@ -54,6 +54,11 @@ parts:
     chapters:
       - file: modules/m6-applications
       - file: lectures/m6-applications/l35-primary-resonance
+      - file: lectures/m6-applications/l36-nonresonant-hard-excitation
+      - file: lectures/m6-applications/l37-self-sustained-oscillation-under-forcing
+      - file: lectures/m6-applications/l38-mdof-nonlinear-normal-modes
+      - file: lectures/m6-applications/l39-parametric-excitation
+      - file: lectures/m6-applications/l40-sandwich-beam-parametric-instability
       - file: lectures/m6-applications/l42-internal-resonance
   - caption: "Reference"
     chapters:

@@ -62,7 +62,7 @@ from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, Cu
                           DuffingSlowFlow, EigenvalueCrossing, EigenvaluePath, FoldCurve, Hopf,
                           ImperfectPitchfork, Pitchfork, SaddleNode, Transcritical,
                           bifurcation_normal_form, continue_folds, eigenvalue_path)
-from .resonance import (BasinSeparation, ForceResponse, ResonanceDashboard, curve_separates_basins,
+from .primary_resonance import (BasinSeparation, ForceResponse, ResonanceDashboard, curve_separates_basins,
                         duffing_cusp, duffing_force_response, duffing_mms_slow_flow,
                         force_response_folds, mms_parameters, resonance_dashboard)
 from .beams import (AttachedMassModes, attached_mass_equation, attached_mass_modes,
@@ -80,7 +80,7 @@ from .models import CubicTwoDOF
 from .nnm import (Backbone, NNMFirstOrder, internal_resonance_energy, nnm_backbone,
                   nnm_branch_switch, nnm_first_order)
 from .models import HardForcedOscillator
-from .resonances import (HARD_RESONANCES, Entrainment, HardResonance, ResonanceResponse,
+from .hard_excitation import (HARD_RESONANCES, Entrainment, HardResonance, ResonanceResponse,
                          ResonanceState, HarmonicMap, compare_regions, entrainment,
                          hard_resonance, harmonic_map)
 from . import numerics

@@ -23,7 +23,8 @@ __all__ = [
     "LinearSDOF", "TunedAbsorber", "DoublePendulum", "SpringPendulum", "Pendulum",
     "Duffing", "QuadraticCubicOscillator", "WeaklyForcedDuffing", "StronglyForcedDuffing",
     "MultiFrequencyDuffing", "Rayleigh", "VanDerPol", "Hill", "Mathieu", "DuffingMathieu", "Lorenz",
-    "HopfLienard", "WeakFreeOscillator", "DecayLawOscillator",
+    "HopfLienard", "WeakFreeOscillator", "DecayLawOscillator", "ForcedVanDerPol",
+    "HardForcedOscillator", "CubicTwoDOF", "StandardMathieu", "ParametricTwoDOF",
     "COMMON_EQUATIONS",
 ]
 

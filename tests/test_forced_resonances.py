@@ -1,4 +1,4 @@
-"""nvlib.resonances (lectures 36-37): hard-forcing resonances and forced van der Pol
+"""nvlib.hard_excitation (lectures 36-37): hard-forcing resonances and forced van der Pol
 entrainment against closed forms, and bad input."""
 import math
 

@@ -200,3 +200,17 @@ def test_slider_validation():
         nv.figures.core.slider("x", 5.0, 0.0, 1.0)
     with pytest.raises(ValueError, match="one of"):
         nv.figures.core.dropdown(options=["a", "b"], value="c", description="x")
+
+
+@pytest.mark.parametrize("package", ["figures", "widgets"])
+def test_flat_names_do_not_collide(package):
+    """A name exported by two course modules must be the same object (a re-export), or the
+    flat namespace would silently hide one lecture's figure behind another's."""
+    pkg = getattr(nv, package)
+    owners = {}
+    for name, mod in vars(pkg).items():
+        if re.fullmatch(r"m\d_\w+", name):
+            for item in mod.__all__:
+                owners.setdefault(item, set()).add(id(getattr(mod, item)))
+    clashes = sorted(item for item, ids in owners.items() if len(ids) > 1)
+    assert not clashes, f"names defined differently in two modules of nv.{package}: {clashes}"

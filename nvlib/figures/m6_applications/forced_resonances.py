@@ -5,7 +5,7 @@ r"""Figures of Module 6, lectures 36-37: super- and subharmonic resonance, force
   :math:`\ddot x + 2\mu\dot x + \omega_0^2x + \alpha_3x^3 = F\cos\Omega t` with a frequency
   cursor and the predicted line spectrum there (:func:`draw_hard_excitation`);
   :func:`subharmonic_region_figure` -- the existence region of the 1/3 subharmonic in the
-  (Ω, F) plane in closed form, over a simulated :class:`~nvlib.resonances.HarmonicMap`
+  (Ω, F) plane in closed form, over a simulated :class:`~nvlib.hard_excitation.HarmonicMap`
   when one is given (:func:`draw_subharmonic_region`).
 
 Each ``<name>_figure`` returns a :class:`~nvlib.figures.core.Figure`; nothing here imports
@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ...resonances import hard_resonance
+from ...hard_excitation import hard_resonance
 from ..core import Choice, Figure, Slider
 
 __all__ = ["hard_excitation_figure", "draw_hard_excitation", "subharmonic_region_figure",
@@ -202,7 +202,7 @@ def draw_entrainment(axes, eps, F, Omega, tongues=None, W_range=(0.8, 1.2), F_ma
     (Ω, F) plane, over simulated ``tongues`` when given, with the point (Ω, F); right: the
     locked amplitudes against Ω at this F (stable solid, unstable dashed)."""
     from ...plotting import plot_branch
-    from ...resonances import entrainment
+    from ...hard_excitation import entrainment
     ax, ax2 = axes
     ent = entrainment(eps)
     if tongues is not None:

@@ -7,7 +7,7 @@ import numpy as np
 
 from ..core import Choice, Figure, Slider
 
-__all__ = ["nnm_figure", "absorber_figure"]
+__all__ = ["nnm_figure", "nonlinear_absorber_figure"]
 
 _G_REF = 0.5
 
@@ -106,7 +106,7 @@ def nnm_figure(g1=0.5, kc=1.0, log_energy=0.0, kc_values=(0.5, 1.0, 2.0), n_harm
                   lecture="Lecture 38 · 6.8")
 
 
-def absorber_figure(Omega=0.9, F=0.02, k3=0.2, F_values=(0.005, 0.02, 0.04), n_harmonics=3,
+def nonlinear_absorber_figure(Omega=0.9, F=0.02, k3=0.2, F_values=(0.005, 0.02, 0.04), n_harmonics=3,
                     Omega_range=(0.7, 1.3)):
     r"""Lecture 38 · 6.8: frequency response of a primary mass with a cubic absorber.
 
@@ -156,6 +156,6 @@ def absorber_figure(Omega=0.9, F=0.02, k3=0.2, F_values=(0.005, 0.02, 0.04), n_h
         ax.set_title("nonlinear absorber: primary response by harmonic balance")
         ax.legend(fontsize=8)
 
-    return Figure(draw, controls, figsize=(8.0, 4.0), name="absorber_figure",
+    return Figure(draw, controls, figsize=(8.0, 4.0), name="nonlinear_absorber_figure",
                   lecture="Lecture 38 · 6.8")
 

@@ -23,7 +23,7 @@ LECTURE35_SYSTEM = dict(delta=0.05, alpha=1.0, beta=0.1, gamma=0.1)
 
 
 def _mms_slow_flow():
-    from ...resonance import duffing_mms_slow_flow
+    from ...primary_resonance import duffing_mms_slow_flow
     return duffing_mms_slow_flow()
 
 
@@ -42,7 +42,7 @@ def draw_primary_resonance(axes, delta=0.05, beta=0.1, gamma=0.1, Omega=1.1, alp
     one-term harmonic balance (blue), stable solid, unstable dashed, folds circled."""
     from ...harmonic_balance import duffing_frequency_response
     from ...models import Duffing
-    from ...resonance import duffing_force_response
+    from ...primary_resonance import duffing_force_response
     a0, a1 = axes[0], axes[1]
     duff = Duffing(delta=delta, alpha=alpha, beta=beta, gamma=gamma, omega=Omega)
     w0 = float(np.sqrt(alpha))
@@ -55,7 +55,7 @@ def draw_primary_resonance(axes, delta=0.05, beta=0.1, gamma=0.1, Omega=1.1, alp
         hb.plot(ax=a0, color="tab:blue", label="harmonic balance, 1 term", annotate=True)
         top = max(top, float(np.nanmax(hb.amplitude)))
     if delta > 0:
-        from ...resonance import mms_parameters
+        from ...primary_resonance import mms_parameters
         rc = _mms_slow_flow().response_curve(n_points=150, **mms_parameters(duff))
         keep = (rc.Omega > 0.5 * w0) & (rc.Omega < 1.6 * w0)
         from ...plotting import plot_branch
@@ -119,7 +119,7 @@ def default_resonance_dashboard(n_omega=51, basin_n=50, manifolds=True, response
     """The dashboard data of the lecture's oscillator over 0.95 <= Omega <= 1.2 rad/s
     (:func:`nvlib.resonance_dashboard`; ``response`` a frequency response to reuse)."""
     from ...models import Duffing
-    from ...resonance import resonance_dashboard
+    from ...primary_resonance import resonance_dashboard
     duff = Duffing(**LECTURE35_SYSTEM, omega=1.1)
     return resonance_dashboard(duff, (0.95, 1.2), n_omega=n_omega, basin_n=basin_n,
                                basin_lim=(-2.6, 2.6), basin_transient=80,

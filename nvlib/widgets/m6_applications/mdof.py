@@ -4,7 +4,7 @@ from __future__ import annotations
 from ... import figures as _figures
 from ..core import Explorer
 
-__all__ = ["nnm_explorer", "absorber_explorer"]
+__all__ = ["nnm_explorer", "nonlinear_absorber_explorer"]
 
 
 def nnm_explorer(g1=0.5, kc=1.0, log_energy=0.0, kc_values=(0.5, 1.0, 2.0), n_harmonics=5):
@@ -17,12 +17,12 @@ def nnm_explorer(g1=0.5, kc=1.0, log_energy=0.0, kc_values=(0.5, 1.0, 2.0), n_ha
                                         kc_values=kc_values, n_harmonics=n_harmonics))
 
 
-def absorber_explorer(Omega=0.9, F=0.02, k3=0.2, F_values=(0.005, 0.02, 0.04), n_harmonics=3,
+def nonlinear_absorber_explorer(Omega=0.9, F=0.02, k3=0.2, F_values=(0.005, 0.02, 0.04), n_harmonics=3,
                       Omega_range=(0.7, 1.3)):
     """Lecture 38 · 6.8: frequency response of a primary mass with a cubic absorber.
 
-    Controls over :func:`nvlib.figures.absorber_figure` (its docstring describes the
+    Controls over :func:`nvlib.figures.nonlinear_absorber_figure` (its docstring describes the
     figure and the arguments).
     """
-    return Explorer(_figures.absorber_figure(Omega=Omega, F=F, k3=k3, F_values=F_values,
+    return Explorer(_figures.nonlinear_absorber_figure(Omega=Omega, F=F, k3=k3, F_values=F_values,
                                              n_harmonics=n_harmonics, Omega_range=Omega_range))
