@@ -136,6 +136,8 @@ class NNMFirstOrder(Result):
     gamma: float
     slope: float
 
+    _no_plot_hint = "Plot the backbone of nv.nnm_backbone with frequency(energy) beside it."
+
     def _repr_body(self):
         return (f"mode={self.mode}, omega0={self.omega0:.6g}, gamma={self.gamma:.6g}, "
                 f"slope={self.slope:.6g}")

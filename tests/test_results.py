@@ -276,6 +276,7 @@ NOT_RESULTS = {
     "nvlib.linear.SteadyState": "a small closed-form record (amplitude, phase)",
     "nvlib.perturbation.slow_flow.SteadyState": "a small record of a slow-flow equilibrium",
     "nvlib.stability.Definiteness": "a small record (kind and the minors of a quadratic form)",
+    "nvlib.parametric.SandwichBeam": "a structure (parameters and Galerkin matrices) that builds a System",
 }
 
 
