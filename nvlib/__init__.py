@@ -63,6 +63,8 @@ from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, Cu
                           bifurcation_normal_form, continue_folds, eigenvalue_path)
 from .melnikov import (ManifoldSplitting, Melnikov, manifold_splitting, melnikov,
                        two_well_homoclinic_orbit, two_well_melnikov_threshold)
+from .fractals import (BoxCounting, UncertaintyExponent, boundary_cells, box_counting_dimension,
+                       uncertainty_exponent)
 from . import numerics
 
 
