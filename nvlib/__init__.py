@@ -62,8 +62,9 @@ from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, Cu
                           DuffingSlowFlow, EigenvalueCrossing, EigenvaluePath, FoldCurve, Hopf,
                           ImperfectPitchfork, Pitchfork, SaddleNode, Transcritical,
                           bifurcation_normal_form, continue_folds, eigenvalue_path)
-from .melnikov import (ManifoldSplitting, Melnikov, manifold_splitting, melnikov,
-                       two_well_homoclinic_orbit, two_well_melnikov_threshold)
+from .melnikov import (HomoclinicTangency, ManifoldSplitting, Melnikov, homoclinic_tangency,
+                       manifold_splitting, melnikov, two_well_homoclinic_orbit,
+                       two_well_melnikov_threshold)
 from .fractals import (BoxCounting, UncertaintyExponent, boundary_cells, box_counting_dimension,
                        uncertainty_exponent)
 from . import numerics

@@ -45,7 +45,7 @@ from ._validation import check_array, check_int, check_real
 from .results import Result
 
 __all__ = ["melnikov", "Melnikov", "two_well_melnikov_threshold", "two_well_homoclinic_orbit",
-           "manifold_splitting", "ManifoldSplitting"]
+           "manifold_splitting", "ManifoldSplitting", "homoclinic_tangency", "HomoclinicTangency"]
 
 
 # ---------------------------------------------------------------------------------------
@@ -191,6 +191,18 @@ class Melnikov(Result):
         d = self.delta if delta is None else np.asarray(delta, dtype=float)
         g = d * self.damping_integral / np.abs(self.forcing_integral(omega))
         return float(g) if np.ndim(g) == 0 else g
+
+    def section_saddle(self, gamma=None, delta=None, omega=None):
+        """First-order point (x, v) of the perturbed saddle orbit on the section t = 0.
+
+        The linearised equation at the saddle, x'' + δ x' - λ² (x - x_s) = γ cos ωt, has
+        the periodic solution x_s + Re(A e^{iωt}), A = γ / (-ω² - λ² + iδω): a starting
+        guess for :func:`nvlib.saddle_manifolds`.
+        """
+        g = self.gamma if gamma is None else gamma
+        d = self.delta if delta is None else delta
+        w = self.omega if omega is None else omega
+        return np.array(_saddle_guess(self, d, g, w))
 
     @property
     def transverse(self):
@@ -527,6 +539,176 @@ def manifold_splitting(stable, unstable, loop, s=None, *, reach=0.3):
                                  status="no crossings",
                                  message="no normal line of the loop meets both manifolds "
                                          "within `reach`: compute longer manifolds.")
-    return ManifoldSplitting(s=s, gap=gap, min_gap=float(np.nanmin(gap)),
+    # the minimum between the lines: a parabola through the lowest line and its neighbours
+    k = int(np.nanargmin(gap))
+    g_min = float(gap[k])
+    if 0 < k < s.size - 1 and np.all(np.isfinite(gap[k - 1:k + 2])):
+        g0, g1, g2 = gap[k - 1:k + 2]
+        curv = g0 - 2 * g1 + g2
+        if curv > 0:
+            g_min = float(g1 - (g2 - g0) ** 2 / (8 * curv))
+    return ManifoldSplitting(s=s, gap=gap, min_gap=g_min,
                              message=f"{int(ok.sum())} of {s.size} normal lines meet both "
                                      "manifolds.")
+
+
+# ---------------------------------------------------------------------------------------
+# The tangency of the manifolds, by root finding on the minimum gap
+# ---------------------------------------------------------------------------------------
+@dataclass(frozen=True, repr=False)
+class HomoclinicTangency(Result):
+    """Result of :func:`homoclinic_tangency`.
+
+    Attributes
+    ----------
+    param : str
+        The parameter varied (the forcing amplitude by default).
+    value : float
+        Where the minimum gap between the manifolds vanishes: the first homoclinic tangency.
+    melnikov_value : float
+        Melnikov's first-order prediction γc (for ``param`` the forcing amplitude).
+    values, gaps : ndarray
+        Every parameter value tried and its minimum gap (the root finder's history).
+    """
+
+    param: str
+    value: float
+    melnikov_value: float
+    values: np.ndarray
+    gaps: np.ndarray
+    success: bool = True
+    status: str = "converged"
+    message: str = ""
+
+    @property
+    def relative_difference(self):
+        """value / melnikov_value - 1: O(δ) by Melnikov's theory."""
+        return float(self.value / self.melnikov_value - 1.0)
+
+    def __repr__(self):
+        return (f"HomoclinicTangency({self.param}={self.value:.6g}, Melnikov "
+                f"{self.melnikov_value:.6g}, difference {self.relative_difference:+.2%})")
+
+    def plot(self, ax=None, **kwargs):
+        """Minimum gap against the parameter, with the root; returns the lines."""
+        from .plotting import get_ax
+        ax = get_ax(ax)
+        o = np.argsort(self.values)
+        kwargs.setdefault("marker", "o")
+        lines = ax.plot(self.values[o], self.gaps[o], **kwargs)
+        ax.axhline(0, color="0.5", lw=0.8)
+        lines.append(ax.axvline(self.melnikov_value, color="k", ls="--", lw=0.8,
+                                label="Melnikov γc"))
+        ax.set_xlabel(self.param)
+        ax.set_ylabel("minimum gap")
+        return lines
+
+
+def _saddle_guess(loop, delta, gamma, omega):
+    """The saddle orbit's point on the section from the linearised equation at x_s."""
+    A = gamma / complex(-omega**2 - loop.saddle_rate**2, delta * omega)
+    return [loop.saddle + A.real, -omega * A.imag]
+
+
+def homoclinic_tangency(system, bracket=None, *, param="gamma", loop=None, steps_per_period=100,
+                        n_iter=4, n_lines=41, bounds=None, rtol=3e-3):
+    r"""Forcing at which the saddle's stable and unstable manifolds first touch (numerically).
+
+    For each trial value of ``param`` the manifolds of the saddle of the stroboscopic map
+    (:func:`nvlib.saddle_manifolds`, from the saddle orbit of the linearised equation) are
+    grown and :func:`manifold_splitting` measures the minimum signed gap between them
+    along the unperturbed loop; Brent's method finds its zero.  Melnikov's theory makes
+    the result γc (1 + O(δ)): the threshold is the first term of an expansion in the small
+    damping and forcing.
+
+    Parameters
+    ----------
+    system : System
+        The forced oscillator (as for :func:`melnikov`), e.g. the two-well Duffing.
+    bracket : (float, float), optional
+        Values of ``param`` with the manifolds apart (gap > 0) and crossed (gap < 0);
+        default (0.8 γc, 1.25 γc) for the forcing amplitude.
+    param : str
+        The parameter varied (default the forcing amplitude ``gamma``).
+    loop : Melnikov, optional
+        The unperturbed loop (default ``melnikov(system)``).
+    steps_per_period, n_iter, bounds
+        Passed to :class:`~nvlib.StroboscopicMap` and :func:`nvlib.saddle_manifolds`
+        (``bounds`` default: a box around the loop).
+    n_lines : int
+        Normal lines of :func:`manifold_splitting` (>= 5).
+    rtol : float
+        Relative tolerance of the root.
+
+    Returns
+    -------
+    HomoclinicTangency
+        ``success`` False (with the gaps at the ends) when ``bracket`` does not change sign.
+    """
+    from scipy.optimize import brentq
+    from .manifolds import saddle_manifolds
+    from .maps import StroboscopicMap
+    loop = melnikov(system) if loop is None else loop
+    if not isinstance(loop, Melnikov):
+        raise ValueError(f"`loop` must be a Melnikov result, got {type(loop).__name__}.")
+    system.check_param(param)
+    n_lines = check_int("n_lines", n_lines, 5)
+    rtol = check_real("rtol", rtol, 1e-8, 0.1)
+    gc = loop.threshold_at(loop.omega, delta=loop.delta) if param == "gamma" else float("nan")
+    if bracket is None:
+        if param != "gamma":
+            raise ValueError(f"`bracket` must be given to vary {param!r}.")
+        bracket = (0.8 * gc, 1.25 * gc)
+    lo, hi = check_array("bracket", bracket, shape=(2,))
+    if not hi > lo:
+        raise ValueError(f"`bracket` must be increasing (a, b) with b > a, got {tuple(bracket)}.")
+    if bounds is None:
+        x_a, x_b = sorted((loop.saddle, loop.turning_point))
+        w = x_b - x_a
+        vm = float(np.abs(loop.x[1]).max())
+        bounds = ((x_a - 0.4 * w, x_b + 0.4 * w), (-1.6 * vm, 1.6 * vm))
+    s = np.linspace(-np.pi / loop.omega, np.pi / loop.omega, n_lines)
+    tried, gaps = [], []
+
+    cache = {}
+
+    def gap(value):
+        if float(value) in cache:
+            return cache[float(value)]
+        sys_v = system.with_params(**{param: float(value)})
+        p = sys_v.p
+        P = StroboscopicMap(sys_v, steps_per_period)
+        x0 = _saddle_guess(loop, float(getattr(p, "delta", loop.delta)),
+                           float(getattr(p, "gamma", loop.gamma)),
+                           float(getattr(p, "omega", loop.omega)))
+        W = None
+        # find_fixed_point may report "no progress" at a residual of 1e-16 when the
+        # unstable multiplier is large (hundreds): retry from slightly moved guesses
+        for shift in (0.0, 1e-3, -1e-3, 1e-2):
+            try:
+                W = saddle_manifolds(P, [x0[0] + shift * abs(x0[0]), x0[1]], n_iter=n_iter,
+                                     bounds=bounds)
+                break
+            except ValueError as err:
+                if "No fixed point" not in str(err):
+                    raise
+                last = err
+        if W is None:
+            raise last
+        g = manifold_splitting(W.stable, W.unstable, loop, s).min_gap
+        tried.append(float(value))
+        gaps.append(g)
+        cache[float(value)] = g
+        return g
+
+    g_lo, g_hi = gap(lo), gap(hi)
+    if not (np.isfinite(g_lo) and np.isfinite(g_hi)) or g_lo * g_hi > 0:
+        return HomoclinicTangency(param=param, value=float("nan"), melnikov_value=gc,
+                                  values=np.array(tried), gaps=np.array(gaps), success=False,
+                                  status="no sign change",
+                                  message=f"the minimum gap is {g_lo:.3g} at {param} = {lo:g} "
+                                          f"and {g_hi:.3g} at {hi:g}: widen `bracket`.")
+    root = brentq(gap, lo, hi, xtol=rtol * abs(lo + hi) / 2, rtol=rtol)
+    return HomoclinicTangency(param=param, value=float(root), melnikov_value=gc,
+                              values=np.array(tried), gaps=np.array(gaps),
+                              message=f"{len(tried)} manifold computations")

@@ -128,3 +128,43 @@ def test_repr_and_plot():
     m = melnikov(moon())
     assert "gamma_c=0.112953" in repr(m)
     assert len(m.plot()) == 1
+
+
+@pytest.mark.parametrize("delta", [0.05, 0.15])
+def test_manifolds_touch_at_the_melnikov_threshold_to_first_order(delta):
+    # gamma_t = gamma_c (1 + O(delta)); measured within 1 % here, asserted within delta / 4
+    d = nv.Duffing(delta=delta, alpha=-1.0, beta=1.0, gamma=0.0, omega=1.0)
+    r = nv.homoclinic_tangency(d)
+    assert r.success
+    assert r.melnikov_value == pytest.approx(two_well_melnikov_threshold(delta, 1.0), rel=1e-7)
+    assert abs(r.relative_difference) < delta / 4
+    # and the gaps on either side have the predicted sign
+    assert np.all(np.sign(r.gaps[r.values < 0.95 * r.value]) > 0)
+    assert np.all(np.sign(r.gaps[r.values > 1.05 * r.value]) < 0)
+
+
+def test_tangency_bracket_without_a_sign_change():
+    d = nv.Duffing(delta=0.15, alpha=-1.0, beta=1.0, gamma=0.0, omega=1.0)
+    gc = two_well_melnikov_threshold(0.15, 1.0)
+    r = nv.homoclinic_tangency(d, (0.5 * gc, 0.7 * gc))
+    assert not r.success and np.all(r.gaps > 0) and "widen" in r.message
+    with pytest.raises(ValueError, match="`bracket`"):
+        nv.homoclinic_tangency(d, (0.2, 0.1))
+    with pytest.raises(ValueError, match="`bracket` must be given"):
+        nv.homoclinic_tangency(d, param="omega")
+
+
+def test_splitting_of_computed_manifolds_follows_melnikov():
+    # gap(s) = -M(-s) / |f(q0(s))| to first order: at delta = 0.05 within 12 %
+    # (away from the saddle, where the shift of the saddle orbit, O(gamma), matters)
+    delta, gamma = 0.05, 0.03
+    m = melnikov(nv.Duffing(delta=delta, alpha=-1.0, beta=1.0, gamma=gamma, omega=1.0))
+    P = nv.StroboscopicMap(nv.Duffing(delta=delta, alpha=-1.0, beta=1.0, gamma=gamma, omega=1.0))
+    W = nv.saddle_manifolds(P, [-gamma / 2, 0.0], n_iter=4, bounds=((-0.8, 2.0), (-1.0, 1.0)))
+    sp = manifold_splitting(W.stable, W.unstable, m, np.linspace(-2.0, 2.0, 9))
+    x0 = np.interp(sp.s, m.t, m.x[0])
+    v0 = np.interp(sp.s, m.t, m.x[1])
+    pred = -m.function(-sp.s) / np.hypot(v0, x0 - x0**3)
+    ok = np.isfinite(sp.gap)
+    assert ok.sum() == 9
+    assert np.allclose(sp.gap, pred, rtol=0.12, atol=2e-3)
