@@ -122,3 +122,10 @@ def test_repr_and_plot():
     assert "alpha=" in repr(res) and len(res.plot()) == 2
     bc = box_counting_dimension(np.ones((32, 32), bool))
     assert "dimension 2.000" in repr(bc) and len(bc.plot()) == 1
+
+
+def test_docstring_examples():
+    import doctest
+    import importlib
+    mod = importlib.import_module("nvlib.fractals")
+    assert doctest.testmod(mod, optionflags=doctest.NORMALIZE_WHITESPACE).failed == 0

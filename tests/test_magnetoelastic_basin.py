@@ -45,3 +45,13 @@ def test_capture_leaves_chaotic_members_aperiodic():
 def test_bad_capture_tol():
     with pytest.raises(ValueError, match="`capture_tol`"):
         nv.basin_of_forced(two_well(), (-2, 2), (-2, 2), n=4, capture_tol=0.0)
+
+
+@pytest.mark.parametrize("lim", [(-2.0, 2.0), (-3.0, 3.0)])
+def test_defaults_resolve_every_cell_at_the_reported_parameters(lim):
+    # issue 13 reported unresolved cells at delta = 0.15, gamma = 0.1, omega = 1.4 with the
+    # default tolerance; the run-on of unsettled members resolves all of them
+    b = nv.basin_of_forced(two_well(), lim, lim, n=60)
+    assert b.unresolved_fraction == 0.0 and b.periods.tolist() == [1, 1]
+    assert abs(b.fractions[0] - 0.5) < 0.03                   # one in-well orbit per well
+    assert b.attractors[0][0] * b.attractors[1][0] < 0

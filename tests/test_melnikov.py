@@ -168,3 +168,10 @@ def test_splitting_of_computed_manifolds_follows_melnikov():
     ok = np.isfinite(sp.gap)
     assert ok.sum() == 9
     assert np.allclose(sp.gap, pred, rtol=0.12, atol=2e-3)
+
+
+def test_docstring_examples():
+    import doctest
+    import importlib
+    mod = importlib.import_module("nvlib.melnikov")
+    assert doctest.testmod(mod, optionflags=doctest.NORMALIZE_WHITESPACE).failed == 0
