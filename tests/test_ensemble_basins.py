@@ -47,7 +47,7 @@ def test_escaping_members_are_flagged_without_warnings():
 
 @pytest.mark.parametrize("kwargs, match", [
     (dict(x0=[[1.0], [0.0], [0.0]]), "rows"), (dict(x0=[np.nan, 0.0]), "finite"),
-    (dict(dt=0.0), "dt"), (dict(t_span=(1.0, 0.0)), "t_span"),
+    (dict(dt=0.0), "dt"), (dict(t_span=(1.0, 1.0)), "t_span"),   # tf < t0 integrates backward
     (dict(params={"q": [1.0]}), "Unknown parameter"), (dict(params={"k": [1.0, 2.0]}), "values"),
 ])
 def test_bad_input(kwargs, match):
