@@ -83,6 +83,11 @@ from .models import HardForcedOscillator
 from .hard_excitation import (HARD_RESONANCES, Entrainment, HardResonance, ResonanceResponse,
                          ResonanceState, HarmonicMap, compare_regions, entrainment,
                          hard_resonance, harmonic_map)
+from .melnikov import (HomoclinicTangency, ManifoldSplitting, Melnikov, homoclinic_tangency,
+                       manifold_splitting, melnikov, two_well_homoclinic_orbit,
+                       two_well_melnikov_threshold)
+from .fractals import (BoxCounting, UncertaintyExponent, boundary_cells, box_counting_dimension,
+                       uncertainty_exponent)
 from . import numerics
 
 
