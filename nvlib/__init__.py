@@ -61,6 +61,10 @@ from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, Cu
                           DuffingSlowFlow, EigenvalueCrossing, EigenvaluePath, FoldCurve, Hopf,
                           ImperfectPitchfork, Pitchfork, SaddleNode, Transcritical,
                           bifurcation_normal_form, continue_folds, eigenvalue_path)
+from .conservative import duffing_free_response
+from .free_oscillations import (BACKBONE_METHODS, BackboneComparison, FreeHarmonicBalance,
+                                WellEscape, compare_backbones, free_harmonic_balance,
+                                well_escape)
 from . import numerics
 
 

@@ -1,5 +1,5 @@
 """Explorer test arguments of nvlib.widgets.m6_applications.sdof_free (see __init__)."""
 import nvlib as nv  # noqa: F401
 
-EXPLORERS = {}
+EXPLORERS = {"duffing_backbone": lambda w: w.duffing_backbone_explorer()}
 FIGURE_ARGS = {}

@@ -1,4 +1,20 @@
-"""Explorers of Module 6, lectures 31-32: conservative oscillators with cubic, quadratic and cubic nonlinearity."""
+"""Explorers of Module 6, lectures 31-32: conservative oscillators with cubic, quadratic and cubic nonlinearity.
+
+Each ``<name>_explorer(...)`` puts sliders around the figure ``nvlib.figures.<name>_figure(...)``
+(:mod:`nvlib.figures.m6_applications.sdof_free`) and has its ``lecture``.
+"""
 from __future__ import annotations
 
-__all__: list[str] = []
+from ... import figures as _figures
+from ..core import Explorer
+
+__all__ = ["duffing_backbone_explorer"]
+
+
+def duffing_backbone_explorer(alpha=0.5, amplitude=0.8):
+    """Lecture 31 · 6.1: backbones of the hardening and softening Duffing oscillator.
+
+    Sliders over :func:`nvlib.figures.duffing_backbone_figure` (its docstring describes the
+    figure and the arguments).
+    """
+    return Explorer(_figures.duffing_backbone_figure(alpha=alpha, amplitude=amplitude))
