@@ -63,8 +63,8 @@ from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, Cu
                           bifurcation_normal_form, continue_folds, eigenvalue_path)
 from .conservative import duffing_free_response
 from .free_oscillations import (BACKBONE_METHODS, BackboneComparison, FreeHarmonicBalance,
-                                WellEscape, compare_backbones, free_harmonic_balance,
-                                well_escape)
+                                FreeOscillationHarmonics, WellEscape, compare_backbones,
+                                free_harmonic_balance, free_oscillation_harmonics, well_escape)
 from . import numerics
 
 

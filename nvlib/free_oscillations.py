@@ -38,24 +38,29 @@ from ._validation import check_array, check_int, check_real
 from .results import Result
 
 __all__ = ["free_harmonic_balance", "FreeHarmonicBalance", "compare_backbones",
-           "BackboneComparison", "well_escape", "WellEscape", "BACKBONE_METHODS"]
+           "BackboneComparison", "well_escape", "WellEscape", "BACKBONE_METHODS",
+           "free_oscillation_harmonics", "FreeOscillationHarmonics"]
 
 #: Method names understood by :func:`compare_backbones`, with their labels.
 BACKBONE_METHODS = {
     "exact": "exact",
     "LP1": "Lindstedt–Poincaré, 1st order",
     "LP2": "Lindstedt–Poincaré, 2nd order",
+    "LP3": "Lindstedt–Poincaré, 3rd order",
     "LP4": "Lindstedt–Poincaré, 4th order",
     "MS1": "multiple scales, 1st order",
     "MS2": "multiple scales, 2nd order",
     "HB1": "harmonic balance, one term",
+    "HB2": "harmonic balance, two harmonics",
     "HB": "harmonic balance, multi-harmonic",
     "simulation": "simulation",
 }
 _STYLE = {"exact": dict(color="k", lw=2.2), "LP1": dict(color="tab:blue", ls="--"),
-          "LP2": dict(color="tab:blue", ls="-."), "LP4": dict(color="tab:blue", ls=":"),
+          "LP2": dict(color="tab:blue", ls="-."), "LP3": dict(color="tab:purple", ls="-."),
+          "LP4": dict(color="tab:blue", ls=":"),
           "MS1": dict(color="tab:orange", ls="--"), "MS2": dict(color="tab:orange", ls=":"),
-          "HB1": dict(color="tab:green", ls="--"), "HB": dict(color="tab:green", ls=":"),
+          "HB1": dict(color="tab:green", ls="--"), "HB2": dict(color="tab:olive", ls="-."),
+          "HB": dict(color="tab:green", ls=":"),
           "simulation": dict(color="tab:red", marker="o", ls="none", ms=4)}
 
 
@@ -458,8 +463,10 @@ class BackboneComparison(Result):
             style.update(kwargs)
             lines += ax.plot(np.abs(self.amplitude), err, label=label_prefix + BACKBONE_METHODS[m],
                              **style)
+        from matplotlib.ticker import NullFormatter
         ax.set_xscale("log")
         ax.set_yscale("log")
+        ax.xaxis.set_minor_formatter(NullFormatter())    # a narrow range labels its minor ticks
         ax.set_xlabel("amplitude |a|")
         ax.set_ylabel("|ω − ω_exact| / ω_exact")
         return lines
@@ -495,16 +502,22 @@ def compare_backbones(amplitude, alpha3, alpha2=0.0, omega0=1.0, methods=None, *
       (:func:`~nvlib.conservative.duffing_free_frequency`); otherwise
       :math:`2\pi/T` with T by Gauss--Legendre quadrature of the energy integral over the
       asymmetric well (:meth:`~nvlib.conservative.ConservativeSDOF.period`);
-    * ``"LP1"``, ``"LP2"`` (alpha2 = 0: :math:`\omega_0 + \tfrac38\alpha_3a^2/\omega_0
-      - \tfrac{21}{256}\alpha_3^2a^4/\omega_0^3`) and, with alpha2 != 0, ``"LP2"``,
-      ``"LP4"`` in the ordering :math:`\varepsilon\alpha_2u^2 + \varepsilon^2\alpha_3u^3`
-      (:math:`\omega = \omega_0 + (9\alpha_3\omega_0^2 - 10\alpha_2^2)a^2/(24\omega_0^3)`
-      at second order) -- :func:`nvlib.perturbation.lindstedt_poincare`;
-    * ``"MS1"``, ``"MS2"`` (``"MS2"`` only with alpha2 != 0): the multiple-scales
-      frequency of the first-harmonic amplitude A, with u(0) = A + u_1(A, 0) inverted
-      exactly for A (so MS2 and LP2 agree to the order kept and differ beyond);
-    * ``"HB1"`` and ``"HB"``: :func:`free_harmonic_balance` with 1 and ``n_harmonics``
-      harmonics;
+    * ``"LP1"`` ... ``"LP4"``: :func:`nvlib.perturbation.lindstedt_poincare` at that
+      order in epsilon; for alpha2 = 0 in the ordering :math:`\varepsilon\alpha_3u^3`
+      (LP1 :math:`\omega_0 + \tfrac38\alpha_3a^2/\omega_0`, LP2 adds
+      :math:`-\tfrac{21}{256}\alpha_3^2a^4/\omega_0^3`), otherwise in the ordering
+      :math:`\varepsilon\alpha_2u^2 + \varepsilon^2\alpha_3u^3`, where order k adds the
+      :math:`a^k` term (LP2: :math:`\omega_0 + (9\alpha_3\omega_0^2 -
+      10\alpha_2^2)a^2/(24\omega_0^3)`; LP1 is then just omega0);
+    * ``"MS1"``, ``"MS2"``: the multiple-scales frequency of the first-harmonic amplitude
+      A, with u(0) = A + u_1(A, 0) inverted exactly for A (so MS2 and LP2 agree to the
+      order kept and differ beyond; with alpha2 != 0 the inversion also yields LP3's
+      a^3 term);
+    * ``"HB1"``, ``"HB2"`` and ``"HB"``: :func:`free_harmonic_balance` with 1, 2 and
+      ``n_harmonics`` harmonics (and the mean); with alpha2 != 0 the one-term balance
+      misses the second harmonic's share of the a^2 frequency correction
+      (:math:`-\alpha_2^2/(2\omega_0^3)` instead of :math:`-5\alpha_2^2/(12\omega_0^3)`),
+      so its error grows like a^2, and HB2 is the first to get it right;
     * ``"simulation"``: :func:`nvlib.measure_oscillation` over 2.5 exact periods (the mean
       spacing of the maxima), rtol = ``rtol``.
 
@@ -519,7 +532,8 @@ def compare_backbones(amplitude, alpha3, alpha2=0.0, omega0=1.0, methods=None, *
         Linear natural frequency in rad/s, > 0.
     methods : sequence of str, optional
         Default: exact, LP1, LP2, MS1, MS2, HB1, HB, simulation (alpha2 = 0) or exact, LP2,
-        LP4, MS2, HB1, HB, simulation (alpha2 != 0; LP4 costs a few seconds of sympy once).
+        LP3, MS2, HB1, HB, simulation (alpha2 != 0).  Each symbolic derivation costs about
+        a second of sympy the first time (LP4 with alpha2 != 0 about four), then is cached.
     n_harmonics : int
         Harmonics of ``"HB"``, >= 1.
     simulate : bool
@@ -549,12 +563,11 @@ def compare_backbones(amplitude, alpha3, alpha2=0.0, omega0=1.0, methods=None, *
         a = a.ravel()
     quadratic = a2 != 0.0
     if methods is None:
-        methods = (("exact", "LP2", "LP4", "MS2", "HB1", "HB") if quadratic else
+        methods = (("exact", "LP2", "LP3", "MS2", "HB1", "HB") if quadratic else
                    ("exact", "LP1", "LP2", "MS1", "MS2", "HB1", "HB"))
         methods += ("simulation",) if simulate else ()
     methods = tuple(methods)
-    allowed = ({"exact", "LP2", "LP4", "MS2", "HB1", "HB", "simulation"} if quadratic else
-               {"exact", "LP1", "LP2", "MS1", "MS2", "HB1", "HB", "simulation"})
+    allowed = set(BACKBONE_METHODS)
     for m in methods:
         if m not in allowed:
             raise ValueError(f"`methods`: unknown method {m!r}; allowed here "
@@ -571,8 +584,8 @@ def compare_backbones(amplitude, alpha3, alpha2=0.0, omega0=1.0, methods=None, *
             rows.append(exact)
         elif m[:2] in ("LP", "MS"):
             rows.append(_perturbation_frequency(m[:2], int(m[2]), a, w0, a2, a3))
-        elif m == "HB1":
-            rows.append(free_harmonic_balance(a, a3, a2, w0, 1).frequency)
+        elif m in ("HB1", "HB2"):
+            rows.append(free_harmonic_balance(a, a3, a2, w0, int(m[2])).frequency)
         elif m == "HB":
             hb = free_harmonic_balance(a, a3, a2, w0, n_harmonics)
             rows.append(hb.frequency)
@@ -783,3 +796,151 @@ def well_escape(alpha3, alpha2=0.0, omega0=1.0):
     osc = ConservativeSDOF.polynomial([0.0, w0**2, a2, a3])
     return WellEscape(saddles=saddles, barrier=float(barrier), max_amplitude=tuple(lim),
                       params=dict(omega0=w0, alpha2=a2, alpha3=a3), oscillator=osc)
+
+
+# ---------------------------------------------------------------------------------------
+# the simulated record: mean and harmonics
+# ---------------------------------------------------------------------------------------
+@dataclass(frozen=True, repr=False)
+class FreeOscillationHarmonics(Result):
+    r"""Mean and harmonic amplitudes of simulated free oscillations.
+
+    Result of :func:`free_oscillation_harmonics`.
+
+    Attributes
+    ----------
+    amplitude : ndarray, shape (n_points,)
+        Release displacements a.
+    frequency : ndarray, shape (n_points,)
+        The exact frequency omega(a) whose period the record spans (rad/s).
+    mean : ndarray, shape (n_points,)
+        Time average of u over the whole number of periods recorded.
+    harmonics : ndarray, shape (n_harmonics + 1, n_points)
+        Amplitude of harmonic k (row k; row 0 is abs(mean)) from
+        :func:`nvlib.amplitude_spectrum` of the record, read at k omega.
+    moments : ndarray, shape (3, n_points)
+        Time averages of u, u^2, u^3 (the averaged equation of motion
+        omega0^2 <u> + alpha2 <u^2> + alpha3 <u^3> = 0 holds for every periodic orbit).
+    params : dict
+    status : tuple of str
+        The simulation's status at each amplitude.
+    """
+
+    amplitude: np.ndarray
+    frequency: np.ndarray
+    mean: np.ndarray
+    harmonics: np.ndarray
+    moments: np.ndarray
+    params: dict = field(hash=False)
+    statuses: tuple = ()
+
+    @property
+    def success(self):
+        return all(s == "completed" for s in self.statuses)
+
+    @property
+    def status(self):
+        return "completed" if self.success else "failed"
+
+    def _repr_body(self):
+        return f"{self.amplitude.size} amplitudes, {self.harmonics.shape[0] - 1} harmonics"
+
+    def averaged_equation(self):
+        """omega0^2 <u> + alpha2 <u^2> + alpha3 <u^3> at each amplitude (zero for a
+        periodic orbit, since <u''> = 0 over a period)."""
+        p = self.params
+        return p["omega0"] ** 2 * self.moments[0] + p["alpha2"] * self.moments[1] \
+            + p["alpha3"] * self.moments[2]
+
+    def plot(self, ax=None, harmonics=(0, 2), **kwargs):
+        """Mean (k = 0, as abs) and the chosen harmonic amplitudes against a."""
+        from .plotting import get_ax
+        ax = get_ax(ax)
+        lines = []
+        for k in harmonics:
+            lines += ax.plot(self.amplitude, self.harmonics[k], "o",
+                             label="|mean|" if k == 0 else f"harmonic {k}", **kwargs)
+        ax.set_xlabel("release amplitude a")
+        ax.set_ylabel("amplitude")
+        return lines
+
+
+def free_oscillation_harmonics(amplitude, alpha3, alpha2=0.0, omega0=1.0, *, n_periods=8,
+                               steps_per_period=64, n_harmonics=4, rtol=1e-11):
+    r"""Simulate free oscillations and measure their mean and harmonics.
+
+    The oscillator :math:`\ddot u + \omega_0^2u + \alpha_2u^2 + \alpha_3u^3 = 0` is
+    released from rest at each amplitude and integrated by :func:`nvlib.simulate` over
+    ``n_periods`` exact periods (:func:`compare_backbones`' exact frequency), sampled
+    ``steps_per_period`` times a period.  Over a whole number of periods the spectrum
+    (:func:`nvlib.amplitude_spectrum`, no window, no detrending) has its lines exactly on
+    bins: the mean is its k = 0 entry and harmonic k is read at k omega.
+
+    Parameters
+    ----------
+    amplitude : array_like, shape (n_points,)
+        Release displacements a inside the well (nonzero).
+    alpha3, alpha2 : float
+    omega0 : float
+        rad/s, > 0.
+    n_periods : int
+        Periods recorded, >= 1.
+    steps_per_period : int
+        Samples per period, >= 4 and > 2 n_harmonics.
+    n_harmonics : int
+        Harmonics reported, >= 1.
+    rtol : float
+        Relative tolerance of the integration.
+
+    Returns
+    -------
+    FreeOscillationHarmonics
+
+    Raises
+    ------
+    ValueError
+        As :func:`compare_backbones` for the oscillator and amplitudes; for a bad
+        ``n_periods``, ``steps_per_period`` or ``n_harmonics``.
+
+    Examples
+    --------
+    >>> rec = free_oscillation_harmonics([0.1], alpha3=0.0, alpha2=1.0)
+    >>> bool(abs(rec.mean[0] + 0.1**2 / 2) < 5e-4)          # -alpha2 a^2 / (2 omega0^2), to O(a^3)
+    True
+    """
+    from ._validation import check_steps_per_period
+    from .models import QuadraticCubicOscillator
+    from .simulate import simulate
+    from .spectra import amplitude_spectrum
+    w0, a2, a3 = _coefficients(omega0, alpha2, alpha3)
+    a = _amplitudes(amplitude).ravel()
+    n_periods = check_int("n_periods", n_periods, 1)
+    n_harmonics = check_int("n_harmonics", n_harmonics, 1)
+    spp = check_steps_per_period(steps_per_period)
+    if spp <= 2 * n_harmonics:
+        raise ValueError(f"`steps_per_period` = {spp} must exceed 2 n_harmonics = "
+                         f"{2 * n_harmonics} (Nyquist).")
+    exact = _exact_frequency(a, w0, a2, a3)
+    system = QuadraticCubicOscillator(omega0=w0, eps=1.0, alpha2=a2, alpha3=a3)
+    H = np.full((n_harmonics + 1, a.size), np.nan)
+    mean = np.full(a.size, np.nan)
+    moments = np.full((3, a.size), np.nan)
+    statuses = []
+    for i, (ai, wi) in enumerate(zip(a, exact)):
+        T = 2 * np.pi / wi
+        n = n_periods * spp
+        t = np.arange(n) * (T / spp)
+        traj = simulate(system, [ai, 0.0], n_periods * T, t_eval=t, rtol=rtol,
+                        atol=1e-13 * abs(ai))
+        statuses.append(traj.status)
+        if not traj.success:
+            continue
+        u = traj.x[0]
+        spec = amplitude_spectrum(traj.t, u, detrend=None)
+        mean[i] = u.mean()
+        moments[:, i] = u.mean(), (u * u).mean(), (u * u * u).mean()
+        H[:, i] = [spec.amplitude_at(k * wi) for k in range(n_harmonics + 1)]
+    return FreeOscillationHarmonics(amplitude=a, frequency=np.asarray(exact, dtype=float),
+                                    mean=mean, harmonics=H, moments=moments,
+                                    params=dict(omega0=w0, alpha2=a2, alpha3=a3),
+                                    statuses=tuple(statuses))

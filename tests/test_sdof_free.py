@@ -170,3 +170,65 @@ def test_comparison_queries_name_their_argument():
     with pytest.raises(ValueError, match="a_max"):
         cmp.max_error("LP1", a_max=0.01)
     assert "alpha3=1" in repr(cmp)
+
+
+# --- lecture 32: quadratic and cubic ------------------------------------------------------
+def test_quadratic_cubic_exact_frequency_matches_the_second_order_formula():
+    # omega = omega0 + (9 alpha3 omega0^2 - 10 alpha2^2) a^2 / (24 omega0^3) + c3 a^3,
+    # c3 = 2 alpha2 kappa / (3 omega0^2) (energy argument); symmetric average removes a^3
+    a = 0.01
+    for w0, a2, a3 in ((1.0, 0.5, 0.0), (2.0, 1.0, 0.6), (1.0, -0.4, -0.3)):
+        w = nv.compare_backbones([a, -a], alpha3=a3, alpha2=a2, omega0=w0, methods=("exact",)).exact
+        kappa = (9 * a3 * w0**2 - 10 * a2**2) / (24 * w0**3)
+        assert abs((w.mean() - w0) / a**2 - kappa) < 1e-4 * max(abs(kappa), 0.1)
+        assert abs((w[0] - w[1]) / (2 * a**3) - 2 * a2 * kappa / (3 * w0**2)) < 2e-3 * max(abs(kappa), 0.1)
+
+
+def test_quadratic_cubic_perturbation_orders():
+    a = np.geomspace(0.02, 0.1, 5)
+    cmp = nv.compare_backbones(a, alpha3=-0.1, alpha2=0.5,
+                               methods=("exact", "LP2", "LP3", "MS2", "HB1", "HB2", "HB"))
+    kappa = (9 * -0.1 - 10 * 0.25) / 24
+    assert np.allclose(cmp.frequency_of("LP2"), 1 + kappa * a**2, rtol=1e-14)
+    assert abs(cmp.error_exponent("LP2") - 3) < 0.1
+    assert abs(cmp.error_exponent("HB1") - 2) < 0.1
+    for m in ("LP3", "MS2", "HB2"):
+        assert abs(cmp.error_exponent(m) - 4) < 0.1
+    assert cmp.max_error("HB") < 1e-10
+
+
+def test_combination_residual_is_fourth_order():
+    a2 = 0.6
+    a = np.array([0.015, 0.02])
+    cmp = nv.compare_backbones(a, alpha3=10 * a2**2 / 9, alpha2=a2, methods=("exact", "LP2"))
+    assert np.all(cmp.frequency_of("LP2") == 1.0)
+    assert np.allclose((cmp.exact - 1) / a**4, 35 / 54 * a2**4, rtol=0.03)
+
+
+def test_simulated_drift_and_harmonics():
+    a2, a3 = 0.5, -0.1
+    amps = np.array([-0.3, 0.05, 0.3])
+    rec = nv.free_oscillation_harmonics(amps, alpha3=a3, alpha2=a2)
+    hb = nv.free_harmonic_balance(amps, alpha3=a3, alpha2=a2, n_harmonics=21)
+    assert rec.success
+    assert np.allclose(rec.mean, hb.mean, atol=1e-9, rtol=0)
+    assert np.allclose(rec.harmonics[:3], np.abs(hb.coefficients[:3]), atol=1e-9, rtol=0)
+    assert np.max(np.abs(rec.averaged_equation())) < 1e-9
+    mean, h2 = nv.well_escape(a3, a2).drift(0.05)
+    assert abs(rec.mean[1] / mean - 1) < 0.03 and abs(rec.harmonics[2][1] / h2 - 1) < 0.03
+
+
+@pytest.mark.parametrize("kwargs, name", [
+    (dict(n_periods=0), "n_periods"),
+    (dict(steps_per_period=3), "steps_per_period"),
+    (dict(steps_per_period=8, n_harmonics=4), "steps_per_period"),
+    (dict(n_harmonics=0), "n_harmonics"),
+])
+def test_harmonics_bad_input(kwargs, name):
+    with pytest.raises(ValueError, match=name):
+        nv.free_oscillation_harmonics([0.1], alpha3=0.0, alpha2=1.0, **kwargs)
+
+
+def test_harmonics_refuse_an_amplitude_outside_the_well():
+    with pytest.raises(ValueError, match="amplitude"):
+        nv.free_oscillation_harmonics([0.6], alpha3=0.0, alpha2=1.0)

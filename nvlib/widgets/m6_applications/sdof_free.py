@@ -8,7 +8,7 @@ from __future__ import annotations
 from ... import figures as _figures
 from ..core import Explorer
 
-__all__ = ["duffing_backbone_explorer"]
+__all__ = ["duffing_backbone_explorer", "quadratic_cubic_explorer"]
 
 
 def duffing_backbone_explorer(alpha=0.5, amplitude=0.8):
@@ -18,3 +18,13 @@ def duffing_backbone_explorer(alpha=0.5, amplitude=0.8):
     figure and the arguments).
     """
     return Explorer(_figures.duffing_backbone_figure(alpha=alpha, amplitude=amplitude))
+
+
+def quadratic_cubic_explorer(alpha2=0.5, alpha3=0.0, amplitude=0.6):
+    """Lecture 32 · 6.2: the asymmetric well, the backbone and the drift.
+
+    Sliders over :func:`nvlib.figures.quadratic_cubic_figure` (its docstring describes the
+    figure and the arguments).
+    """
+    return Explorer(_figures.quadratic_cubic_figure(alpha2=alpha2, alpha3=alpha3,
+                                                    amplitude=amplitude))
