@@ -25,6 +25,15 @@ __all__ = ["duffing_backbone_figure", "draw_duffing_backbone", "quadratic_cubic_
            "draw_quadratic_cubic"]
 
 
+@lru_cache(maxsize=64)
+def _duffing_backbones(alpha, omega0, a_max):
+    """Exact, LP1, LP2 and one-term backbones up to a_max or just below the saddle (cached)."""
+    from ...free_oscillations import compare_backbones, well_escape
+    top = min(a_max, 0.995 * well_escape(alpha, 0.0, omega0).max_amplitude[1])
+    grid = np.linspace(top / 60, top, 60)
+    return compare_backbones(grid, alpha, 0.0, omega0, methods=("exact", "LP1", "LP2", "HB1"))
+
+
 def draw_duffing_backbone(axes, alpha, amplitude, omega0=1.0, a_max=1.5):
     r"""Backbones, potential and time history of :math:`\ddot u + \omega_0^2u + \alpha u^3 = 0`.
 
@@ -43,16 +52,13 @@ def draw_duffing_backbone(axes, alpha, amplitude, omega0=1.0, a_max=1.5):
         ``"bounded"`` or the simulation's status (``"escaped"``).
     """
     from ...conservative import duffing_free_frequency, duffing_free_response
-    from ...free_oscillations import compare_backbones, well_escape
+    from ...free_oscillations import well_escape
     from matplotlib.ticker import FixedLocator, FormatStrFormatter, LinearLocator, NullLocator
     ax1, ax2, ax3 = axes
     alpha, a = float(alpha), float(amplitude)
     esc = well_escape(alpha, 0.0, omega0)
     a_s = esc.max_amplitude[1]
-    top = min(a_max, 0.995 * a_s)
-    grid = np.linspace(top / 60, top, 60)
-    cmp = compare_backbones(grid, alpha, 0.0, omega0, methods=("exact", "LP1", "LP2", "HB1"))
-    cmp.plot(ax=ax1)
+    _duffing_backbones(alpha, omega0, a_max).plot(ax=ax1)
     bounded = abs(a) < a_s
     if np.isfinite(a_s):
         ax1.axhline(a_s, color="tab:red", lw=0.8, ls=":")
