@@ -88,6 +88,10 @@ from .melnikov import (HomoclinicTangency, ManifoldSplitting, Melnikov, homoclin
                        two_well_melnikov_threshold)
 from .fractals import (BoxCounting, UncertaintyExponent, boundary_cells, box_counting_dimension,
                        uncertainty_exponent)
+from .conservative import duffing_free_response
+from .free_oscillations import (BACKBONE_METHODS, BackboneComparison, FreeHarmonicBalance,
+                                FreeOscillationHarmonics, WellEscape, compare_backbones,
+                                free_harmonic_balance, free_oscillation_harmonics, well_escape)
 from . import numerics
 
 
