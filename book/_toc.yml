@@ -53,12 +53,15 @@ parts:
   - caption: "Module 6 — Applications"
     chapters:
       - file: modules/m6-applications
+      - file: lectures/m6-applications/l31-conservative-cubic
+      - file: lectures/m6-applications/l32-conservative-quadratic-cubic
       - file: lectures/m6-applications/l35-primary-resonance
       - file: lectures/m6-applications/l36-nonresonant-hard-excitation
       - file: lectures/m6-applications/l37-self-sustained-oscillation-under-forcing
       - file: lectures/m6-applications/l38-mdof-nonlinear-normal-modes
       - file: lectures/m6-applications/l39-parametric-excitation
       - file: lectures/m6-applications/l40-sandwich-beam-parametric-instability
+      - file: lectures/m6-applications/l41-magnetoelastic-cantilever
       - file: lectures/m6-applications/l42-internal-resonance
   - caption: "Reference"
     chapters:
