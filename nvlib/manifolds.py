@@ -108,16 +108,25 @@ class SaddleManifolds(Result):
                 b.append(q[:, ok])
             segs.append((np.concatenate(a, 1), np.concatenate(b, 1)))
         (p1, q1), (p2, q2) = segs
-        count = 0
-        for i in range(0, p1.shape[1], 400):                 # chunks bound the memory
-            P, Q = p1[:, i:i + 400, None], q1[:, i:i + 400, None]
-            r, s = Q - P, q2[:, None, :] - p2[:, None, :]
-            den = r[0] * s[1] - r[1] * s[0]
-            w = p2[:, None, :] - P
-            with np.errstate(divide="ignore", invalid="ignore"):
-                t = (w[0] * s[1] - w[1] * s[0]) / den
-                v = (w[0] * r[1] - w[1] * r[0]) / den
-            count += int(np.count_nonzero((den != 0) & (t >= 0) & (t < 1) & (v >= 0) & (v < 1)))
+        if not p1.shape[1] or not p2.shape[1]:
+            return 0
+        # candidate pairs from a k-d tree of segment midpoints (two segments can only cross
+        # if their midpoints are closer than half their lengths summed), then the exact test
+        from scipy.spatial import cKDTree
+        m1, m2 = 0.5 * (p1 + q1), 0.5 * (p2 + q2)
+        l1, l2 = np.hypot(*(q1 - p1)), np.hypot(*(q2 - p2))
+        near = cKDTree(m2.T).query_ball_point(m1.T, r=0.5 * (l1 + l2.max()) + 1e-12)
+        i = np.repeat(np.arange(len(near)), [len(n) for n in near])
+        if not i.size:
+            return 0
+        j = np.concatenate([np.asarray(n, dtype=int) for n in near])
+        r, d = q1[:, i] - p1[:, i], q2[:, j] - p2[:, j]
+        w = p2[:, j] - p1[:, i]
+        den = r[0] * d[1] - r[1] * d[0]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = (w[0] * d[1] - w[1] * d[0]) / den
+            v = (w[0] * r[1] - w[1] * r[0]) / den
+        count = int(np.count_nonzero((den != 0) & (t >= 0) & (t < 1) & (v >= 0) & (v < 1)))
         return count
 
     def _exclusion(self, exclude):
