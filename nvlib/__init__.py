@@ -61,6 +61,8 @@ from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, Cu
                           DuffingSlowFlow, EigenvalueCrossing, EigenvaluePath, FoldCurve, Hopf,
                           ImperfectPitchfork, Pitchfork, SaddleNode, Transcritical,
                           bifurcation_normal_form, continue_folds, eigenvalue_path)
+from .identification import (DAMPING_LAWS, DampingIdentification, DecayFit, decay_peaks,
+                             identify_damping)
 from . import numerics
 
 

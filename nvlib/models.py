@@ -820,3 +820,70 @@ class DecayLawOscillator(Model):
         u_, v_ = x
         return (v_, -u_ + p.eps * (-2.0 * p.kv * v_ - p.kq * v_ * np.abs(v_)
                                    - p.kc * np.sign(v_) + p.kp * (1.0 - u_ * u_) * v_))
+
+    def _single_law(self):
+        p = self.p
+        active = [name for name in ("kv", "kq", "kc") if getattr(p, name) != 0.0]
+        if len(active) != 1 or p.kp != 0.0 or p.eps == 0.0:
+            raise ValueError("a closed-form decay law needs exactly one of `kv`, `kq`, `kc` "
+                             f"non-zero, `kp` = 0 and `eps` > 0; got kv={p.kv:g}, kq={p.kq:g}, "
+                             f"kc={p.kc:g}, kp={p.kp:g}, eps={p.eps:g}.")
+        return active[0]
+
+    def averaged_amplitude(self, t, a0):
+        """Amplitude a(t) of first-order averaging for the one active damping law.
+
+        da/dt = -eps kv a (viscous: a0 exp(-eps kv t)), -4 eps kq a^2 / (3 pi) (quadratic:
+        a0 / (1 + 4 eps kq a0 t / (3 pi))) or -2 eps kc / pi (Coulomb: a0 - 2 eps kc t / pi,
+        clipped at 0).  Exactly one of ``kv``, ``kq``, ``kc`` must be non-zero and kp = 0.
+
+        Parameters
+        ----------
+        t : array_like
+            Times >= 0 (the oscillator's time unit, omega0 = 1).
+        a0 : float
+            Initial amplitude > 0.
+
+        Examples
+        --------
+        >>> round(float(DecayLawOscillator(eps=0.1, kv=0, kc=1).averaged_amplitude(5.0, 1.0)), 6)
+        0.681690
+        """
+        from ._validation import check_real
+        law = self._single_law()
+        a0 = check_real("a0", a0, 0.0, low_open=True)
+        t = np.asarray(t, dtype=float)
+        if np.any(~np.isfinite(t)) or np.any(t < 0):
+            raise ValueError("`t` must be finite times >= 0.")
+        p = self.p
+        if law == "kv":
+            return a0 * np.exp(-p.eps * p.kv * t)
+        if law == "kq":
+            return a0 / (1.0 + 4.0 * p.eps * p.kq * a0 * t / (3.0 * math.pi))
+        return np.maximum(a0 - 2.0 * p.eps * p.kc * t / math.pi, 0.0)
+
+    def coulomb_sticking(self, a0, static_friction=None):
+        """Exact Coulomb decay released from rest at u = a0: when and where the mass sticks.
+
+        With kv = kq = kp = 0 each half-cycle lasts pi and lowers the turning-point
+        amplitude by 2 eps kc (4F/k per cycle); the mass sticks at the first turning point
+        inside the dead band abs(u) <= F_s/k, F_s = ``static_friction`` (default the
+        kinetic level eps kc).  Returns ``(n_half, t_stuck, u_stuck)``: the number of half
+        cycles, n = ceil((a0 - F_s) / (2 eps kc)) (0 when abs(a0) <= F_s), the time
+        n pi and the position (-1)^n (a0 - 2 n eps kc).
+
+        Examples
+        --------
+        >>> DecayLawOscillator(eps=0.1, kv=0, kc=1).coulomb_sticking(1.0)
+        (5, 15.707963267948966, -0.0)
+        """
+        from ._validation import check_real
+        if self._single_law() != "kc":
+            raise ValueError("`coulomb_sticking` needs Coulomb friction alone (kv = kq = 0, kc > 0).")
+        a0 = check_real("a0", a0)
+        kin = self.p.eps * self.p.kc
+        fs = kin if static_friction is None else check_real("static_friction", static_friction, kin)
+        a = abs(a0)
+        n = 0 if a <= fs else int(math.ceil((a - fs) / (2.0 * kin) - 1e-12))
+        u = math.copysign(1.0, a0) * (-1.0) ** n * (a - 2.0 * n * kin)
+        return n, n * math.pi, u

@@ -38,6 +38,9 @@ class Trajectory(Result):
         Human-readable reason.
     t_events : list of ndarray or None
         Times of user events, as in ``solve_ivp``.
+    t_stuck : float
+        With ``static_friction``: the time in s at which the mass stuck for good
+        (``status="stuck"``); NaN otherwise.
     """
 
     t: np.ndarray
@@ -50,6 +53,7 @@ class Trajectory(Result):
     t_events: list | None = None
     nfev: int = 0
     extras: dict = field(default_factory=dict)
+    t_stuck: float = float("nan")
 
     def __getitem__(self, name):
         return self.x[self.system.state_index(name)]
@@ -114,8 +118,8 @@ class _Stop(Exception):
 
 def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
              rtol=1e-9, atol=1e-12, max_step=np.inf, max_amplitude=1e6, events=None,
-             max_nfev=MAX_NFEV):
-    """Integrate ``system`` from ``x0`` over ``t_span`` with :func:`scipy.integrate.solve_ivp`.
+             max_nfev=MAX_NFEV, static_friction=None, velocity=-1):
+    r"""Integrate ``system`` from ``x0`` over ``t_span`` with :func:`scipy.integrate.solve_ivp`.
 
     Parameters
     ----------
@@ -143,13 +147,31 @@ def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
         more (a horizon of 1e9 periods, a stiff system on an explicit method) stops with
         ``status="work_limit"`` and a message saying how to raise it, instead of running
         for hours.
+    static_friction : float, optional
+        Dry friction with *sticking* (lecture 33): the static (breakaway) friction force
+        per unit mass, >= 0, in the unit of the acceleration d(velocity)/dt.  The
+        friction law itself stays in the rule, written with ``sign(v)`` (kinetic
+        friction), so that the rule at ``v = 0`` is the applied force alone (sign(0) = 0).
+        The integration then runs from one velocity reversal to the next; at each
+        reversal the applied force a = f_v(t, x; v = 0) is compared with the static
+        friction, and for ``|a| <= static_friction`` the mass *sticks*: it stays at rest
+        at that position, instead of chattering about v = 0 as the plain rule does.  For an
+        autonomous system it stays for good (``status="stuck"``, ``t_stuck``); a
+        time-dependent force breaks it free where ``|a|`` exceeds the static friction
+        again (stick-slip; the sticking and slipping times are in
+        ``extras["t_stick"]``, ``extras["t_slip"]``).  Coulomb's law x'' + x + F sign(x')
+        = 0 sticks at the first turning point inside the dead band
+        :math:`|x| \le F_s/k`.
+    velocity : int or str
+        With ``static_friction``: the velocity state (index or name; default the last).
 
     Returns
     -------
     Trajectory
         ``status`` is ``"completed"``, ``"event"``, ``"escaped"``, ``"non_finite"`` (the
         rule returned NaN or inf: the samples up to the last finite state are kept),
-        ``"work_limit"`` or ``"failed"`` (the solver gave up).
+        ``"work_limit"``, ``"failed"`` (the solver gave up) or, with ``static_friction``,
+        ``"stuck"`` (``t_stuck`` the time it stuck, NaN otherwise).
 
     Raises
     ------
@@ -164,7 +186,21 @@ def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
     >>> traj = nv.simulate(nv.LinearSDOF(m=1, c=0.2, k=4), [1.0, 0.0], 10.0)
     >>> traj.status, traj.x.shape
     ('completed', (2, 2001))
+
+    Coulomb friction of force 0.1 on a unit spring, released from 1: the amplitude drops by
+    0.2 a half-cycle of length pi and the mass sticks at the fifth reversal.
+
+    >>> coulomb = nv.DecayLawOscillator(eps=0.1, kv=0.0, kc=1.0)
+    >>> traj = nv.simulate(coulomb, [1.0, 0.0], 30.0, static_friction=0.1)
+    >>> traj.status, round(traj.t_stuck, 6), round(float(traj.final_state[0]), 9)
+    ('stuck', 15.707963, -0.0)
     """
+    if static_friction is not None:
+        return _simulate_with_sticking(system, x0, t_span, static_friction, velocity,
+                                       t_eval=t_eval, n_points=n_points, method=method,
+                                       rtol=rtol, atol=atol, max_step=max_step,
+                                       max_amplitude=max_amplitude, events=events,
+                                       max_nfev=max_nfev)
     x0 = system.check_state(x0)
     t0, tf = check_t_span(t_span)
     rtol = check_real("rtol", rtol, 0, low_open=True)
@@ -275,6 +311,115 @@ def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
     return Trajectory(t=t, x=x, states=system.states, system=system, success=success,
                       status=status, message=message, t_events=t_events, nfev=sol.nfev,
                       extras=extras)
+
+
+def _simulate_with_sticking(system, x0, t_span, static_friction, velocity, *, t_eval, n_points,
+                            method, rtol, atol, max_step, max_amplitude, events, max_nfev):
+    """:func:`simulate` from one velocity reversal to the next, sticking where static
+    friction holds (see ``static_friction`` there)."""
+    static_friction = check_real("static_friction", static_friction, 0.0)
+    if events is not None:
+        raise ValueError("`events` cannot be combined with `static_friction` (the reversals "
+                         "are the events); pass events=None.")
+    if isinstance(velocity, (bool, np.bool_)):
+        raise ValueError(f"`velocity` must be a state index or name, got {velocity!r}.")
+    if isinstance(velocity, (int, np.integer)) and -system.n_states <= int(velocity) < system.n_states:
+        iv = int(velocity) % system.n_states
+    elif isinstance(velocity, str) and velocity in system.states:
+        iv = system.states.index(velocity)
+    else:
+        raise ValueError(f"`velocity` must be a state index -{system.n_states} .. "
+                         f"{system.n_states - 1} or one of the names {', '.join(system.states)}, "
+                         f"got {velocity!r}.")
+    x = system.check_state(x0).astype(float)
+    t0, tf = check_t_span(t_span)
+    if tf <= t0:
+        raise ValueError("`t_span` must run forward, t0 < tf, with `static_friction`.")
+    if t_eval is None:
+        grid = np.linspace(t0, tf, check_int("n_points", n_points, 2, MAX_SAMPLES))
+    else:
+        grid = check_array("t_eval", t_eval, ndim=1)
+    rule, p = system.rule, system.p
+    tiny = 1e-10 * max(1.0, float(np.max(np.abs(x))))
+
+    def applied(t, y):                            # the force at rest: f_v with v = 0
+        y = np.array(y, dtype=float)
+        y[iv] = 0.0
+        return float(rule(t, y, p)[iv]), y
+
+    ts, xs = [np.array([t0])], [x[:, None]]
+    t_stick, t_slip = [], []
+    status, message, success, nfev = "completed", "The integration reached the end of t_span.", True, 0
+    t_stuck = float("nan")
+    state, direction = "moving", None
+    if abs(x[iv]) <= tiny and abs(applied(t0, x)[0]) <= static_friction:
+        state = "stuck"
+    while t0 < tf:
+        if state == "stuck":
+            a, y = applied(t0, x)
+            if ts[-1][-1] < t0:                   # the sticking point itself
+                ts.append(np.array([t0]))
+                xs.append(y[:, None])
+            t_stick.append(t0)
+            later = grid[(grid > t0) & (grid <= tf)]
+            # breakaway: the first sample where the applied force exceeds static friction
+            forces = np.array([applied(tk, y)[0] for tk in later]) if later.size else later
+            free = np.flatnonzero(np.abs(forces) > static_friction)
+            if free.size == 0:
+                ts.append(later)
+                xs.append(np.repeat(y[:, None], later.size, axis=1))
+                status, t_stuck = "stuck", t0
+                message = (f"The mass stuck at t = {t0:.6g} s in the state "
+                           f"{np.array2string(y, precision=6)}: the applied force {a:.6g} is "
+                           f"within the static friction {static_friction:g}.")
+                break
+            from scipy.optimize import brentq
+            k = free[0]
+            lo = t0 if k == 0 else later[k - 1]
+            t_free = brentq(lambda tt: abs(applied(tt, y)[0]) - static_friction, lo, later[k],
+                            xtol=1e-12)
+            held = later[later < t_free]
+            ts.append(held)
+            xs.append(np.repeat(y[:, None], held.size, axis=1))
+            t_slip.append(t_free)
+            t0, x, state, direction = t_free, y, "moving", None
+        if direction is None:
+            a0 = float(rule(t0, x, p)[iv])
+            direction = np.sign(x[iv]) if abs(x[iv]) > tiny else np.sign(a0)
+        s = direction
+        if s == 0:                                # at rest with no force: nothing moves
+            state = "stuck"
+            continue
+
+        def reversal(t, y, s=s):
+            return float(y[iv]) - s * tiny
+        reversal.terminal, reversal.direction = True, -s
+        seg = simulate(system, x, (t0, tf), t_eval=grid[(grid > t0) & (grid <= tf)],
+                       method=method, rtol=rtol, atol=atol, max_step=max_step,
+                       max_amplitude=max_amplitude, events=[reversal], max_nfev=max_nfev)
+        nfev += seg.nfev
+        ts.append(seg.t)
+        xs.append(seg.x)
+        if seg.status != "event":
+            status, message, success = seg.status, seg.message, seg.success
+            break
+        te = float(seg.t_events[0][0])
+        ye = np.asarray(seg.extras["y_events"][0][0], dtype=float)
+        if te <= t0:
+            status, success = "failed", False
+            message = f"No progress past the velocity reversal at t = {te:.6g} s."
+            break
+        if abs(applied(te, ye)[0]) <= static_friction:
+            t0, x, state = te, applied(te, ye)[1], "stuck"
+        else:                                     # the next half-cycle runs the other way
+            t0, x, direction = te, ye, -s
+    t = np.concatenate(ts)
+    X = np.concatenate(xs, axis=1)
+    return Trajectory(t=t, x=X, states=system.states, system=system, success=success,
+                      status=status, message=message, t_events=None, nfev=nfev,
+                      extras={"t_stick": np.array(t_stick), "t_slip": np.array(t_slip),
+                              "static_friction": static_friction},
+                      t_stuck=t_stuck)
 
 
 @dataclass(frozen=True, repr=False)
