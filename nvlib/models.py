@@ -847,7 +847,7 @@ class DecayLawOscillator(Model):
         Examples
         --------
         >>> round(float(DecayLawOscillator(eps=0.1, kv=0, kc=1).averaged_amplitude(5.0, 1.0)), 6)
-        0.681690
+        0.68169
         """
         from ._validation import check_real
         law = self._single_law()
