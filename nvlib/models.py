@@ -862,6 +862,57 @@ class DecayLawOscillator(Model):
             return a0 / (1.0 + 4.0 * p.eps * p.kq * a0 * t / (3.0 * math.pi))
         return np.maximum(a0 - 2.0 * p.eps * p.kc * t / math.pi, 0.0)
 
+    def free_decay(self, t, a0, static_friction=None):
+        """The free decay u(t) released from rest at u = a0, for the one active damping law.
+
+        Exact closed forms where they exist: viscous, u = a0 e^(-z t) (cos wd t + z/wd sin
+        wd t) with z = eps kv < 1, wd = sqrt(1 - z^2); Coulomb, half-cycles of cosines
+        about the centres +-eps kc, u = c_n + (p_n - c_n) cos(t - n pi), p_n = (-1)^n (a0 -
+        2 n eps kc), c_n = sign(p_n) eps kc, until the mass sticks (see
+        :meth:`coulomb_sticking`).  Quadratic damping has none: it is integrated by
+        :func:`nvlib.simulate` (rtol 1e-10).
+
+        Parameters
+        ----------
+        t : array_like, shape (n,)
+            Increasing times >= 0.
+        a0 : float
+            Initial displacement (released with u' = 0).
+        static_friction : float, optional
+            Coulomb only: the static level (>= eps kc; default eps kc).
+
+        Examples
+        --------
+        >>> m = DecayLawOscillator(eps=0.1, kv=0, kc=1)
+        >>> [round(float(u), 6) for u in m.free_decay([0.0, math.pi, 20.0], 1.0)]
+        [1.0, -0.8, -0.0]
+        """
+        from ._validation import check_array, check_real
+        law = self._single_law()
+        a0 = check_real("a0", a0)
+        t = check_array("t", t, ndim=1)
+        if np.any(t < 0) or np.any(np.diff(t) < 0):
+            raise ValueError("`t` must be increasing times >= 0.")
+        p = self.p
+        if law == "kv":
+            z = p.eps * p.kv
+            if z >= 1:
+                raise ValueError(f"`kv` eps = {z:g} must be < 1 (underdamped) for free_decay.")
+            wd = math.sqrt(1.0 - z * z)
+            return a0 * np.exp(-z * t) * (np.cos(wd * t) + z / wd * np.sin(wd * t))
+        if law == "kc":
+            n_stick, _, u_stick = self.coulomb_sticking(a0, static_friction)
+            kin = p.eps * p.kc
+            n = np.minimum(np.floor(t / math.pi), n_stick).astype(int)
+            pn = math.copysign(1.0, a0) * (-1.0) ** n * (abs(a0) - 2.0 * n * kin)
+            cn = np.sign(pn) * kin
+            u = cn + (pn - cn) * np.cos(t - n * math.pi)
+            return np.where(t >= n_stick * math.pi, u_stick, u)
+        from .simulate import simulate
+        tr = simulate(self, [a0, 0.0], (0.0, float(t[-1])) if t[-1] > 0 else 1e-9,
+                      t_eval=t, rtol=1e-10, atol=1e-12)
+        return tr.x[0]
+
     def coulomb_sticking(self, a0, static_friction=None):
         """Exact Coulomb decay released from rest at u = a0: when and where the mass sticks.
 

@@ -159,7 +159,9 @@ def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
         autonomous system it stays for good (``status="stuck"``, ``t_stuck``); a
         time-dependent force breaks it free where ``|a|`` exceeds the static friction
         again (stick-slip; the sticking and slipping times are in
-        ``extras["t_stick"]``, ``extras["t_slip"]``).  Coulomb's law x'' + x + F sign(x')
+        ``extras["t_stick"]``, ``extras["t_slip"]``; the velocity reversals -- the
+        turning points -- in ``extras["t_reversal"]`` and ``extras["x_reversal"]``, the
+        latter of shape (n_states, n_reversals)).  Coulomb's law x'' + x + F sign(x')
         = 0 sticks at the first turning point inside the dead band
         :math:`|x| \le F_s/k`.
     velocity : int or str
@@ -347,8 +349,9 @@ def _simulate_with_sticking(system, x0, t_span, static_friction, velocity, *, t_
         y[iv] = 0.0
         return float(rule(t, y, p)[iv]), y
 
-    ts, xs = [np.array([t0])], [x[:, None]]
-    t_stick, t_slip = [], []
+    first = grid[np.abs(grid - t0) <= 1e-12 * max(1.0, abs(t0))][:1]  # samples: the grid only
+    ts, xs = [first], [np.repeat(x[:, None], first.size, axis=1)]
+    t_stick, t_slip, t_rev, x_rev = [], [], [], []
     status, message, success, nfev = "completed", "The integration reached the end of t_span.", True, 0
     t_stuck = float("nan")
     state, direction = "moving", None
@@ -357,9 +360,6 @@ def _simulate_with_sticking(system, x0, t_span, static_friction, velocity, *, t_
     while t0 < tf:
         if state == "stuck":
             a, y = applied(t0, x)
-            if ts[-1][-1] < t0:                   # the sticking point itself
-                ts.append(np.array([t0]))
-                xs.append(y[:, None])
             t_stick.append(t0)
             later = grid[(grid > t0) & (grid <= tf)]
             # breakaway: the first sample where the applied force exceeds static friction
@@ -409,6 +409,8 @@ def _simulate_with_sticking(system, x0, t_span, static_friction, velocity, *, t_
             status, success = "failed", False
             message = f"No progress past the velocity reversal at t = {te:.6g} s."
             break
+        t_rev.append(te)
+        x_rev.append(applied(te, ye)[1])
         if abs(applied(te, ye)[0]) <= static_friction:
             t0, x, state = te, applied(te, ye)[1], "stuck"
         else:                                     # the next half-cycle runs the other way
@@ -418,6 +420,8 @@ def _simulate_with_sticking(system, x0, t_span, static_friction, velocity, *, t_
     return Trajectory(t=t, x=X, states=system.states, system=system, success=success,
                       status=status, message=message, t_events=None, nfev=nfev,
                       extras={"t_stick": np.array(t_stick), "t_slip": np.array(t_slip),
+                              "t_reversal": np.array(t_rev),
+                              "x_reversal": np.array(x_rev).reshape(-1, system.n_states).T,
                               "static_friction": static_friction},
                       t_stuck=t_stuck)
 

@@ -1,5 +1,7 @@
 """Explorer test arguments of nvlib.widgets.m6_applications.damping (see __init__)."""
 import nvlib as nv  # noqa: F401
 
-EXPLORERS = {}
-FIGURE_ARGS = {}
+EXPLORERS = {
+    "damping_decay": lambda w: w.damping_decay_explorer(t_end=40.0, n_points=2001),
+}
+FIGURE_ARGS = {"damping_decay": "t_end=40.0, n_points=2001"}
