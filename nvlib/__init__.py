@@ -63,6 +63,8 @@ from .bifurcation import (NORMAL_FORMS, BifurcationDiagram, ClosedFormBranch, Cu
                           bifurcation_normal_form, continue_folds, eigenvalue_path)
 from .identification import (DAMPING_LAWS, DampingIdentification, DecayFit, decay_peaks,
                              identify_damping)
+from .self_excited import AIRY_ALPHA, froude_amplitude, relaxation_period
+from .models import FroudePendulum
 from . import numerics
 
 

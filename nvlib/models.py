@@ -938,3 +938,37 @@ class DecayLawOscillator(Model):
         n = 0 if a <= fs else int(math.ceil((a - fs) / (2.0 * kin) - 1e-12))
         u = math.copysign(1.0, a0) * (-1.0) ** n * (a - 2.0 * n * kin)
         return n, n * math.pi, u
+
+
+# --- Lecture 34: negative damping ---
+class FroudePendulum(Model):
+    """Pendulum with negative linear and positive quadratic damping (a Froude pendulum).
+
+    theta'' - eps (1 - gamma abs(theta')) theta' + omega0^2 sin(theta) = 0: energy is fed
+    in at small angular velocity (Froude's pendulum on a rotating shaft, friction falling
+    with the sliding speed) and taken out by the quadratic term at large velocity, so the
+    motion settles on a limit cycle.  First-order averaging on the linear orbit gives the
+    amplitude 3 pi / (8 gamma omega0); the energy balance on the exact pendulum orbit
+    corrects it for large swings (:func:`nvlib.froude_amplitude`).  States ``theta``
+    (rad), ``omega`` (rad/s).
+
+    Examples
+    --------
+    >>> FroudePendulum(eps=0.1, gamma=2.0).rhs(0.0, [0.0, 0.5])
+    array([0.5, 0. ])
+    """
+
+    states = ("theta", "omega")
+    parameters = (
+        Param("omega0", 1.0, **_POS, unit="rad/s", doc="small-amplitude frequency"),
+        Param("eps", 0.1, **_NONNEG, doc="strength of the negative linear damping"),
+        Param("gamma", 2.0, **_NONNEG, unit="s/rad", doc="quadratic damping / linear"),
+    )
+
+    @staticmethod
+    def rule(t, x, p):
+        th, om = x
+        return (om, p.eps * (1.0 - p.gamma * np.abs(om)) * om - p.omega0 * p.omega0 * np.sin(th))
+
+
+__all__ += ["FroudePendulum"]

@@ -132,3 +132,15 @@ def test_averaged_amplitude_closed_forms():
         1 / (1 + 4 / (3 * math.pi)))
     assert nv.DecayLawOscillator(eps=0.1, kv=0, kc=1.0).averaged_amplitude(t, 1.0)[1] == pytest.approx(
         1 - 2 / math.pi)
+
+
+def test_free_decay_closed_forms_against_simulation():
+    t = np.linspace(0.0, 30.0, 1501)
+    m = nv.DecayLawOscillator(eps=EPS, kv=0.0, kc=1.0)
+    tr = nv.simulate(m, [0.93, 0.0], 30.0, t_eval=t, static_friction=0.08)
+    assert np.max(np.abs(m.free_decay(t, 0.93, 0.08) - tr.x[0])) < 1e-7
+    rev = tr.extras["t_reversal"]
+    np.testing.assert_allclose(rev, math.pi * np.arange(1, rev.size + 1), atol=1e-7)
+    v = nv.DecayLawOscillator(eps=EPS, kv=1.0)
+    tr = nv.simulate(v, [1.0, 0.0], 30.0, t_eval=t, rtol=1e-11, atol=1e-13)
+    assert np.max(np.abs(v.free_decay(t, 1.0) - tr.x[0])) < 1e-8

@@ -8,7 +8,7 @@ from __future__ import annotations
 from ... import figures as _figures
 from ..core import Explorer
 
-__all__ = ["damping_decay_explorer"]
+__all__ = ["damping_decay_explorer", "relaxation_explorer"]
 
 
 def damping_decay_explorer(law="viscous", eps=0.05, noise=0.01, seed=3, t_end=60.0,
@@ -20,3 +20,12 @@ def damping_decay_explorer(law="viscous", eps=0.05, noise=0.01, seed=3, t_end=60
     """
     return Explorer(_figures.damping_decay_figure(law=law, eps=eps, noise=noise, seed=seed,
                                                   t_end=t_end, n_points=n_points))
+
+
+def relaxation_explorer(eps=5.0, eps_max=20.0, n_eps=30):
+    """Lecture 34 · 6.4: the van der Pol cycle from harmonic to relaxation oscillations.
+
+    A slider over :func:`nvlib.figures.relaxation_figure` (its docstring describes the
+    figure and the arguments).
+    """
+    return Explorer(_figures.relaxation_figure(eps=eps, eps_max=eps_max, n_eps=n_eps))
