@@ -76,7 +76,7 @@ def draw_damping_decay(axes, records, t, noise_unit, law, eps, noise):
     return res
 
 
-def damping_decay_figure(law="viscous", eps=0.05, noise=0.01, seed=3, t_end=60.0,
+def damping_decay_figure(law="viscous", eps=0.05, noise=0.01, seed=3, t_span=60.0,
                          n_points=3001):
     """Lecture 33 · 6.3: a free-decay record, its averaged envelope and the identified law.
 
@@ -89,7 +89,7 @@ def damping_decay_figure(law="viscous", eps=0.05, noise=0.01, seed=3, t_end=60.0
     (steps of 0.01; every record is precomputed when the figure is built), noise in
     [0, 0.05].
     """
-    t = np.linspace(0.0, float(t_end), int(n_points))
+    t = np.linspace(0.0, float(t_span), int(n_points))
     grid = np.round(np.arange(0.01, 0.1001, 0.01), 2)
     records = {(name, float(e)): decay_record(name, float(e), t)
                for name in ("viscous", "coulomb") for e in grid}
@@ -97,7 +97,7 @@ def damping_decay_figure(law="viscous", eps=0.05, noise=0.01, seed=3, t_end=60.0
     # (RK4 at the sample step 0.02: error ~2e-8)
     from ...ensemble import integrate_ensemble
     quad = DecayLawOscillator(eps=0.05, kv=0.0, kq=1.0)
-    run = integrate_ensemble(quad, np.tile([[1.0], [0.0]], grid.size), (0.0, float(t_end)),
+    run = integrate_ensemble(quad, np.tile([[1.0], [0.0]], grid.size), (0.0, float(t_span)),
                              t[1] - t[0], sample_every=1, params={"eps": grid})
     xq = np.asarray(run.x)
     xq = xq[0] if xq.shape[0] == 2 else xq[:, 0]          # (n_samples, members)
@@ -116,24 +116,24 @@ def damping_decay_figure(law="viscous", eps=0.05, noise=0.01, seed=3, t_end=60.0
                   lecture="Lecture 33 · 6.3")
 
 
-def relaxation_cycles(eps_values, t_end=150.0, dt=0.008, t_transient=None):
+def relaxation_cycles(eps_values, t_span=150.0, dt=0.008, t_transient=None):
     """Van der Pol cycles for many eps at once (one compiled RK4 ensemble run from (2, 0)).
 
     Returns ``(t, x, periods)``: sample times (every 4 steps), states of shape
     (2, n_samples, n_eps) and the periods from the mean spacing of the sampled maxima of x
-    after ``t_transient`` (default t_end / 3), NaN with fewer than two maxima.
+    after ``t_transient`` (default t_span / 3), NaN with fewer than two maxima.
     """
     from ...ensemble import integrate_ensemble
     from ...models import VanDerPol
     from ...simulate import sampled_maxima
     eps_values = np.asarray(eps_values, dtype=float)
     run = integrate_ensemble(VanDerPol(eps=1.0), np.tile([[2.0], [0.0]], eps_values.size),
-                             float(t_end), dt, sample_every=4, params={"eps": eps_values})
+                             float(t_span), dt, sample_every=4, params={"eps": eps_values})
     t = np.asarray(run.t, dtype=float)
     x = np.asarray(run.x, dtype=float)
     if x.shape[:2] != (2, t.size):
         x = np.moveaxis(x, 0, 1)
-    t_tr = t_end / 3 if t_transient is None else t_transient
+    t_tr = t_span / 3 if t_transient is None else t_transient
     periods = np.full(eps_values.size, np.nan)
     late = t > t_tr
     for k in range(eps_values.size):
@@ -192,7 +192,7 @@ def relaxation_figure(eps=5.0, eps_max=20.0, n_eps=30):
     """
     eps_grid = np.geomspace(0.1, float(eps_max), int(n_eps))
     # three periods of the slowest cycle (T < 1.614 eps + 8), the first one discarded
-    t, x, periods = relaxation_cycles(eps_grid, t_end=max(40.0, 3.2 * (1.614 * eps_max + 8)))
+    t, x, periods = relaxation_cycles(eps_grid, t_span=max(40.0, 3.2 * (1.614 * eps_max + 8)))
     controls = {"eps": Slider("ε", eps, 0.1, float(eps_max), 0.1, readout_format=".3g")}
 
     def draw(axes, eps):

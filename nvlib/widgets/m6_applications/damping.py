@@ -11,7 +11,7 @@ from ..core import Explorer
 __all__ = ["damping_decay_explorer", "relaxation_explorer"]
 
 
-def damping_decay_explorer(law="viscous", eps=0.05, noise=0.01, seed=3, t_end=60.0,
+def damping_decay_explorer(law="viscous", eps=0.05, noise=0.01, seed=3, t_span=60.0,
                            n_points=3001):
     """Lecture 33 · 6.3: a free-decay record, its averaged envelope and the identified law.
 
@@ -19,7 +19,7 @@ def damping_decay_explorer(law="viscous", eps=0.05, noise=0.01, seed=3, t_end=60
     figure and the arguments).
     """
     return Explorer(_figures.damping_decay_figure(law=law, eps=eps, noise=noise, seed=seed,
-                                                  t_end=t_end, n_points=n_points))
+                                                  t_span=t_span, n_points=n_points))
 
 
 def relaxation_explorer(eps=5.0, eps_max=20.0, n_eps=30):
