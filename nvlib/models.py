@@ -799,6 +799,10 @@ class DecayLawOscillator(Model):
     2 / sqrt(1 + (4/a0^2 - 1) exp(-eps t)).  Coulomb friction alone is solvable exactly:
     each half-cycle lasts pi and lowers the turning-point amplitude by 2 eps kc (4F/k per
     cycle); the motion sticks at the first turning point with abs(u) <= eps kc (F/k).
+    Lecture 33: :meth:`averaged_amplitude` (the three laws of averaging),
+    :meth:`free_decay` (exact viscous and Coulomb records), :meth:`coulomb_sticking` (when
+    and where dry friction sticks, with a static level F_s >= F); simulate dry friction
+    with sticking by ``nv.simulate(..., static_friction=F_s)``.
 
     Examples
     --------

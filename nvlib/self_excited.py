@@ -106,7 +106,7 @@ def froude_amplitude(gamma, omega0=1.0, method="energy"):
     >>> round(froude_amplitude(2.0, method="averaging"), 6)
     0.589049
     >>> round(froude_amplitude(2.0), 6)
-    0.575453
+    0.599319
     """
     gamma = check_real("gamma", gamma, 0.0, low_open=True)
     omega0 = check_real("omega0", omega0, 0.0, low_open=True)

@@ -189,13 +189,13 @@ def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
     >>> traj.status, traj.x.shape
     ('completed', (2, 2001))
 
-    Coulomb friction of force 0.1 on a unit spring, released from 1: the amplitude drops by
-    0.2 a half-cycle of length pi and the mass sticks at the fifth reversal.
+    Coulomb friction of force 0.1 on a unit spring, released from 1.03: the amplitude drops
+    by 0.2 a half-cycle of length pi and the mass sticks at the fifth reversal, at -0.03.
 
     >>> coulomb = nv.DecayLawOscillator(eps=0.1, kv=0.0, kc=1.0)
-    >>> traj = nv.simulate(coulomb, [1.0, 0.0], 30.0, static_friction=0.1)
+    >>> traj = nv.simulate(coulomb, [1.03, 0.0], 30.0, static_friction=0.1)
     >>> traj.status, round(traj.t_stuck, 6), round(float(traj.final_state[0]), 9)
-    ('stuck', 15.707963, -0.0)
+    ('stuck', 15.707963, -0.03)
     """
     if static_friction is not None:
         return _simulate_with_sticking(system, x0, t_span, static_friction, velocity,

@@ -144,3 +144,15 @@ def test_free_decay_closed_forms_against_simulation():
     v = nv.DecayLawOscillator(eps=EPS, kv=1.0)
     tr = nv.simulate(v, [1.0, 0.0], 30.0, t_eval=t, rtol=1e-11, atol=1e-13)
     assert np.max(np.abs(v.free_decay(t, 1.0) - tr.x[0])) < 1e-8
+
+
+def test_identify_damping_of_a_stuck_trajectory_and_the_peaks():
+    m = nv.DecayLawOscillator(eps=EPS, kv=0.0, kc=1.0)
+    tr = nv.simulate(m, [1.0, 0.0], 60.0, n_points=3001, static_friction=EPS)
+    res = nv.identify_damping(tr, observe="u")
+    assert res.law == "coulomb" and res.coefficient == pytest.approx(EPS, rel=2e-3)
+    tp, ap, omega = nv.decay_peaks(tr)
+    # exact Coulomb turning points: a_n = 1 - 2 n eps at t_n = n pi (while above the noise cut)
+    n = np.round(tp / math.pi)
+    np.testing.assert_allclose(ap, 1 - 2 * EPS * n, atol=2e-3)
+    assert omega == pytest.approx(1.0, abs=2e-3)
