@@ -92,6 +92,10 @@ from .conservative import duffing_free_response
 from .free_oscillations import (BACKBONE_METHODS, BackboneComparison, FreeHarmonicBalance,
                                 FreeOscillationHarmonics, WellEscape, compare_backbones,
                                 free_harmonic_balance, free_oscillation_harmonics, well_escape)
+from .identification import (DAMPING_LAWS, DampingIdentification, DecayFit, decay_peaks,
+                             identify_damping)
+from .self_excited import AIRY_ALPHA, froude_amplitude, relaxation_period
+from .models import FroudePendulum
 from . import numerics
 
 

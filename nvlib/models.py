@@ -24,7 +24,7 @@ __all__ = [
     "Duffing", "QuadraticCubicOscillator", "WeaklyForcedDuffing", "StronglyForcedDuffing",
     "MultiFrequencyDuffing", "Rayleigh", "VanDerPol", "Hill", "Mathieu", "DuffingMathieu", "Lorenz",
     "HopfLienard", "WeakFreeOscillator", "DecayLawOscillator", "ForcedVanDerPol",
-    "HardForcedOscillator", "CubicTwoDOF", "StandardMathieu", "ParametricTwoDOF",
+    "HardForcedOscillator", "CubicTwoDOF", "StandardMathieu", "ParametricTwoDOF", "FroudePendulum",
     "COMMON_EQUATIONS",
 ]
 
@@ -827,6 +827,10 @@ class DecayLawOscillator(Model):
     2 / sqrt(1 + (4/a0^2 - 1) exp(-eps t)).  Coulomb friction alone is solvable exactly:
     each half-cycle lasts pi and lowers the turning-point amplitude by 2 eps kc (4F/k per
     cycle); the motion sticks at the first turning point with abs(u) <= eps kc (F/k).
+    Lecture 33: :meth:`averaged_amplitude` (the three laws of averaging),
+    :meth:`free_decay` (exact viscous and Coulomb records), :meth:`coulomb_sticking` (when
+    and where dry friction sticks, with a static level F_s >= F); simulate dry friction
+    with sticking by ``nv.simulate(..., static_friction=F_s)``.
 
     Examples
     --------
@@ -848,6 +852,124 @@ class DecayLawOscillator(Model):
         u_, v_ = x
         return (v_, -u_ + p.eps * (-2.0 * p.kv * v_ - p.kq * v_ * np.abs(v_)
                                    - p.kc * np.sign(v_) + p.kp * (1.0 - u_ * u_) * v_))
+
+    def _single_law(self):
+        p = self.p
+        active = [name for name in ("kv", "kq", "kc") if getattr(p, name) != 0.0]
+        if len(active) != 1 or p.kp != 0.0 or p.eps == 0.0:
+            raise ValueError("a closed-form decay law needs exactly one of `kv`, `kq`, `kc` "
+                             f"non-zero, `kp` = 0 and `eps` > 0; got kv={p.kv:g}, kq={p.kq:g}, "
+                             f"kc={p.kc:g}, kp={p.kp:g}, eps={p.eps:g}.")
+        return active[0]
+
+    def averaged_amplitude(self, t, a0):
+        """Amplitude a(t) of first-order averaging for the one active damping law.
+
+        da/dt = -eps kv a (viscous: a0 exp(-eps kv t)), -4 eps kq a^2 / (3 pi) (quadratic:
+        a0 / (1 + 4 eps kq a0 t / (3 pi))) or -2 eps kc / pi (Coulomb: a0 - 2 eps kc t / pi,
+        clipped at 0).  Exactly one of ``kv``, ``kq``, ``kc`` must be non-zero and kp = 0.
+
+        Parameters
+        ----------
+        t : array_like
+            Times >= 0 (the oscillator's time unit, omega0 = 1).
+        a0 : float
+            Initial amplitude > 0.
+
+        Examples
+        --------
+        >>> round(float(DecayLawOscillator(eps=0.1, kv=0, kc=1).averaged_amplitude(5.0, 1.0)), 6)
+        0.68169
+        """
+        from ._validation import check_real
+        law = self._single_law()
+        a0 = check_real("a0", a0, 0.0, low_open=True)
+        t = np.asarray(t, dtype=float)
+        if np.any(~np.isfinite(t)) or np.any(t < 0):
+            raise ValueError("`t` must be finite times >= 0.")
+        p = self.p
+        if law == "kv":
+            return a0 * np.exp(-p.eps * p.kv * t)
+        if law == "kq":
+            return a0 / (1.0 + 4.0 * p.eps * p.kq * a0 * t / (3.0 * math.pi))
+        return np.maximum(a0 - 2.0 * p.eps * p.kc * t / math.pi, 0.0)
+
+    def free_decay(self, t, a0, static_friction=None):
+        """The free decay u(t) released from rest at u = a0, for the one active damping law.
+
+        Exact closed forms where they exist: viscous, u = a0 e^(-z t) (cos wd t + z/wd sin
+        wd t) with z = eps kv < 1, wd = sqrt(1 - z^2); Coulomb, half-cycles of cosines
+        about the centres +-eps kc, u = c_n + (p_n - c_n) cos(t - n pi), p_n = (-1)^n (a0 -
+        2 n eps kc), c_n = sign(p_n) eps kc, until the mass sticks (see
+        :meth:`coulomb_sticking`).  Quadratic damping has none: it is integrated by
+        :func:`nvlib.simulate` (rtol 1e-10).
+
+        Parameters
+        ----------
+        t : array_like, shape (n,)
+            Increasing times >= 0.
+        a0 : float
+            Initial displacement (released with u' = 0).
+        static_friction : float, optional
+            Coulomb only: the static level (>= eps kc; default eps kc).
+
+        Examples
+        --------
+        >>> m = DecayLawOscillator(eps=0.1, kv=0, kc=1)
+        >>> [round(float(u), 6) for u in m.free_decay([0.0, math.pi, 20.0], 1.0)]
+        [1.0, -0.8, -0.0]
+        """
+        from ._validation import check_array, check_real
+        law = self._single_law()
+        a0 = check_real("a0", a0)
+        t = check_array("t", t, ndim=1)
+        if np.any(t < 0) or np.any(np.diff(t) < 0):
+            raise ValueError("`t` must be increasing times >= 0.")
+        p = self.p
+        if law == "kv":
+            z = p.eps * p.kv
+            if z >= 1:
+                raise ValueError(f"`kv` eps = {z:g} must be < 1 (underdamped) for free_decay.")
+            wd = math.sqrt(1.0 - z * z)
+            return a0 * np.exp(-z * t) * (np.cos(wd * t) + z / wd * np.sin(wd * t))
+        if law == "kc":
+            n_stick, _, u_stick = self.coulomb_sticking(a0, static_friction)
+            kin = p.eps * p.kc
+            n = np.minimum(np.floor(t / math.pi), n_stick).astype(int)
+            pn = math.copysign(1.0, a0) * (-1.0) ** n * (abs(a0) - 2.0 * n * kin)
+            cn = np.sign(pn) * kin
+            u = cn + (pn - cn) * np.cos(t - n * math.pi)
+            return np.where(t >= n_stick * math.pi, u_stick, u)
+        from .simulate import simulate
+        tr = simulate(self, [a0, 0.0], (0.0, float(t[-1])) if t[-1] > 0 else 1e-9,
+                      t_eval=t, rtol=1e-10, atol=1e-12)
+        return tr.x[0]
+
+    def coulomb_sticking(self, a0, static_friction=None):
+        """Exact Coulomb decay released from rest at u = a0: when and where the mass sticks.
+
+        With kv = kq = kp = 0 each half-cycle lasts pi and lowers the turning-point
+        amplitude by 2 eps kc (4F/k per cycle); the mass sticks at the first turning point
+        inside the dead band abs(u) <= F_s/k, F_s = ``static_friction`` (default the
+        kinetic level eps kc).  Returns ``(n_half, t_stuck, u_stuck)``: the number of half
+        cycles, n = ceil((a0 - F_s) / (2 eps kc)) (0 when abs(a0) <= F_s), the time
+        n pi and the position (-1)^n (a0 - 2 n eps kc).
+
+        Examples
+        --------
+        >>> DecayLawOscillator(eps=0.1, kv=0, kc=1).coulomb_sticking(1.0)
+        (5, 15.707963267948966, -0.0)
+        """
+        from ._validation import check_real
+        if self._single_law() != "kc":
+            raise ValueError("`coulomb_sticking` needs Coulomb friction alone (kv = kq = 0, kc > 0).")
+        a0 = check_real("a0", a0)
+        kin = self.p.eps * self.p.kc
+        fs = kin if static_friction is None else check_real("static_friction", static_friction, kin)
+        a = abs(a0)
+        n = 0 if a <= fs else int(math.ceil((a - fs) / (2.0 * kin) - 1e-12))
+        u = math.copysign(1.0, a0) * (-1.0) ** n * (a - 2.0 * n * kin)
+        return n, n * math.pi, u
 
 
 # --- Lecture 39: parametric excitation ---
@@ -1073,3 +1195,34 @@ class HardForcedOscillator(Model):
     @property
     def period(self):
         return _period(self.p.Omega) if self.p.F != 0 else None
+
+
+# --- Lecture 34: negative damping ---
+class FroudePendulum(Model):
+    """Pendulum with negative linear and positive quadratic damping (a Froude pendulum).
+
+    theta'' - eps (1 - gamma abs(theta')) theta' + omega0^2 sin(theta) = 0: energy is fed
+    in at small angular velocity (Froude's pendulum on a rotating shaft, friction falling
+    with the sliding speed) and taken out by the quadratic term at large velocity, so the
+    motion settles on a limit cycle.  First-order averaging on the linear orbit gives the
+    amplitude 3 pi / (8 gamma omega0); the energy balance on the exact pendulum orbit
+    corrects it for large swings (:func:`nvlib.froude_amplitude`).  States ``theta``
+    (rad), ``omega`` (rad/s).
+
+    Examples
+    --------
+    >>> FroudePendulum(eps=0.1, gamma=2.0).rhs(0.0, [0.0, 0.5])
+    array([0.5, 0. ])
+    """
+
+    states = ("theta", "omega")
+    parameters = (
+        Param("omega0", 1.0, **_POS, unit="rad/s", doc="small-amplitude frequency"),
+        Param("eps", 0.1, **_NONNEG, doc="strength of the negative linear damping"),
+        Param("gamma", 2.0, **_NONNEG, unit="s/rad", doc="quadratic damping / linear"),
+    )
+
+    @staticmethod
+    def rule(t, x, p):
+        th, om = x
+        return (om, p.eps * (1.0 - p.gamma * np.abs(om)) * om - p.omega0 * p.omega0 * np.sin(th))
