@@ -55,6 +55,8 @@ parts:
       - file: modules/m6-applications
       - file: lectures/m6-applications/l31-conservative-cubic
       - file: lectures/m6-applications/l32-conservative-quadratic-cubic
+      - file: lectures/m6-applications/l33-damping-laws
+      - file: lectures/m6-applications/l34-negative-damping
       - file: lectures/m6-applications/l35-primary-resonance
       - file: lectures/m6-applications/l36-nonresonant-hard-excitation
       - file: lectures/m6-applications/l37-self-sustained-oscillation-under-forcing
