@@ -92,6 +92,8 @@ class DecayFit(Result):
     rms: float
     unit: str
 
+    _no_plot_hint = "DampingIdentification.plot draws every fitted law against the peaks."
+
     def _repr_body(self):
         return (f"{self.law}: coefficient={self.coefficient:.6g} in "
                 f"[{self.interval[0]:.6g}, {self.interval[1]:.6g}], rms={self.rms:.3g}")
