@@ -9,7 +9,8 @@ control value.  The explorers are collected from the course-module files
 The last column is the slowest redraw over the slider extremes of
 ``tests/test_explorer_extremes.py`` plus every pairwise corner of two sliders (issue 14's
 budget: each under 200 ms, the median of these maxima under 100 ms).
-Run: ``make bench`` or ``.venv/bin/python tests/benchmarks/bench_widgets.py``.
+Run: ``make bench`` or ``.venv/bin/python tests/benchmarks/bench_widgets.py [l31 l4 ...]``
+(only the lectures whose labels start with the given prefixes).
 """
 import os
 import statistics
@@ -45,7 +46,9 @@ def explorers():
     for mod in MODULES:
         for name in mod.__all__:
             obj = getattr(mod, name)
-            if name.endswith("_explorer") and obj.__module__ == mod.__name__:
+            # a course module or, for Module 6, one of the submodules of its package
+            if name.endswith("_explorer") and (obj.__module__ == mod.__name__ or
+                                               obj.__module__.startswith(mod.__name__ + ".")):
                 label = "l" + obj.__doc__.split()[1]
                 out[f"{label} {name}"] = ARGS.get(name, obj)
     return out
@@ -83,11 +86,13 @@ def time_extremes(explorer):
     return 1e3 * worst
 
 
-def main():
+def main(prefixes=()):
     worst = 0.0
     extremes = []
     print(f"{'explorer':36s} {'median ms':>10s} {'max ms':>8s} {'extremes max':>13s}")
     for name, make in sorted(explorers().items()):  # keys start with the lecture number
+        if prefixes and not name.startswith(tuple(prefixes)):
+            continue
         exp = make()                                 # one explorer alive at a time
         med, mx = time_redraws(exp)
         ext = time_extremes(exp)
@@ -95,7 +100,7 @@ def main():
         worst = max(worst, med)
         print(f"{name:36s} {med:10.1f} {mx:8.1f} {ext:13.1f}")
     exp = widgets.equation_explorer()
-    for key in nv.COMMON_EQUATIONS:
+    for key in (nv.COMMON_EQUATIONS if not prefixes else ()):
         exp.update(equation=key)
         med, mx = time_redraws(exp, n=5)
         worst = max(worst, med)
@@ -111,4 +116,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(sys.argv[1:]))
