@@ -5,6 +5,11 @@ script on every ``env-before-read-docs`` event; when the environment is read twi
 declares ``const THEBE_JS_URL`` twice and the browser throws "Identifier 'THEBE_JS_URL' has
 already been declared" on every page.  This drops exact duplicates from the page's script
 list just before the page is written.
+
+It also gives the theme its colour mode: pydata-sphinx-theme's first inline script sets the
+mode to ``localStorage.mode || default_mode``, and with no ``default_mode`` a first visit
+logs "Got invalid theme mode: ." as a console error; ``default_mode = "auto"`` (follow the
+reader's system setting) is what the theme falls back to anyway.
 """
 
 
@@ -18,6 +23,8 @@ def _key(script):
 
 
 def _dedupe(app, pagename, templatename, context, doctree):
+    if not context.get("default_mode"):
+        context["default_mode"] = "auto"
     scripts = context.get("script_files")
     if not scripts:
         return
