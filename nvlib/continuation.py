@@ -1099,7 +1099,7 @@ def continue_equilibria(system, param, x0, lam_range, **kw):
         Guess of an equilibrium at the start.
     lam_range : (float, float)
         Parameter window; it is narrowed to the parameter's allowed range.
-    **kw
+    \*\*kw
         Passed to :func:`continuation` (``method``, ``ds``, ``ds_max``, ``direction``,
         ``max_steps`` ...).
 
@@ -1208,7 +1208,7 @@ def continue_periodic_orbits(system, param, x0, lam_range, *, t0=0.0, period_mul
         Integration tolerances.
     max_amplitude : float
         Trajectories leaving ``abs(x_i) <= max_amplitude`` make F undefined there.
-    **kw
+    \*\*kw
         Passed to :func:`continuation` (``method``, ``ds``, ``ds_max``, ``direction``,
         ``tol`` ...).
 
@@ -1366,11 +1366,11 @@ def continue_limit_cycles(system, param, x0, lam_range, *, period_guess, phase_i
 
     .. math::
 
-        \mathbf F(\mathbf x, T, \lambda) = egin{bmatrix}
-            oldsymbolarphi_T(\mathbf x; \lambda) - \mathbf x \ x_k - c \end{bmatrix}
+        \mathbf F(\mathbf x, T, \lambda) = \begin{bmatrix}
+            \boldsymbol\varphi_T(\mathbf x; \lambda) - \mathbf x \\ x_k - c \end{bmatrix}
         = \mathbf 0, \qquad
-        \mathbf F_{(\mathbf x, T)} = egin{bmatrix} \mathbf M - \mathbf I &
-            \mathbf f(oldsymbolarphi_T(\mathbf x)) \ \mathbf e_k^{\mathsf T} & 0
+        \mathbf F_{(\mathbf x, T)} = \begin{bmatrix} \mathbf M - \mathbf I &
+            \mathbf f(\boldsymbol\varphi_T(\mathbf x)) \\ \mathbf e_k^{\mathsf T} & 0
             \end{bmatrix},
 
     with :math:`\mathbf M` the monodromy matrix and :math:`\mathbf F_\lambda =
@@ -1402,7 +1402,7 @@ def continue_limit_cycles(system, param, x0, lam_range, *, period_guess, phase_i
         Integration tolerances.
     max_amplitude : float
         Trajectories leaving ``abs(x_i) <= max_amplitude`` make F undefined there.
-    **kw
+    \*\*kw
         Passed to :func:`continuation` (``method``, ``ds``, ``ds_max``, ``direction`` ...).
 
     Returns
@@ -1515,7 +1515,7 @@ def switch_branch(system, branch, special_point, *, h=None, side=+1, lam_range=N
         two mirror-image orbits; for period doubling the same orbit shifted by one period).
     lam_range : (float, float), optional
         Window of the new branch; default the range of ``branch``.
-    **kw
+    \*\*kw
         Passed to :func:`continuation` (``ds``, ``ds_max``, ``max_steps``, ``method`` ...).
 
     Returns

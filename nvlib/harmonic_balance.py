@@ -1847,8 +1847,8 @@ def harmonic_balance_branch(system, param, lam_range, x0=None, *, Omega=None, n_
     x0 : array_like or HarmonicBalanceSolution, optional
     Omega : float, optional
         Forcing frequency (default the system's).
-    n_harmonics, subharmonic, n_time, stability, dof, ds, ds_max, max_steps, tol,
-    floquet_rtol : as for :func:`harmonic_balance_response`
+    n_harmonics, subharmonic, n_time, stability, dof, ds, ds_max, max_steps, tol, floquet_rtol
+        As for :func:`harmonic_balance_response`.
     lam0 : float, optional
     direction : {+1, -1}
 

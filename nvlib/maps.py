@@ -395,6 +395,8 @@ class HyperplaneMap(DiscreteMap):
     rtol : float
         Relative tolerance of the integration (atol = rtol / 100).
 
+    Notes
+    -----
     A start on the plane, or within ``1e-4`` (relative) of it, does not count as a crossing:
     its image is the next return, so the map is smooth across the plane and its Jacobian
     at a fixed point (by finite differences, e.g. in :func:`nvlib.find_fixed_point`) has

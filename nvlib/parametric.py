@@ -696,7 +696,7 @@ class SandwichBeam:
     Euler load :math:`P_E = \pi^2 D/L^2`.  The point mass couples the two modes, which
     makes the combination resonance :math:`\Omega \approx \omega_1 + \omega_2` possible.
 
-    Parameters (SI units)
+    Parameters
     ----------
     length, width, face_thickness, core_thickness : float
         m, > 0.

@@ -166,7 +166,7 @@ def sandwich_beam_figure(P0_ratio=0.0, core_shear_modulus=20.0, core_thickness=2
 
     Sliders: the static load P0 / P_cr in [0, 0.9], the core shear modulus G_c in [2, 200]
     MPa and the core thickness c in [5, 40] mm, of ``beam`` (default
-    :class:`nvlib.SandwichBeam`()).  Left: Bolotin's first approximation of the principal
+    ``nvlib.SandwichBeam()``).  Left: Bolotin's first approximation of the principal
     regions Omega ~ 2 omega_j (between the red curves) and the first-order sum combination
     region Omega ~ omega_1 + omega_2 (blue), frequencies scaled by omega_1 at P0 = 0; right:
     both natural frequencies against P0 (omega_1 falls like sqrt(1 - P0/P_cr) when the
