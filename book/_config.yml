@@ -28,8 +28,6 @@ execute:
   stderr_output: show
 
 parse:
-  # $$...$$ inside a paragraph or list item is display maths (as in JupyterLab), not two $'s
-  myst_dmath_double_inline: true
   myst_enable_extensions:
     - amsmath
     - colon_fence
@@ -68,6 +66,9 @@ sphinx:
     nb_execution_raise_on_error: true
     nb_execution_show_tb: true
     nb_merge_streams: true
+    # $$...$$ inside a paragraph or list item is display maths (as in JupyterLab), not two
+    # $'s (Jupyter Book passes only some `parse:` keys on to Sphinx, so it is set here)
+    myst_dmath_double_inline: true
     # Markdown printed by a code cell (display(Markdown(...))) is parsed as MyST, so its
     # $...$ maths is typeset as in the lecture's own markdown (commonmark left it raw TeX)
     nb_render_markdown_format: myst

@@ -3,13 +3,13 @@ r"""Identifying the damping law of a free-decay record (lecture 33 · 6.3).
 A lightly damped oscillator x'' + D(x') + omega^2 x = 0 released at amplitude a0 decays
 with an envelope a(t) whose shape tells the damping law (first-order averaging, lecture 17):
 
-======================  =========================  ==================================
-law, D(x') per mass     envelope a(t)              linear in t
-======================  =========================  ==================================
-viscous, c x'           a0 exp(-c t / 2)           ln a, slope -c/2
-quadratic, c2 x'|x'|    a0 / (1 + a0 b t)          1/a, slope b = 4 c2 omega / (3 pi)
-Coulomb, F sign(x')     a0 - r t                   a, slope -r, r = 2 F / (pi omega)
-======================  =========================  ==================================
+==========================  =========================  ==================================
+law, D(x') per mass         envelope a(t)              linear in t
+==========================  =========================  ==================================
+viscous, c x'               a0 exp(-c t / 2)           ln a, slope -c/2
+quadratic, c2 x' abs(x')    a0 / (1 + a0 b t)          1/a, slope b = 4 c2 omega / (3 pi)
+Coulomb, F sign(x')         a0 - r t                   a, slope -r, r = 2 F / (pi omega)
+==========================  =========================  ==================================
 
 :func:`identify_damping` takes a record (a :class:`~nvlib.simulate.Trajectory` or sampled
 arrays t, x, with noise), extracts the envelope (each peak of abs(x), refined by a local
@@ -34,7 +34,7 @@ __all__ = ["identify_damping", "DampingIdentification", "DecayFit", "decay_peaks
 DAMPING_LAWS = ("viscous", "quadratic", "coulomb")
 
 _COEFFICIENT = {"viscous": "c (x'' + c x' + omega^2 x = 0), 1/s",
-                "quadratic": "c2 (x'' + c2 x'|x'| + omega^2 x = 0), 1/(unit of x)",
+                "quadratic": "c2 (x'' + c2 x' abs(x') + omega^2 x = 0), 1/(unit of x)",
                 "coulomb": "F (x'' + F sign(x') + omega^2 x = 0), unit of x / s^2"}
 
 
@@ -325,7 +325,7 @@ def identify_damping(t, x=None, *, observe=0, laws=DAMPING_LAWS, confidence=0.95
               \qquad a = a_0 - \frac{2F}{\pi\omega} t
 
     (viscous, quadratic, Coulomb, for x'' + D(x') + omega^2 x = 0 with D = c x',
-    c2 x'|x'|, F sign(x')).  The law with the smallest residual is chosen; its coefficient
+    c2 x' abs(x'), F sign(x')).  The law with the smallest residual is chosen; its coefficient
     comes with a Student-t confidence interval from the covariance of the fit.
 
     Parameters

@@ -183,11 +183,11 @@ class Melnikov(Result):
 
     @property
     def threshold(self):
-        """γc = δ I / |S(ω)| at the result's δ and ω."""
+        """γc = δ I / abs(S(ω)) at the result's δ and ω."""
         return self.threshold_at(self.omega)
 
     def threshold_at(self, omega, delta=None):
-        """γc(ω) = δ I / |S(ω)| for other frequencies (and dampings), broadcast."""
+        """γc(ω) = δ I / abs(S(ω)) for other frequencies (and dampings), broadcast."""
         d = self.delta if delta is None else np.asarray(delta, dtype=float)
         g = d * self.damping_integral / np.abs(self.forcing_integral(omega))
         return float(g) if np.ndim(g) == 0 else g
@@ -275,7 +275,7 @@ def melnikov(system, *, delta=None, gamma=None, omega=None, side=None, x_range=(
     root of V(x) = V(x_s) beyond the well next to the saddle, and the loop is integrated
     from (x_t, 0) into the saddle (DOP853, ``rtol``).  I = ∫ v0² dt and
     S(ω) = -∫ v0 sin ωt dt follow by Simpson's rule, the exponential tail into the saddle in
-    closed form; M(t0) = -δ I + γ S sin ωt0 and γc = δ I / |S|.
+    closed form; M(t0) = -δ I + γ S sin ωt0 and γc = δ I / abs(S).
 
     Parameters
     ----------
@@ -481,7 +481,7 @@ def manifold_splitting(stable, unstable, loop, s=None, *, reach=0.3):
     On the normal line of the unperturbed loop (``loop``, a :class:`Melnikov`) at each time
     ``s`` along it, take the crossing of the stable and of the unstable manifold nearest to
     the loop, p_s and p_u, and their difference along the outward normal n_out. Melnikov's
-    theory predicts gap(s) ≈ -M(-s) / |f(q0(s))| to first order; its minimum changes sign at
+    theory predicts gap(s) ≈ -M(-s) / abs(f(q0(s))) to first order; its minimum changes sign at
     the tangency of the manifolds.
 
     Parameters

@@ -257,7 +257,7 @@ class HillConvergence(Result):
 
     @property
     def errors(self):
-        """|value - reference| at each truncation."""
+        """abs(value - reference) at each truncation."""
         return np.abs(self.values - self.reference)
 
     @property

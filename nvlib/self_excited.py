@@ -72,7 +72,7 @@ def relaxation_period(eps, terms=2):
 def froude_amplitude(gamma, omega0=1.0, method="energy"):
     r"""Limit-cycle amplitude of the pendulum with negative linear, positive quadratic damping.
 
-    For theta'' - eps (1 - gamma |theta'|) theta' + omega0^2 sin(theta) = 0 (small eps;
+    For theta'' - eps (1 - gamma abs(theta')) theta' + omega0^2 sin(theta) = 0 (small eps;
     :class:`~nvlib.models.FroudePendulum`) the cycle is where the work of the damping over
     one cycle of the conservative motion vanishes,
     :math:`\oint(\dot\theta^2 - \gamma|\dot\theta|^3)\,dt = 0`.

@@ -80,7 +80,7 @@ def damping_decay_figure(law="viscous", eps=0.05, noise=0.01, seed=3, t_span=60.
                          n_points=3001):
     """Lecture 33 · 6.3: a free-decay record, its averaged envelope and the identified law.
 
-    Left: u(t) of u'' + u = -eps D(u') released from u = 1 (D = 2u' viscous, u'|u'|
+    Left: u(t) of u'' + u = -eps D(u') released from u = 1 (D = 2u' viscous, u' abs(u')
     quadratic, sign(u') Coulomb, sticking inside the dead band abs(u) <= eps), with white
     measurement noise of standard deviation ``noise`` (fixed ``seed``), and the envelope
     of first-order averaging.  Right: the peaks of abs(u) with the three fitted laws and
