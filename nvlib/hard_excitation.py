@@ -55,7 +55,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validation import check_array, check_int, check_real, check_steps_per_period
-from .results import Result, ResponseCurve
+from .results import GridStatesCurve, Result
 
 __all__ = ["HardResonance", "hard_resonance", "ResonanceState", "ResonanceResponse",
            "HarmonicMap", "harmonic_map", "compare_regions", "Entrainment", "entrainment", "HARD_RESONANCES"]
@@ -126,7 +126,7 @@ class ResonanceState(Result):
 
 
 @dataclass(frozen=True, repr=False)
-class ResonanceResponse(ResponseCurve):
+class ResonanceResponse(GridStatesCurve):
     """Steady states of a hard resonance at a grid of forcing frequencies.
 
     A :class:`~nvlib.results.ResponseCurve`: ``values``, ``amplitude`` and ``stable`` are
@@ -151,65 +151,6 @@ class ResonanceResponse(ResponseCurve):
     def _repr_body(self):
         n = [len(s) for s in self.states]
         return f"{self.label}, {self.Omega.size} frequencies, {min(n)}-{max(n)} states each"
-
-    def points(self):
-        """(Omega, amplitude, stable) of every state, flat arrays."""
-        W = [s.Omega for st in self.states for s in st]
-        A = [s.amplitude for st in self.states for s in st]
-        S_ = [s.stable for st in self.states for s in st]
-        return np.array(W, float), np.array(A, float), np.array(S_, bool)
-
-    @property
-    def values(self):
-        return self.points()[0]
-
-    @property
-    def amplitude(self):
-        return self.points()[1]
-
-    @property
-    def stable(self):
-        return self.points()[2]
-
-    @property
-    def n_states(self):
-        """Number of states at each frequency, ndarray of int."""
-        return np.array([len(s) for s in self.states], dtype=int)
-
-    @property
-    def special_points(self):
-        from .continuation import SpecialPoint
-        out = []
-        for i in range(self.Omega.size - 1):
-            lo, hi = self.states[i], self.states[i + 1]
-            if len(lo) == len(hi):
-                continue
-            more = lo if len(lo) > len(hi) else hi
-            amps = np.array([s.amplitude for s in more])
-            if amps.size < 2:
-                continue
-            k = int(np.argmin(np.diff(amps)))
-            a = float(0.5 * (amps[k] + amps[k + 1]))
-            out.append(SpecialPoint(kind="fold", index=i, u=np.array([a, more[k].phase]),
-                                    lam=float(0.5 * (self.Omega[i] + self.Omega[i + 1])),
-                                    refined=False, amplitude=a))
-        return tuple(out)
-
-    def _nearest(self, value):
-        value = self._check_value(value)
-        return int(np.argmin(np.abs(self.Omega - value)))
-
-    def amplitudes_at(self, value):
-        """Amplitudes at the grid frequency nearest to ``value`` (ascending)."""
-        return np.array([s.amplitude for s in self.states[self._nearest(value)]])
-
-    def stable_at(self, value):
-        """Stability of the states at the grid frequency nearest to ``value``."""
-        return np.array([s.stable for s in self.states[self._nearest(value)]], dtype=bool)
-
-    def state_at(self, value):
-        """The :class:`ResonanceState` objects at the grid frequency nearest to ``value``."""
-        return list(self.states[self._nearest(value)])
 
     def plot(self, ax=None, color=None, label=None, **kwargs):
         """Branches joined across frequencies with the same number of states: stable solid,

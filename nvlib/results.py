@@ -56,7 +56,7 @@ import numpy as np
 
 from ._validation import check_real
 
-__all__ = ["Result", "ResponseCurve", "ResultList", "FOLD_KINDS"]
+__all__ = ["Result", "ResponseCurve", "GridStatesCurve", "ResultList", "FOLD_KINDS"]
 
 #: Kinds of special points that are folds (turning points in the parameter).
 FOLD_KINDS = ("fold", "cyclic fold")
@@ -322,6 +322,85 @@ class ResponseCurve(Result):
         ax.set_xlabel(self._xlabel())
         ax.set_ylabel("amplitude a")
         return artists
+
+
+
+class GridStatesCurve(ResponseCurve):
+    """A response curve given as the list of states at each frequency of a grid.
+
+    For dataclasses with fields ``Omega`` (ndarray, the grid) and ``states`` (a tuple, per
+    frequency, of records with ``amplitude``, ``phase`` and ``stable``, in ascending
+    amplitude) and a ``label``: the flat ``values``/``amplitude``/``stable``, the folds
+    bracketed where the number of states changes, the queries at the nearest grid
+    frequency and the plot (:class:`~nvlib.perturbation.slow_flow.SteadyStateSweep`,
+    :class:`~nvlib.hard_excitation.ResonanceResponse`).
+    """
+
+    param = "Omega"
+
+    @property
+    def n_states(self):
+        """Number of states at each frequency, ndarray of int."""
+        return np.array([len(s) for s in self.states], dtype=int)
+
+    def points(self):
+        """(Omega, amplitude, stable) of every state, flat arrays."""
+        W = [w for w, st in zip(self.Omega, self.states) for _ in st]
+        A = [s.amplitude for st in self.states for s in st]
+        S_ = [s.stable for st in self.states for s in st]
+        return np.array(W, dtype=float), np.array(A, dtype=float), np.array(S_, dtype=bool)
+
+    @property
+    def values(self):
+        """Frequency of every state (flat, see :meth:`points`)."""
+        return self.points()[0]
+
+    @property
+    def amplitude(self):
+        """Amplitude of every state (flat)."""
+        return self.points()[1]
+
+    @property
+    def stable(self):
+        """Stability of every state (flat)."""
+        return self.points()[2]
+
+    @property
+    def special_points(self):
+        """Folds bracketed between neighbouring frequencies with different numbers of
+        states (the pair of states closest in amplitude is the one that is born or dies)."""
+        from .continuation import SpecialPoint
+        out = []
+        for i in range(self.Omega.size - 1):
+            lo, hi = self.states[i], self.states[i + 1]
+            if len(lo) == len(hi):
+                continue
+            more = lo if len(lo) > len(hi) else hi
+            amps = np.array([s.amplitude for s in more])
+            if amps.size < 2:
+                continue
+            k = int(np.argmin(np.diff(amps)))
+            a = float(0.5 * (amps[k] + amps[k + 1]))
+            out.append(SpecialPoint(kind="fold", index=i, u=np.array([a, more[k].phase]),
+                                    lam=float(0.5 * (self.Omega[i] + self.Omega[i + 1])),
+                                    refined=False, amplitude=a))
+        return tuple(out)
+
+    def _nearest(self, value):
+        value = self._check_value(value)
+        return int(np.argmin(np.abs(self.Omega - value)))
+
+    def amplitudes_at(self, value):
+        """Amplitudes at the grid frequency nearest to ``value`` (ascending)."""
+        return np.array([s.amplitude for s in self.states[self._nearest(value)]])
+
+    def stable_at(self, value):
+        """Stability of the states at the grid frequency nearest to ``value``."""
+        return np.array([s.stable for s in self.states[self._nearest(value)]], dtype=bool)
+
+    def state_at(self, value):
+        """The state records at the grid frequency nearest to ``value``."""
+        return list(self.states[self._nearest(value)])
 
 
 class ResultList(list):

@@ -35,7 +35,7 @@ from scipy.optimize import brentq
 from . import _symbols as S
 from ._algebra import NumericFunction, keyword_of, latex_rows, short, tidy
 from ..continuation import SpecialPoint
-from ..results import ResponseCurve
+from ..results import GridStatesCurve, ResponseCurve
 
 __all__ = ["SlowFlow", "ResponseCurve", "SlowFlowResponse", "SteadyState", "SteadyStateSweep"]
 
@@ -141,7 +141,7 @@ class SlowFlowResponse(ResponseCurve):
 
 
 @dataclass(frozen=True, repr=False)
-class SteadyStateSweep(ResponseCurve):
+class SteadyStateSweep(GridStatesCurve):
     r"""Steady states at a grid of forcing frequencies (:meth:`SlowFlow.steady_states`).
 
     A member of the response-curve family (:class:`nvlib.results.ResponseCurve`) whose
@@ -174,69 +174,6 @@ class SteadyStateSweep(ResponseCurve):
         n = [len(s) for s in self.states]
         return (f"SteadyStateSweep({self.label}, {self.Omega.size} frequencies, "
                 f"{min(n) if n else 0}-{max(n) if n else 0} states each)")
-
-    @property
-    def n_states(self):
-        """Number of steady states at each frequency, ndarray of int."""
-        return np.array([len(s) for s in self.states], dtype=int)
-
-    @property
-    def values(self):
-        """Frequency of every steady state (flat, see :meth:`points`)."""
-        return self.points()[0]
-
-    @property
-    def amplitude(self):
-        """Amplitude of every steady state (flat)."""
-        return self.points()[1]
-
-    @property
-    def stable(self):
-        """Stability of every steady state (flat)."""
-        return self.points()[2]
-
-    @property
-    def special_points(self):
-        """Folds bracketed between neighbouring frequencies with different numbers of
-        states (the pair of states closest in amplitude is the one that is born or dies)."""
-        out = []
-        for i in range(self.Omega.size - 1):
-            lo, hi = self.states[i], self.states[i + 1]
-            if len(lo) == len(hi):
-                continue
-            more = lo if len(lo) > len(hi) else hi
-            amps = np.array([s.amplitude for s in more])
-            if amps.size < 2:
-                continue
-            k = int(np.argmin(np.diff(amps)))
-            a = float(0.5 * (amps[k] + amps[k + 1]))
-            out.append(SpecialPoint(kind="fold", index=i, u=np.array([a, more[k].phase]),
-                                    lam=float(0.5 * (self.Omega[i] + self.Omega[i + 1])),
-                                    refined=False, amplitude=a))
-        return tuple(out)
-
-    def _nearest(self, value):
-        value = self._check_value(value)
-        return int(np.argmin(np.abs(self.Omega - value)))
-
-    def amplitudes_at(self, value):
-        """Amplitudes at the grid frequency nearest to ``value`` (ascending)."""
-        return np.array([s.amplitude for s in self.states[self._nearest(value)]])
-
-    def stable_at(self, value):
-        """Stability of the states at the grid frequency nearest to ``value``."""
-        return np.array([s.stable for s in self.states[self._nearest(value)]], dtype=bool)
-
-    def state_at(self, value):
-        """The :class:`SteadyState` objects at the grid frequency nearest to ``value``."""
-        return list(self.states[self._nearest(value)])
-
-    def points(self):
-        """(Omega, amplitude, stable) of every steady state, flat arrays."""
-        W = [w for w, st in zip(self.Omega, self.states) for _ in st]
-        A = [s.amplitude for st in self.states for s in st]
-        S_ = [s.stable for st in self.states for s in st]
-        return np.array(W, dtype=float), np.array(A, dtype=float), np.array(S_, dtype=bool)
 
     def plot(self, ax=None, color=None, label=None, max_amplitude=None, **kwargs):
         """Draw the steady states: stable solid, unstable dashed.
