@@ -38,6 +38,11 @@ DASH_PORT   ?= 8866
 # cross-reference) fails `make book`, after reporting all of them. `make book BOOK_STRICT=`
 # gives a lenient build while drafting.
 BOOK_STRICT ?= -W --keep-going
+# After the build, every page is opened offline in headless Chromium (tools/check_book.py:
+# maths typeset, no raw TeX, no broken image, no JavaScript error, no outside request); a
+# page with a problem fails `make book`. Without Chromium the check says so and passes;
+# `make book BOOK_CHECK=` skips it.
+BOOK_CHECK  ?= $(PY) tools/check_book.py $(BUILD)/html
 # Extra arguments for every pytest run of `make test`, e.g. `make test PYTEST_ARGS=-x`.
 PYTEST_ARGS ?=
 PYTEST      := $(PY) -m pytest -ra $(PYTEST_ARGS)
@@ -140,6 +145,7 @@ book: $(STAMPS)/book book-vendor
 	cp -r $(VENDOR_SRC)/mathjax $(VENDOR_SRC)/html-manager $(VENDOR_SRC)/requirejs \
 	    $(BOOK)/offline/widgets-setup.js $(VENDOR_OUT)/
 	@echo "Book: $(BUILD)/html/index.html  (view it with: make serve-book)"
+	$(BOOK_CHECK)
 
 # MathJax 3, the ipywidgets HTML manager and RequireJS from the npm registry (tarballs only,
 # no node_modules), unpacked into book/_build/.vendor-src and copied next to the pages.

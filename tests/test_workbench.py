@@ -189,3 +189,19 @@ def test_equation_is_immutable_hashable_and_pickles():
         eq.text = "x'' = 0"
     cl = eq.classify({"W": 1.0})
     assert pickle.loads(pickle.dumps(cl)) == cl and "forced" in repr(cl)
+
+
+def test_workbench_widget_typesets_the_equation_and_shows_parser_errors():
+    """The equation is an HTMLMath widget (typeset in JupyterLab and in the static book,
+    where display(Math(...)) in an Output stayed raw TeX); a parse error is shown as text."""
+    pytest.importorskip("ipywidgets")
+    from nvlib.widgets import workbench_widget
+
+    root = workbench_widget("x'' + 0.1 x' + x + 0.5 x^3 = 0", amplitude=1.0)
+    box, shown, body = root.children
+    assert type(shown).__name__ == "HTMLMath"
+    assert shown.value == r"$$\ddot{x} + 0.1 \dot{x} + 0.5 x^{3} + x = 0$$"
+    assert len(body.children) == 1 and root.explorer is not None
+    box.value = "x'' + = 0"
+    assert shown.value.startswith("<pre>`text`:") and "column 7" in shown.value
+    assert body.children == ()

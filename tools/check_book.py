@@ -20,6 +20,8 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 DEFAULT = REPO / "book" / "_build" / "html"
 CHROMIUM_ARGS = ["--no-sandbox", "--disable-gpu", "--allow-file-access-from-files"]
+#: How long raw TeX may stay on a page after its load event (widgets typeset late), ms.
+RAW_TEX_GRACE_MS = 5000
 
 # Text nodes outside code, scripts and typeset maths; raw TeX in them is a problem.
 RAW_TEX_JS = r"""
@@ -54,6 +56,9 @@ def pages(root):
     return [p for p in out if p.exists()]
 
 
+PlaywrightTimeout = TimeoutError  # replaced by playwright's own in main()
+
+
 def check_page(page, path):
     """Problems of one page (a list of strings)."""
     errors, outside = [], []
@@ -72,7 +77,17 @@ def check_page(page, path):
     has_math = page.evaluate("() => document.querySelectorAll('.math, mjx-container').length")
     if has_math and not typeset:
         problems.append("maths on the page but MathJax did not load")
-    problems += [f"raw TeX: …{snippet}…" for snippet in page.evaluate(RAW_TEX_JS)]
+    raw = page.evaluate(RAW_TEX_JS)
+    if raw:
+        # Widgets render after the page's load event and typeset their labels then (HTMLMath
+        # through MathJax); count only raw TeX that is still there once that has happened.
+        try:
+            page.wait_for_function(f"() => ({RAW_TEX_JS})().length === 0",
+                                   timeout=RAW_TEX_GRACE_MS)
+            raw = []
+        except PlaywrightTimeout:
+            raw = page.evaluate(RAW_TEX_JS)
+    problems += [f"raw TeX: …{snippet}…" for snippet in raw]
     return problems
 
 
@@ -85,6 +100,8 @@ def main(argv):
     if chromium is None:
         print("check_book: Chromium not found; the browser check of the book is skipped")
         return 0
+    global PlaywrightTimeout
+    from playwright.sync_api import TimeoutError as PlaywrightTimeout
     from playwright.sync_api import sync_playwright
     bad = 0
     with sync_playwright() as p:

@@ -28,30 +28,31 @@ def workbench_widget(text="x'' + 0.1 x' + x + 0.5 x^3 = 0.3 cos(W t)", params=No
     """Workbench · a text box for the equation above the explorer of :func:`workbench_explorer`.
 
     Returns the ipywidgets box (the only place ipywidgets is imported).  The equation is
-    shown typeset as understood; a ``ValueError`` of the parser is shown as text.
+    shown typeset as understood (an ``HTMLMath`` widget, which the static book's widget
+    manager typesets too, where ``display(Math(...))`` inside an ``Output`` stayed raw TeX);
+    a ``ValueError`` of the parser is shown as text.
     """
+    import html
+
     import ipywidgets as w
-    from IPython.display import Math, display
 
     from nvlib.workbench import parse_equation
 
     box = w.Text(value=text, description="equation", continuous_update=False,
                  layout=w.Layout(width="95%"))
-    shown = w.Output()
+    shown = w.HTMLMath()
     body = w.VBox()
 
     def build(change=None):
-        shown.clear_output()
-        with shown:
-            try:
-                eq = parse_equation(box.value)
-                exp = workbench_explorer(box.value, params if box.value == text else None,
-                                         **kwargs)
-            except ValueError as err:
-                print(err)
-                body.children = ()
-                return
-            display(Math(eq.latex()))
+        try:
+            eq = parse_equation(box.value)
+            exp = workbench_explorer(box.value, params if box.value == text else None,
+                                     **kwargs)
+        except ValueError as err:
+            shown.value = f"<pre>{html.escape(str(err))}</pre>"
+            body.children = ()
+            return
+        shown.value = f"$${eq.latex()}$$"
         body.children = (exp.widget(),)
         build.explorer = exp
 
