@@ -2,7 +2,8 @@
 #
 #   make lab          start JupyterLab on lectures/ (creates .venv on first use)
 #   make test         unit tests, every lecture notebook (nbval), determinism, real browser
-#   make book         build the HTML book into book/_build/html (executes every notebook)
+#   make book         build the HTML book into book/_build/html (executes every notebook,
+#                     then opens every page in headless Chromium: tools/check_book.py)
 #   make serve-book   serve the built book on http://127.0.0.1:8000
 #   make bench        run tests/benchmarks/bench_*.py (not part of `make test`)
 #   make student      the lectures without solutions: build/student/ and build/student.zip
@@ -64,7 +65,7 @@ export PYDEVD_DISABLE_FILE_VALIDATION := 1
         book book-vendor serve-book bench student constraints clean distclean
 
 help:
-	@sed -n '3,14p' $(firstword $(MAKEFILE_LIST)) | sed 's/^# \{0,1\}//'
+	@sed -n '3,15p' $(firstword $(MAKEFILE_LIST)) | sed 's/^# \{0,1\}//'
 
 # ---------------------------------------------------------------------------------------------
 # Environment (internal): `make venv [EXTRAS=dev]`; other targets depend on the stamp they need.
@@ -82,11 +83,12 @@ venv: $(STAMPS)/$(EXTRAS)
 
 # ---------------------------------------------------------------------------------------------
 # JupyterLab on the lectures, local only, with token authentication (the URL with the token is
-# printed on start-up; open that one).
+# printed on start-up; open that one). NVLIB_WARM_UP=1: each kernel starts numba in the
+# background at `import nvlib`, so the first compiled analysis does not wait ~1 s for it.
 
 lab: $(STAMPS)/lab
 	@test -d $(LECTURES) || { echo "make lab: no $(LECTURES)/ folder" >&2; exit 1; }
-	env -u MPLBACKEND $(PY) -m jupyterlab --no-browser --ServerApp.ip=127.0.0.1 \
+	env -u MPLBACKEND NVLIB_WARM_UP=1 $(PY) -m jupyterlab --no-browser --ServerApp.ip=127.0.0.1 \
 	    --ServerApp.port=$(LAB_PORT) --ServerApp.root_dir="$(CURDIR)/$(LECTURES)" \
 	    --LabApp.default_url=/lab/tree/index.ipynb $(ALLOW_ROOT)
 
@@ -95,7 +97,7 @@ lab: $(STAMPS)/lab
 
 dashboards: $(STAMPS)/lab
 	$(PY) tools/make_dashboards.py
-	env -u MPLBACKEND $(PY) -m jupyter server --no-browser --ServerApp.ip=127.0.0.1 \
+	env -u MPLBACKEND NVLIB_WARM_UP=1 $(PY) -m jupyter server --no-browser --ServerApp.ip=127.0.0.1 \
 	    --ServerApp.port=$(DASH_PORT) --ServerApp.root_dir="$(CURDIR)/dashboards" \
 	    --ServerApp.default_url=/voila/tree $(ALLOW_ROOT)
 

@@ -19,17 +19,88 @@ import threading
 
 import numpy as np
 
-__all__ = ["numba_available", "ensemble_kernel", "tangent_kernel", "map_kernel", "map_tangent_kernel"]
+__all__ = ["numba_available", "warm_up", "ensemble_kernel", "tangent_kernel", "map_kernel",
+           "map_tangent_kernel"]
 
 _LOCK = threading.Lock()
 _UNSUPPORTED = set()          # rules numba failed to compile
 _CACHE = {}
+_WARM_UP = None               # the background warm-up thread, if one was started
+
+
+def _numba_disabled():
+    return os.environ.get("NVLIB_DISABLE_NUMBA", "") not in ("", "0")
+
+
+def _start_compiler():
+    """numba's one-off start-up: the import (~0.4 s here) and the first load of its CPU
+    target's typing and lowering registries, which imports scipy.linalg for BLAS (~0.5 s);
+    afterwards a kernel from the on-disk cache loads in a few milliseconds."""
+    try:
+        from numba.core.registry import cpu_target
+        cpu_target.target_context.refresh()
+        cpu_target.typing_context.refresh()
+    except Exception:          # pragma: no cover - numba missing or broken: callers fall back
+        pass
+
+
+def warm_up(background=False):
+    """Pay numba's fixed start-up cost now, so the first compiled analysis is fast.
+
+    The first compiled analysis of a process (a basin, an orbit diagram, a Lyapunov
+    spectrum, ...) spends about 0.9 s on this machine importing numba and loading its
+    compiler's registries before the cached kernel itself loads in milliseconds. Nothing in
+    nvlib can shorten that start-up, but it can be moved: ``warm_up(background=True)``
+    runs it on a daemon thread while the kernel is idle (the reader is reading), and every
+    compiled path waits for that thread before it uses numba (so two threads never
+    initialise numba at once, and no process pool forks in the middle of it).
+
+    ``import nvlib`` starts the background warm-up by itself when the environment variable
+    ``NVLIB_WARM_UP=1`` is set (``make lab`` sets it; a class server can set it in the
+    kernel's environment). Without numba, or with ``NVLIB_DISABLE_NUMBA=1``, it does nothing.
+
+    Parameters
+    ----------
+    background : bool, optional
+        Run on a daemon thread and return at once (default False: run now).
+
+    Returns
+    -------
+    threading.Thread or None
+        The warm-up thread when ``background`` is true and one was started.
+
+    Examples
+    --------
+    >>> import nvlib as nv
+    >>> nv.warm_up()        # ~1 s once; later compiled calls skip it
+    """
+    global _WARM_UP
+    if _numba_disabled():
+        return None
+    if not background:
+        _wait_for_warm_up()
+        _start_compiler()
+        return None
+    with _LOCK:
+        if _WARM_UP is None:
+            _WARM_UP = threading.Thread(target=_start_compiler, name="nvlib-warm-up",
+                                        daemon=True)
+            _WARM_UP.start()
+        return _WARM_UP
+
+
+def _wait_for_warm_up():
+    thread = _WARM_UP
+    if thread is not None and thread is not threading.current_thread():
+        thread.join()
 
 
 def numba_available():
-    """True when numba can be imported and is not disabled by NVLIB_DISABLE_NUMBA."""
-    if os.environ.get("NVLIB_DISABLE_NUMBA", "") not in ("", "0"):
+    """True when numba can be imported and is not disabled by NVLIB_DISABLE_NUMBA
+    (waits for a background :func:`warm_up` first)."""
+    if _numba_disabled():
         return False
+    _wait_for_warm_up()
     try:
         import numba  # noqa: F401
     except Exception:          # pragma: no cover - numba missing or broken

@@ -711,6 +711,8 @@ def ensemble_monodromy(system, params=None, period=None, *, steps_per_period=Non
         parts = [_ensemble_chunk(j) for j in progress_bar(jobs, progress, total=len(jobs),
                                                            desc="monodromy")]
     else:
+        from ._fast import _wait_for_warm_up
+        _wait_for_warm_up()                  # never fork a process pool mid numba start-up
         futures = [executor.submit(_ensemble_chunk, j) for j in jobs]
         parts = [f.result() for f in progress_bar(futures, progress, total=len(jobs),
                                                   desc="monodromy")]

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import _fast
 from ._validation import check_int, check_array, check_real, progress_bar
 from .continuation import SpecialPoint
 from .results import ResponseCurve
@@ -45,6 +46,7 @@ def map_parameters(func, values, *, executor=None, progress=False, desc=None):
         raise ValueError("`values` must not be empty.")
     if executor is None:
         return [func(v) for v in progress_bar(values, progress, len(values), desc)]
+    _fast._wait_for_warm_up()        # never fork a process pool mid numba start-up
     futures = [executor.submit(func, v) for v in values]
     return [f.result() for f in progress_bar(futures, progress, len(futures), desc)]
 

@@ -32,29 +32,16 @@ Exit code 1 when a budget is exceeded: wall time, or the process CPU time when t
 average exceeds the number of cores (other jobs then decide the wall time).
 """
 import os
-import statistics
 import sys
-import time
 
 import numpy as np
 
 import nvlib as nv
+from _timing import timed  # noqa: E402
 
 DUFF = nv.Duffing(delta=0.1, alpha=1.0, beta=0.3, gamma=0.2, omega=0.8)
 CHAIN = nv.ForcedMDOF.chain([1, 1], [1, 1], [0.02, 0.02], cubic=[0.5, 0], forcing=[0.1, 0],
                             Omega=0.3)
-
-
-def timed(f, repeat=3):
-    """(result, median wall time, median process CPU time) after one warm-up."""
-    f()
-    out, wall, cpu = None, [], []
-    for _ in range(repeat):
-        t0, c0 = time.perf_counter(), time.process_time()
-        out = f()
-        wall.append(time.perf_counter() - t0)
-        cpu.append(time.process_time() - c0)
-    return out, statistics.median(wall), statistics.median(cpu)
 
 
 def cases():

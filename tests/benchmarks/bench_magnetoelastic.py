@@ -16,27 +16,15 @@ when the load average exceeds the number of cores (other jobs then decide the wa
 Run: ``.venv/bin/python tests/benchmarks/bench_magnetoelastic.py``.
 """
 import os
-import statistics
 import sys
-import time
 
 import numpy as np
 
 import nvlib as nv
+from _timing import timed  # noqa: E402
 
 BUDGET = 2.0
 GRID = dict(xlim=(-2.0, 2.0), ylim=(-2.0, 2.0), n=300)
-
-
-def timed(f, repeat=3):
-    f()
-    out, wall, cpu = None, [], []
-    for _ in range(repeat):
-        t0, c0 = time.perf_counter(), time.process_time()
-        out = f()
-        wall.append(time.perf_counter() - t0)
-        cpu.append(time.process_time() - c0)
-    return out, statistics.median(wall), statistics.median(cpu)
 
 
 def main():

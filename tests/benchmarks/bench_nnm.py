@@ -11,24 +11,12 @@ average exceeds the number of cores).
 Run: ``.venv/bin/python tests/benchmarks/bench_nnm.py``.
 """
 import os
-import statistics
 import sys
-import time
 
 import nvlib as nv
+from _timing import timed  # noqa: E402
 
 SYS = nv.CubicTwoDOF()
-
-
-def timed(f, repeat=3):
-    f()
-    out, wall, cpu = None, [], []
-    for _ in range(repeat):
-        t0, c0 = time.perf_counter(), time.process_time()
-        out = f()
-        wall.append(time.perf_counter() - t0)
-        cpu.append(time.process_time() - c0)
-    return out, statistics.median(wall), statistics.median(cpu)
 
 
 def hb():
