@@ -1,5 +1,6 @@
-"""Every lecture has a live-lecture path (RISE slide metadata, tools/slide_path.py), its
-checks are collapsed and off the slides, and every assert still runs under nbval."""
+"""Every lecture has a live-lecture path (RISE slide metadata, tools/slide_path.py) of about
+40 minutes by the path estimate, its checks are collapsed and off the slides, and every
+assert still runs under nbval."""
 import re
 import sys
 from pathlib import Path
@@ -12,6 +13,9 @@ sys.path.insert(0, str(REPO / "tools"))
 import slide_path as sp  # noqa: E402
 
 NOTEBOOKS = sp.lecture_paths()
+#: The estimated minutes (sp.path_minutes) every lecture's path must fall within: about 40
+#: minutes of a 50-minute slot.
+WINDOW = (30.0, 45.0)
 NBVAL_SKIPS = {"nbval-skip", "skip-execution", "raises-exception", "nbval-ignore-output"}
 
 
@@ -26,10 +30,8 @@ def test_lecture_has_a_slide_path(path):
     types = _types(nb)
     assert types[0] == "slide"
     assert 5 <= types.count("slide") <= 40
-    # the explorer is shown: the cell that builds a widget is on the path
-    shown = [c for c, t in zip(nb.cells, types) if t not in ("skip", "notes")]
-    assert any(c.cell_type == "code" and ".widget()" in c.source for c in shown) or \
-        any(c.cell_type == "code" and "nv.widgets." in c.source for c in shown)
+    # the explorer is shown: a cell that shows a widget is on the path
+    assert any(types[i] not in ("skip", "notes") for i in sp.explorer_cells(nb))
     # solutions are never on the slides
     for c, t in zip(nb.cells, types):
         if "solution" in c.get("metadata", {}).get("tags", []):
@@ -58,3 +60,78 @@ def test_check_cells_are_collapsed_and_tagged():
                 assert meta["jupyter"]["source_hidden"] is True
                 assert meta["slideshow"]["slide_type"] == "skip"
     assert n > 100
+
+
+@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name[:3])
+def test_path_takes_about_forty_minutes(path):
+    nb = nbformat.read(path, as_version=4)
+    minutes = sp.path_minutes(nb)
+    assert WINDOW[0] <= minutes <= WINDOW[1], \
+        f"{minutes:.1f} min on the path: curate it (python tools/slide_path.py --minutes)"
+    # checks and solutions never on the path, whatever the curation did
+    for c in nb.cells:
+        if sp.is_check(c) or "solution" in c.get("metadata", {}).get("tags", []):
+            assert not sp.on_path(c)
+
+
+def _cell(kind, source, slide_type="-"):
+    make = nbformat.v4.new_markdown_cell if kind == "md" else nbformat.v4.new_code_cell
+    return make(source, metadata={"slideshow": {"slide_type": slide_type}})
+
+
+def test_path_minutes_of_a_synthetic_notebook():
+    words = " ".join(["word"] * 237)
+    nb = nbformat.v4.new_notebook(cells=[
+        # 1 + 237 + 2 (inline maths and a link's text) = 240 words, one display: 2 + 1 min
+        _cell("md", f"## Title\n\n{words} $a^2$ [link](x.ipynb)\n\n$$x^2 = 1$$", "slide"),
+        _cell("code", "fig, ax = plt.subplots()\nax.plot([0, 1])"),         # figure: 2 min
+        _cell("code", "y = np.sqrt(2)\nprint(y)"),                           # code: 0.5 min
+        _cell("code", "nv.widgets.free_response_explorer()"),                 # explorer: 5 min
+        _cell("md", words + " $$y$$", "notes"),                               # off the path
+        _cell("code", "fig, ax = plt.subplots()", "skip"),                    # off the path
+        _cell("md", "### More\n\n" + " ".join(["w"] * 119), "subslide"),      # 120 words: 1 min
+    ])
+    s = sp.path_summary(nb)
+    assert (s["slides"], s["words"], s["equations"], s["figures"], s["explorers"], s["code"]) \
+        == (2, 360, 1, 1, 1, 1)
+    expected = 360 / 120 + 1 * 1.0 + 1 * 2.0 + 1 * 5.0 + 1 * 0.5
+    assert sp.path_minutes(nb) == pytest.approx(expected) == pytest.approx(11.5)
+    # the constants the docstring states
+    assert (sp.WORDS_PER_MINUTE, sp.EQUATION_MINUTES, sp.FIGURE_MINUTES,
+            sp.EXPLORER_MINUTES, sp.CODE_MINUTES) == (120, 1.0, 2.0, 5.0, 0.5)
+
+
+def test_explorer_shown_by_its_bare_name():
+    nb = nbformat.v4.new_notebook(cells=[
+        _cell("code", "explorer = nv.widgets.a_explorer()\nfig, ax = plt.subplots()\n"
+                      "explorer.draw(ax)"),                                   # a static figure
+        _cell("code", "explorer"),                                            # the widget
+        _cell("code", "nv.widgets.b_explorer().widget()"),
+    ])
+    assert sp.explorer_cells(nb) == [1, 2]
+    s = sp.path_summary(nb)
+    assert (s["figures"], s["explorers"]) == (1, 2)
+
+
+def test_curate_shortens_a_long_path_and_keeps_the_explorer():
+    text = " ".join(["word"] * 300)
+    cells = [_cell("md", "# Lecture", "slide")]
+    for k in range(5):
+        cells += [_cell("md", f"## {k}. Section\n\n{text}", "slide"),
+                  _cell("code", "fig, ax = plt.subplots()"),
+                  _cell("code", "fig, ax = plt.subplots()"),
+                  _cell("code", "fig, ax = plt.subplots()"),
+                  _cell("md", "**Figure.** " + " ".join(["c"] * 80)),
+                  _cell("code", "# NBVAL_CHECK_OUTPUT\nprint(1)")]
+    cells += [_cell("md", "## Explore", "slide"), _cell("code", "nv.widgets.a_explorer()")]
+    nb = nbformat.v4.new_notebook(cells=cells)
+    before = sp.path_minutes(nb)
+    assert before > WINDOW[1]
+    sp.curate(nb)
+    assert sp.path_minutes(nb) <= sp.CURATE_TARGET < before
+    types = [sp.get_slide_type(c) for c in nb.cells]
+    assert types.count("slide") == 7 and types[-1] == "-"           # headings, the explorer
+    assert all(types[6 * k + 2] == "-" for k in range(5))           # each first figure
+    assert all(types[6 * k + 5] == "notes" for k in range(5))       # the captions
+    assert all(types[6 * k + 6] == "skip" for k in range(5))        # the printed checks
+    assert types.count("skip") == 5 + 4                             # and four figures
