@@ -135,3 +135,14 @@ def test_curate_shortens_a_long_path_and_keeps_the_explorer():
     assert all(types[6 * k + 5] == "notes" for k in range(5))       # the captions
     assert all(types[6 * k + 6] == "skip" for k in range(5))        # the printed checks
     assert types.count("skip") == 5 + 4                             # and four figures
+
+
+def test_new_cells_get_their_slide_type_by_the_rules():
+    make = nbformat.v4
+    printed = make.new_code_cell("# NBVAL_CHECK_OUTPUT\nprint(f'{x:.6f}')")
+    drawn = make.new_code_cell("# NBVAL_CHECK_OUTPUT\nfig, ax = plt.subplots()")
+    assert sp.is_check_output(printed) and not sp.is_check_output(drawn)
+    assert sp.slide_type(printed, 5) == "skip" and sp.slide_type(drawn, 5) == "-"
+    long_text = make.new_markdown_cell(" ".join(["word"] * (sp.LONG_WORDS + 1)))
+    assert sp.slide_type(long_text, 5) == "notes"
+    assert sp.slide_type(make.new_markdown_cell("## 2. A section"), 5) == "slide"

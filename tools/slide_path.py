@@ -2,8 +2,8 @@
 
 A lecture is written to be read, but taught in a 50-minute slot. This tool marks the path
 an instructor presents with RISE (``jupyterlab-rise``: *View ▸ Render as slides*): the title,
-what the lecture teaches, the recap, each section's narrative, figures and explorer, the
-exercises and the summary. Checks (code cells that only assert and print) are taken off the
+what the lecture teaches, the recap, each section's narrative, key equations, key figures
+and explorer, the exercises and the summary. Checks (code cells that only assert and print) are taken off the
 slides, collapsed (source hidden) and tagged ``check`` and ``hide-input``; they still run,
 under nbval and in the slideshow. Solutions and references are skipped.
 
@@ -25,6 +25,7 @@ A check cell — one with ``assert`` and no drawing (``plt.``, ``.plot(``, ``.re
     python tools/slide_path.py --check   # exit 1 if a lecture lacks it (the test does this)
     python tools/slide_path.py --minutes # the estimated length of every lecture's path
     python tools/slide_path.py --curate  # shorten (or lengthen) paths outside the window
+    python tools/slide_path.py --minutes l28 l30   # only the lectures named
 
 The path is meant to take about 40 minutes (:func:`path_minutes` estimates it; the test
 keeps every lecture within :data:`MINUTES_WINDOW`), leaving ten minutes of a 50-minute slot
@@ -241,9 +242,19 @@ def path_minutes(nb):
     ``skip`` or ``notes`` cost nothing. Words, equations and figures are counted by
     :func:`spoken`, :func:`explorer_cells` and the figure pattern ``FIGURE``.
 
-    Examples
-    --------
-    A slide of 240 words and one displayed equation, and a figure: 2 + 1 + 2 = 5 minutes.
+    Parameters
+    ----------
+    nb : nbformat.NotebookNode
+        A lecture notebook with slide metadata (a cell without any counts as ``-``).
+
+    Returns
+    -------
+    float
+        The estimated minutes; :data:`MINUTES_WINDOW` is the range a lecture should take.
+
+    Notes
+    -----
+    A slide of 240 words and one displayed equation, then a figure: 2 + 1 + 2 = 5 minutes.
     """
     return path_summary(nb)["minutes"]
 
@@ -269,20 +280,33 @@ def _section(nb):
 def curate(nb, target=CURATE_TARGET, window=MINUTES_WINDOW):
     """Bring ``nb``'s path into ``window`` by moving cells off (or back onto) it.
 
-    A first pass, to be reviewed by hand; it changes slide types only. Over the window, it
-    takes off, in this order and only until the estimate reaches ``target``: printed check
-    output (``# NBVAL_CHECK_OUTPUT`` cells that draw no figure) to ``skip``; the static
-    figure of ``## Explore`` (the live explorer shows it) to ``skip``; long markdown
-    paragraphs and captions (60 words or more, not headings, not in What you will learn,
-    Recap, Exercises or Summary; those without display maths first, longest first) to
-    ``notes``; other code cells that draw no figure (derivations, timings; not the first
-    code cell of a slide, which shows its method) to ``skip``; then
-    figures on a slide that shows more than one, schematics first, keeping one
+    A first pass, to be reviewed by hand; it changes slide types only, and leaves a path
+    within ``window`` alone. Over the window, it takes off, in this order and only until
+    the estimate reaches ``target``: printed check output (``# NBVAL_CHECK_OUTPUT`` cells
+    that draw no figure) to ``skip``; the static figure of ``## Explore`` (the live explorer
+    shows it) to ``skip``; long markdown paragraphs and captions (60 words or more, not
+    headings, not in What you will learn, Recap, Exercises or Summary; those without display
+    maths first, longest first) to ``notes``; other code cells that draw no figure
+    (derivations, timings; not the first code cell of a slide, which shows its method) to
+    ``skip``; then figures on a slide that shows more than one, schematics first, keeping one
     (:func:`_secondary_figure`), to ``skip`` and their captions to ``notes``. Under the
-    window, it brings speaker notes back onto the path, shortest first, then printed results
-(check output, in order). Headings, the
-    explorers, checks, solutions and the exercises' code are not touched. Returns the
-    indices of the cells it changed.
+    window, it brings speaker notes back onto the path, shortest first, then printed check
+    output. Headings, the explorers, checks, solutions and the exercises' code are never
+    touched.
+
+    Parameters
+    ----------
+    nb : nbformat.NotebookNode
+        The lecture, changed in place.
+    target : float
+        Minutes :func:`path_minutes` should reach when the path is too long.
+    window : tuple of float
+        ``(low, high)``: a path within it is left alone; below ``low`` it is lengthened.
+
+    Returns
+    -------
+    list of int
+        The indices of the cells whose slide type changed.
     """
     changed = []
     sections = _section(nb)
@@ -292,6 +316,8 @@ def curate(nb, target=CURATE_TARGET, window=MINUTES_WINDOW):
         nb.cells[i].metadata.setdefault("slideshow", {})["slide_type"] = kind
         changed.append(i)
 
+    if window[0] <= path_minutes(nb) <= window[1]:
+        return changed
     if path_minutes(nb) < window[0]:
         notes = [i for i, c in enumerate(nb.cells) if get_slide_type(c) == "notes"]
         printed = [i for i, c in enumerate(nb.cells) if is_check_output(c)]
