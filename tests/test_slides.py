@@ -68,10 +68,12 @@ def test_path_takes_about_forty_minutes(path):
     minutes = sp.path_minutes(nb)
     assert WINDOW[0] <= minutes <= WINDOW[1], \
         f"{minutes:.1f} min on the path: curate it (python tools/slide_path.py --minutes)"
-    # checks and solutions never on the path, whatever the curation did
-    for c in nb.cells:
+    # checks and solutions never on the path, errata always, whatever the curation did
+    for i, c in enumerate(nb.cells):
         if sp.is_check(c) or "solution" in c.get("metadata", {}).get("tags", []):
-            assert not sp.on_path(c)
+            assert not sp.on_path(c), f"cell {i}: a check or solution on the path"
+        if c.cell_type == "markdown" and c.source.lstrip().startswith("> **Erratum"):
+            assert sp.on_path(c), f"cell {i}: an erratum off the path"
 
 
 def _cell(kind, source, slide_type="-"):

@@ -263,7 +263,7 @@ def path_minutes(nb):
 
 #: :func:`curate` shortens a path to about this many minutes.
 CURATE_TARGET = 40.0
-_HEADING = re.compile(r"^\s*#")
+_HEADING = re.compile(r"^\s*(#|> \*\*Erratum)")          # headings and errata stay on
 _KEEP_SECTIONS = ("## What you will learn", "## Recap", "## Summary", "## Exercises")
 
 
@@ -291,8 +291,8 @@ def curate(nb, target=CURATE_TARGET, window=MINUTES_WINDOW):
     ``skip``; then figures on a slide that shows more than one, schematics first, keeping one
     (:func:`_secondary_figure`), to ``skip`` and their captions to ``notes``. Under the
     window, it brings speaker notes back onto the path, shortest first, then printed check
-    output. Headings, the explorers, checks, solutions and the exercises' code are never
-    touched.
+    output. Headings, errata, the explorers, checks, solutions and the exercises' code are
+    never touched.
 
     Parameters
     ----------
