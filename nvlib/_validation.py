@@ -10,7 +10,8 @@ from numbers import Real
 
 import numpy as np
 
-__all__ = ["check_real", "check_int", "check_array", "check_state", "check_steps_per_period", "check_grid",
+__all__ = ["check_real", "check_int", "check_limit", "check_work", "check_harmonics", "check_iterations",
+           "check_samples", "check_array", "check_state", "check_steps_per_period", "check_grid",
            "stack_states", "check_t_span", "check_tolerances", "progress_bar"]
 
 #: Fewest RK4 steps per forcing period any fixed-step tool accepts (one rule for the
@@ -24,6 +25,22 @@ MAX_GRID_POINTS = 16_000_000
 
 #: Most output samples of one trajectory (simulate's n_points / t_eval).
 MAX_SAMPLES = 20_000_000
+
+#: Most RK4 steps per forcing period (a step of T / 100000 is far below any tolerance).
+MAX_STEPS_PER_PERIOD = 100_000
+
+#: Highest truncation order of a Fourier or Hill series (harmonic balance, Hill's
+#: determinant): its matrices have 2N + 1 rows; beyond 1000 they take gigabytes.
+MAX_HARMONICS = 1000
+
+#: Most iterations of a Newton solver or steps of a continuation one call may ask for.
+MAX_ITERATIONS = 1_000_000
+
+#: Most elementary steps (an RK4 step or a map application of one member, a point of a
+#: grid) one call may ask for: the default ``max_work`` of ``integrate_ensemble``, about
+#: ten minutes of compiled RK4 on one core.  Counts whose product would exceed it are
+#: refused up front, naming them, instead of running for hours or allocating gigabytes.
+MAX_WORK = 2e9
 
 
 def _fmt_range(low, high, low_open, high_open):
@@ -61,6 +78,29 @@ def check_int(name, value, low=-math.inf, high=math.inf):
     return int(v)
 
 
+def check_work(work, names, limit=MAX_WORK, what="steps"):
+    """Refuse a call whose counts ``names`` (a tuple of argument names) multiply to more
+    than ``limit`` units of work (:data:`MAX_WORK` steps by default).
+
+    Returns ``work`` (a float) when it is within the limit.
+    """
+    work = float(work)
+    if not work <= limit:
+        args = " x ".join(f"`{n}`" for n in names)
+        raise ValueError(f"{args} ask for {work:.3g} {what}, above the limit of {limit:.0e}: "
+                         f"lower {'them' if len(names) > 1 else 'it'}.")
+    return work
+
+
+def check_limit(name, value, low=0.0):
+    """Return ``value`` as a float after checking it is a real > ``low`` or +inf (a cap such
+    as ``max_step`` whose default "no limit" is ``numpy.inf``)."""
+    v = _as_real(name, value)
+    if v == math.inf:
+        return v
+    return check_real(name, v, low, low_open=True)
+
+
 def check_real(name, value, low=-math.inf, high=math.inf, *, low_open=False, high_open=False):
     """Return ``value`` as a float after checking it is a finite real in the given range.
 
@@ -82,6 +122,14 @@ def check_real(name, value, low=-math.inf, high=math.inf, *, low_open=False, hig
 
 def check_array(name, value, *, ndim=None, shape=None, min_size=1, finite=True, dtype=float):
     """Return ``value`` as a numpy array after checking dimension, size and finiteness."""
+    if np.dtype(dtype).kind in "fc" and not isinstance(value, np.ndarray):
+        raw = _raw_kind(value)
+        if raw in "USbO":
+            what = {"U": "strings", "S": "strings", "b": "booleans", "O": "non-numbers"}[raw]
+            raise ValueError(f"`{name}` must be an array of numbers, got {what}: {value!r}.")
+    elif isinstance(value, np.ndarray) and np.dtype(dtype).kind in "fc" and value.dtype.kind in "USb":
+        raise ValueError(f"`{name}` must be an array of numbers, got an array of dtype "
+                         f"{value.dtype}.")
     try:
         arr = np.asarray(value, dtype=dtype)
     except (TypeError, ValueError):
@@ -97,6 +145,25 @@ def check_array(name, value, *, ndim=None, shape=None, min_size=1, finite=True, 
     return arr
 
 
+def _raw_kind(value):
+    """numpy dtype kind of ``value`` read without a dtype ("f" when it cannot be read; an
+    object array of numbers counts as numbers)."""
+    if isinstance(value, (str, bytes)):
+        return "U"
+    if isinstance(value, (bool, np.bool_)):
+        return "b"
+    try:
+        raw = np.asarray(value)
+    except (TypeError, ValueError):
+        return "f"
+    if raw.dtype.kind == "O":
+        flat = raw.ravel()
+        if any(isinstance(v, (str, bytes, bool, np.bool_)) for v in flat):
+            return "O"
+        return "f"
+    return raw.dtype.kind
+
+
 def check_state(name, value, n_states, state_names=None):
     """Return a 1-D float state vector of length ``n_states``."""
     arr = check_array(name, value, ndim=1)
@@ -109,12 +176,31 @@ def check_state(name, value, n_states, state_names=None):
 
 
 def check_steps_per_period(value, name="steps_per_period"):
-    """Return ``value`` as an int after checking it is a whole number >= 4.
+    """Return ``value`` as an int after checking it is a whole number in [4, 100000].
 
     The one rule of every fixed-step tool that samples a forcing period (the RK4 step is
-    dt = T / steps_per_period): see :data:`MIN_STEPS_PER_PERIOD`.
+    dt = T / steps_per_period): see :data:`MIN_STEPS_PER_PERIOD` and
+    :data:`MAX_STEPS_PER_PERIOD`.
     """
-    return check_int(name, value, MIN_STEPS_PER_PERIOD)
+    return check_int(name, value, MIN_STEPS_PER_PERIOD, MAX_STEPS_PER_PERIOD)
+
+
+def check_harmonics(value, name="n_harmonics", low=1):
+    """Return ``value`` as an int after checking it is a whole number in
+    [``low``, :data:`MAX_HARMONICS`] (a truncation order of a Fourier or Hill series)."""
+    return check_int(name, value, low, MAX_HARMONICS)
+
+
+def check_iterations(value, name="max_iter", low=1):
+    """Return ``value`` as an int after checking it is a whole number in
+    [``low``, :data:`MAX_ITERATIONS`] (a cap on Newton iterations or continuation steps)."""
+    return check_int(name, value, low, MAX_ITERATIONS)
+
+
+def check_samples(value, name="n_points", low=1):
+    """Return ``value`` as an int after checking it is a whole number in
+    [``low``, :data:`MAX_SAMPLES`] (a number of output points of a curve or a record)."""
+    return check_int(name, value, low, MAX_SAMPLES)
 
 
 def check_grid(xlim, ylim, n):

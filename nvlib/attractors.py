@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_int, check_array, check_grid, check_real
+from ._validation import check_int, check_array, check_grid, check_real, check_work
 from .plotting import ATTRACTOR_COLORS as _EDGE
 from .plotting import BASIN_COLORS as _COLORS
 from .plotting import PERIOD_MARKERS as _MARKERS
@@ -273,10 +273,14 @@ def _as_known(attractors, n):
     return out
 
 
+#: Most map iterations (forcing periods) of a transient or a record.
+MAX_PERIODS = 10_000_000
+
+
 def _check_options(n_transient, n_record, max_period, tol, merge_tol):
-    n_transient = check_int("n_transient", n_transient, 0)
-    max_period = check_int("max_period", max_period, 1)
-    n_record = check_int("n_record", n_record, max_period + 1)
+    n_transient = check_int("n_transient", n_transient, 0, MAX_PERIODS)
+    max_period = check_int("max_period", max_period, 1, 1000)
+    n_record = check_int("n_record", n_record, max_period + 1, MAX_PERIODS)
     tol = check_real("tol", tol, 0, low_open=True)
     merge_tol = check_real("merge_tol", merge_tol, 0, low_open=True)
     return n_transient, n_record, max_period, tol, merge_tol
@@ -449,6 +453,8 @@ def classify_attractors(step, X0, *, n_transient=100, n_record=32, max_period=8,
     n, N = x0.shape
     n_transient, n_record, max_period, tol, merge_tol = _check_options(
         n_transient, n_record, max_period, tol, merge_tol)
+    check_work((n_transient + n_record) * N, ("n_transient", "n_record", "X0"),
+               what="map applications")
     known = _as_known(attractors, n)
 
     X = x0.copy()
@@ -604,6 +610,8 @@ def basin_of_forced(system, xlim, ylim, *, n=(100, 100), n_transient=100, n_reco
     (x0, x1), (y0, y1), (nx, ny) = check_grid(xlim, ylim, n)
     n_transient, n_record, max_period, tol, merge_tol = _check_options(
         n_transient, n_record, max_period, tol, merge_tol)
+    check_work(nx * ny * (n_transient + n_record) * smap.steps_per_period,
+               ("n", "n_transient", "n_record", "steps_per_period"))
     dims = tuple(system.state_index(d) for d in dims)
     if len(dims) != 2 or dims[0] == dims[1]:
         raise ValueError(f"`dims` must name two different states, got {dims}.")

@@ -137,7 +137,7 @@ def beam_roots(bc, n_modes=3, *, mass_ratio=0.0, include_rigid_body=False):
     """
     bc = end_condition(bc)
     mu = _mass_ratio(bc, mass_ratio)
-    n_modes = check_int("n_modes", n_modes, 1)
+    n_modes = check_int("n_modes", n_modes, 1, 1000)
     n_rigid = _RIGID_BODY.get(bc, 0) if include_rigid_body else 0
     n_flex = max(n_modes - n_rigid, 0)
     roots = [0.0] * min(n_rigid, n_modes)

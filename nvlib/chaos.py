@@ -17,7 +17,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import check_int, check_array, check_real, progress_bar
+from ._validation import (MAX_SAMPLES, check_int, check_array, check_real, check_steps_per_period,
+                          check_work, progress_bar)
 from .results import Result
 
 __all__ = ["lyapunov_spectrum", "LyapunovSpectrum", "largest_lyapunov_exponent",
@@ -123,13 +124,15 @@ def lyapunov_spectrum(system, x0, t_span, *, dt=0.01, t_transient=0.0, n_exponen
     k = n if n_exponents is None else check_int("n_exponents", n_exponents, 1, n)
     t_span = check_real("t_span", t_span, 0, low_open=True)
     t_transient = check_real("t_transient", t_transient, 0)
-    n_history = check_int("n_history", n_history, 1)
+    n_history = check_int("n_history", n_history, 1, MAX_SAMPLES)
+    max_amplitude = check_real("max_amplitude", max_amplitude, 0, low_open=True)
     is_map = getattr(system, "is_map", False)
     Q = np.eye(n)[:, :k].copy()
     logs = np.zeros(k)
     if is_map:
         kern = _fast.map_tangent_kernel(system, k)
         n_trans, n_total = int(t_transient), int(t_span)
+        check_work(n_trans + n_total, ("t_span", "t_transient"), what="map iterations")
         if n_trans:
             done = kern(x, Q, system.p, n_trans, np.zeros(k), 0, max_amplitude)
             if done < n_trans:
@@ -142,8 +145,10 @@ def lyapunov_spectrum(system, x0, t_span, *, dt=0.01, t_transient=0.0, n_exponen
         dt = check_real("dt", dt, 0, low_open=True)
         every = check_int("renorm_every", renorm_every, 1)
         kern = _fast.tangent_kernel(system, k)
+        check_work((t_transient + t_span) / dt, ("t_span", "t_transient", "dt"))
         n_trans = int(round(t_transient / dt))
         n_total = max(1, int(round(t_span / dt)))
+        every = check_int("renorm_every", every, 1, n_total)
         if n_trans:
             done = kern(x, Q, system.p, 0.0, dt, n_trans, every, np.zeros(k), max_amplitude)
             if done < n_trans:
@@ -272,7 +277,9 @@ def largest_lyapunov_exponent(x, dt=1.0, *, embedding_dimension=3, lag=1, min_se
     dt = check_real("dt", dt, 0, low_open=True)
     n_vec = x.size - (m - 1) * lag
     if n_vec < 50:
-        raise ValueError(f"`x` is too short ({x.size} samples) for m={m}, lag={lag}.")
+        raise ValueError(f"`x` is too short ({x.size} samples) for `embedding_dimension` = {m} "
+                         f"and `lag` = {lag}: (embedding_dimension - 1) lag must be <= {x.size - 50} "
+                         "(50 embedded vectors at least).")
     if np.ptp(x) <= 1e-12 * max(1.0, float(np.max(np.abs(x)))):
         # a constant signal has no neighbours at a positive distance: no exponent
         return LargestLyapunov(exponent=float("nan"), lags=np.empty(0), divergence=np.empty(0),
@@ -406,10 +413,13 @@ def orbit_diagram(system, param, values, x0=None, *, n_transient=200, n_record=1
     values = check_array("values", values, ndim=1)
     system.check_param(param)
     n_transient = check_int("n_transient", n_transient, 0)
-    n_record = check_int("n_record", n_record, 1)
+    n_record = check_int("n_record", n_record, 1, MAX_SAMPLES)
     n = system.n_states
     N = values.size
     is_map = getattr(system, "is_map", False)
+    steps_per_period = check_steps_per_period(steps_per_period)
+    check_work(N * (n_transient + n_record) * (1 if is_map else steps_per_period),
+               ("values", "n_transient", "n_record", "steps_per_period"))
     if x0 is None:
         X0 = np.full((n, N), 0.1 if is_map else 0.0)
     else:

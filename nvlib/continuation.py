@@ -28,7 +28,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import check_array, check_int, check_iterations, check_real
 from .floquet import simulate_variational
 from .results import ResponseCurve
 from .systems import System
@@ -855,11 +855,11 @@ def continuation(F, x0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
     if not ds_min <= ds <= ds_max:
         raise ValueError(f"`ds` = {ds:g} must lie in [ds_min, ds_max] = [{ds_min:g}, {ds_max:g}].")
     lo, hi = _check_range(lam_range, lam0)
-    max_steps = int(check_real("max_steps", max_steps, 1))
+    max_steps = check_iterations(max_steps, "max_steps")
     if direction not in (1, -1):
         raise ValueError(f"`direction` must be +1 or -1, got {direction!r}.")
     tol = check_real("tol", tol, 0, 1, low_open=True, high_open=True)
-    max_newton = int(check_real("max_newton", max_newton, 1))
+    max_newton = check_int("max_newton", max_newton, 1, 1000)
     if jac is not None and not callable(jac):
         raise ValueError("`jac` must be callable as jac(u, lam) or None.")
     if stability is not None and not callable(stability):
@@ -1257,10 +1257,9 @@ def continue_periodic_orbits(system, param, x0, lam_range, *, t0=0.0, period_mul
 
 
 def _check_multiple(period_multiple):
-    if isinstance(period_multiple, bool) or not isinstance(period_multiple, (int, np.integer, float)) \
-            or not float(period_multiple).is_integer() or period_multiple < 1:
-        raise ValueError(f"`period_multiple` must be a whole number >= 1, got {period_multiple!r}.")
-    return int(period_multiple)
+    # an m T orbit is integrated over m periods per Newton step: 4096 is far beyond any
+    # cascade that can be resolved (Feigenbaum: the 12th doubling is 1e-8 away)
+    return check_int("period_multiple", period_multiple, 1, 4096)
 
 
 def _forced_settings(t0, period_multiple, rtol, atol, max_amplitude):

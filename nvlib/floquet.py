@@ -671,7 +671,7 @@ def ensemble_monodromy(system, params=None, period=None, *, steps_per_period=Non
             raise ValueError("`period` is required: the system has no period; pass T in s (> 0).")
     period = check_real("period", period, 0, low_open=True)
     t0 = check_real("t0", t0)
-    chunk_size = check_int("chunk_size", chunk_size, 1)
+    chunk_size = check_int("chunk_size", chunk_size, 1)          # > N: one chunk
     params = dict(params or {})
     arrays = {}
     for key, val in params.items():
@@ -704,6 +704,8 @@ def ensemble_monodromy(system, params=None, period=None, *, steps_per_period=Non
         from ._validation import check_steps_per_period
         steps_per_period = check_steps_per_period(steps_per_period)
     max_amplitude = check_real("max_amplitude", max_amplitude, 0, low_open=True)
+    from ._validation import check_work
+    check_work(N * steps_per_period * n, ("params", "steps_per_period"), what="member-steps")
     starts = list(range(0, N, chunk_size))
     jobs = [(system, {k: v[s:s + chunk_size] for k, v in arrays.items()}, period, t0,
              steps_per_period, max_amplitude) for s in starts]

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_int, check_real
+from ._validation import check_array, check_int, check_real, check_steps_per_period, check_work
 from .results import Result
 
 __all__ = ["uncertainty_exponent", "UncertaintyExponent", "box_counting_dimension",
@@ -179,19 +179,26 @@ def uncertainty_exponent(system, xlim, ylim, eps=None, *, n_samples=2000, direct
     if not (x1 > x0 and y1 > y0):
         raise ValueError(f"`xlim` and `ylim` must be increasing ranges (a, b) with b > a, got "
                          f"{tuple(np.ravel(xlim))} and {tuple(np.ravel(ylim))}.")
-    n_samples = check_int("n_samples", n_samples, 10)
+    n_samples = check_int("n_samples", n_samples, 10, 1_000_000)
     seed = check_int("seed", seed, 0)
     if direction not in (0, 1):
         raise ValueError(f"`direction` must be 0 (perturb the first state of `dims`) or 1, "
                          f"got {direction!r}.")
     width = (x1 - x0) if direction == 0 else (y1 - y0)
-    min_count = check_int("min_count", min_count, 1)
+    min_count = check_int("min_count", min_count, 1, n_samples)
     eps = (width * np.logspace(-5, -1, 9) if eps is None
            else check_array("eps", eps, ndim=1, min_size=2))
     if np.any(eps <= 0):
         raise ValueError(f"`eps` must hold positive perturbations, got {eps!r}.")
     eps = np.sort(eps)
+    # the options of the forced classifier are checked even for a callable classifier
+    from .attractors import _check_options
+    n_transient, n_record, max_period, tol, merge_tol = _check_options(
+        n_transient, n_record, max_period, tol, merge_tol)
+    steps_per_period = check_steps_per_period(steps_per_period)
     if isinstance(system, System):
+        check_work(n_samples * (2 * eps.size + 1) * (n_transient + n_record) * steps_per_period,
+                   ("n_samples", "eps", "n_transient", "n_record", "steps_per_period"))
         n = system.n_states
         dims = tuple(system.state_index(d) for d in dims)
         if len(dims) != 2 or dims[0] == dims[1]:

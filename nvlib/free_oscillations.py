@@ -34,7 +34,8 @@ from functools import lru_cache
 
 import numpy as np
 
-from ._validation import check_array, check_int, check_real
+from ._validation import (MAX_HARMONICS, check_array, check_harmonics, check_int, check_iterations,
+                          check_real, check_work)
 from .results import Result
 
 __all__ = ["free_harmonic_balance", "FreeHarmonicBalance", "compare_backbones",
@@ -257,10 +258,11 @@ def free_harmonic_balance(amplitude, alpha3, alpha2=0.0, omega0=1.0, n_harmonics
     """
     w0, a2, a3 = _coefficients(omega0, alpha2, alpha3)
     a = _amplitudes(amplitude)
-    H = check_int("n_harmonics", n_harmonics, 1)
-    N = max(64, 8 * (H + 1)) if n_time is None else check_int("n_time", n_time, 4 * H + 1)
+    H = check_harmonics(n_harmonics)
+    N = max(64, 8 * (H + 1)) if n_time is None else check_int("n_time", n_time, 4 * H + 1,
+                                                               64 * MAX_HARMONICS)
     tol = check_real("tol", tol, 0.0, 1.0, low_open=True, high_open=True)
-    max_iter = check_int("max_iter", max_iter, 1)
+    max_iter = check_iterations(max_iter)
     coef = np.full((H + 1, a.size), np.nan)
     freq = np.full(a.size, np.nan)
     resid = np.full(a.size, np.nan)
@@ -576,7 +578,8 @@ def compare_backbones(amplitude, alpha3, alpha2=0.0, omega0=1.0, methods=None, *
         methods = ("exact",) + methods
     elif methods[0] != "exact":
         methods = ("exact",) + tuple(m for m in methods if m != "exact")
-    n_harmonics = check_int("n_harmonics", n_harmonics, 1)
+    n_harmonics = check_harmonics(n_harmonics)
+    rtol = check_real("rtol", rtol, 0.0, 1.0, low_open=True, high_open=True)
     exact = _exact_frequency(a, w0, a2, a3)
     rows, sim_status, hb = [], (), None
     for m in methods:
@@ -915,11 +918,12 @@ def free_oscillation_harmonics(amplitude, alpha3, alpha2=0.0, omega0=1.0, *, n_p
     w0, a2, a3 = _coefficients(omega0, alpha2, alpha3)
     a = _amplitudes(amplitude).ravel()
     n_periods = check_int("n_periods", n_periods, 1)
-    n_harmonics = check_int("n_harmonics", n_harmonics, 1)
+    n_harmonics = check_harmonics(n_harmonics)
     spp = check_steps_per_period(steps_per_period)
+    check_work(n_periods * spp * a.size, ("n_periods", "steps_per_period"))
     if spp <= 2 * n_harmonics:
         raise ValueError(f"`steps_per_period` = {spp} must exceed 2 n_harmonics = "
-                         f"{2 * n_harmonics} (Nyquist).")
+                         f"{2 * n_harmonics} (Nyquist): lower `n_harmonics` or raise `steps_per_period`.")
     exact = _exact_frequency(a, w0, a2, a3)
     system = QuadraticCubicOscillator(omega0=w0, eps=1.0, alpha2=a2, alpha3=a3)
     H = np.full((n_harmonics + 1, a.size), np.nan)

@@ -54,7 +54,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_int, check_real, check_steps_per_period
+from ._validation import check_array, check_int, check_real, check_steps_per_period, check_work
 from .results import GridStatesCurve, Result
 
 __all__ = ["HardResonance", "hard_resonance", "ResonanceState", "ResonanceResponse",
@@ -693,7 +693,7 @@ def harmonic_map(system, values, *, ratio=(1, 3), n_seeds=4, seed=0, x0_amplitud
         raise ValueError(f"`ratio` must be a pair (p, q) of whole numbers >= 1, got {ratio!r}.")
     p_, q_ = check_int("ratio[0]", ratio[0], 1), check_int("ratio[1]", ratio[1], 1)
     frac = Fraction(p_, q_)
-    n_seeds = check_int("n_seeds", n_seeds, 1)
+    n_seeds = check_int("n_seeds", n_seeds, 1, 10_000)
     seed = check_int("seed", seed, 0)
     x0_amplitude = check_real("x0_amplitude", x0_amplitude, 0, low_open=True)
     n_transient = check_int("n_transient", n_transient, 0)
@@ -704,6 +704,8 @@ def harmonic_map(system, values, *, ratio=(1, 3), n_seeds=4, seed=0, x0_amplitud
     spp = check_steps_per_period(steps_per_period)
     threshold = check_real("threshold", threshold, 0, low_open=True)
     max_amplitude = check_real("max_amplitude", max_amplitude, 0, low_open=True)
+    check_work(W.size * Fv.size * n_seeds * (n_transient + n_record) * spp,
+               ("values", "n_seeds", "n_transient", "n_record", "steps_per_period"))
     rng = np.random.default_rng(seed)
     amp = x0_amplitude * rng.uniform(0.2, 1.0, n_seeds)
     ph = rng.uniform(0, 2 * np.pi, n_seeds)

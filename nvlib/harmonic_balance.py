@@ -30,7 +30,8 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import (MAX_HARMONICS, check_array, check_harmonics, check_int, check_iterations,
+                          check_real, check_samples)
 from .continuation import SpecialPoint, branch_values_at
 from .models import Duffing
 from .results import ResponseCurve, Result
@@ -226,7 +227,7 @@ def duffing_frequency_response(system, Omega_range=None, n_points=2000):
     if d <= 0 or al <= 0 or g == 0:
         raise ValueError("duffing_frequency_response needs delta > 0, alpha > 0 and gamma != 0 "
                          f"(got delta={d:g}, alpha={al:g}, gamma={system.p.gamma:g}).")
-    n_points = int(check_real("n_points", n_points, 10))
+    n_points = check_samples(n_points, "n_points", 10)
     # Largest amplitude: the quadratic for Omega^2 has a double root there, which gives
     # a = g / (d sqrt(K - d^2/4)), K = al + 3 be a^2 / 4 (solved by fixed-point iteration).
     a_pk = g / (d * np.sqrt(max(al - d**2 / 4, 1e-12)))
@@ -1004,21 +1005,16 @@ def _coefficient_vector(x0, H, nu, name="x0", n=1):
 
 
 def _check_hb_args(n_harmonics, subharmonic, n_time):
-    H = check_real("n_harmonics", n_harmonics, 1)
-    if H != int(H):
-        raise ValueError(f"`n_harmonics` must be an integer >= 1, got {n_harmonics!r}.")
-    nu = check_real("subharmonic", subharmonic, 1)
-    if nu != int(nu):
-        raise ValueError(f"`subharmonic` must be an integer >= 1, got {subharmonic!r}.")
-    H, nu = int(H), int(nu)
+    H = check_harmonics(n_harmonics)
+    nu = check_int("subharmonic", subharmonic, 1, MAX_HARMONICS)
     if H < nu:
         raise ValueError(f"`n_harmonics` = {H} must be >= `subharmonic` = {nu}: harmonic "
                          f"{nu} of Omega/{nu} is the forcing frequency itself.")
     if n_time is None:
         N = max(64, 8 * (H + 1))
     else:
-        N = check_real("n_time", n_time)
-        if N != int(N) or N < 4 * H + 2:
+        N = check_int("n_time", n_time, 1, 64 * MAX_HARMONICS)
+        if N < 4 * H + 2:
             raise ValueError(f"`n_time` = {n_time!r} must be an integer >= 4 n_harmonics + 2 = "
                              f"{4 * H + 2}: fewer time samples alias the harmonics of a cubic "
                              f"term (N > (degree + 1) H is needed).")
@@ -1370,7 +1366,7 @@ def solve_harmonic_balance(system, Omega=None, n_harmonics=5, x0=None, *, param=
         Omega = system.params[param]
     Omega = check_real("Omega", Omega, 0, low_open=True)
     tol = check_real("tol", tol, 0, 1, low_open=True, high_open=True)
-    max_iter = int(check_real("max_iter", max_iter, 1))
+    max_iter = check_iterations(max_iter)
     aft = _AFT(system, param, H, nu, N)
     z0 = _coefficient_vector(x0, H, nu, n=aft.n)
     return _solve(aft, Omega, z0, tol, max_iter)
@@ -1682,6 +1678,12 @@ def _response(aft, br, stability, frtol, system, param, dof, lam=None, Omega_fix
         lam=None if lam is None else br.lam.copy(), forcing_param=forcing_param)
 
 
+def _check_steps(ds, ds_max, max_steps):
+    """``ds`` > 0, ``ds_max`` >= ``ds`` and ``max_steps`` of a continued response curve."""
+    ds = check_real("ds", ds, 0, low_open=True)
+    return ds, check_real("ds_max", ds_max, ds), check_iterations(max_steps, "max_steps")
+
+
 def _check_stability_args(stability, floquet_rtol):
     if stability not in ("hill", "floquet", None):
         raise ValueError(f"`stability` must be 'hill', 'floquet' or None, got {stability!r}.")
@@ -1792,6 +1794,7 @@ def harmonic_balance_response(system, Omega_range, n_harmonics=5, x0=None, *, pa
     from .continuation import continuation
     param = _forcing_param(system, param)
     H, nu, N = _check_hb_args(n_harmonics, subharmonic, n_time)
+    ds, ds_max, max_steps = _check_steps(ds, ds_max, max_steps)
     rng = check_array("Omega_range", Omega_range, ndim=1, finite=False)
     if rng.shape != (2,) or not np.all(np.isfinite(rng)) or not 0 < rng[0] < rng[1]:
         raise ValueError(f"`Omega_range` must be (low, high) with 0 < low < high, finite, "
@@ -1876,6 +1879,7 @@ def harmonic_balance_branch(system, param, lam_range, x0=None, *, Omega=None, n_
         raise ValueError(f"Unknown parameter `param` = {param!r}; parameters are "
                          f"{tuple(system.params)}.")
     H, nu, N = _check_hb_args(n_harmonics, subharmonic, n_time)
+    ds, ds_max, max_steps = _check_steps(ds, ds_max, max_steps)
     lo, hi = (float(v) for v in check_array("lam_range", lam_range, ndim=1))
     if not lo < hi:
         raise ValueError(f"`lam_range` must be (low, high) with low < high, got {lam_range!r}.")
@@ -2127,7 +2131,7 @@ def incremental_harmonic_balance(system, Omega=None, n_harmonics=5, x0=None, *, 
         Omega = previous.Omega if previous is not None else system.params[param]
     Omega = check_real("Omega", Omega, 0, low_open=True)
     tol = check_real("tol", tol, 0, 1, low_open=True, high_open=True)
-    max_iter = int(check_real("max_iter", max_iter, 1))
+    max_iter = check_iterations(max_iter)
     aft = _AFT(system, param, H, nu, N)
     arc = previous is not None or ds is not None
     if arc:

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_real
+from ._validation import check_array, check_real, check_samples
 from .results import Result
 from .simulate import simulate
 from .systems import System
@@ -127,7 +127,7 @@ def check_superposition(system, f1, f2, *, alpha=3.0, t_span=(0.0, 10.0), input_
         return System(lambda t, x, p: np.asarray(rule(t, x, p), dtype=float) + b * f(t), system.states,
                       system.params, name=system.name)
 
-    t_eval = np.linspace(*t_span, int(n_points))
+    t_eval = np.linspace(*t_span, check_samples(n_points, "n_points", 2))
     x_rest = np.zeros(n)
 
     def response(f):

@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import check_array, check_int, check_real
+from ._validation import MAX_SAMPLES, check_array, check_int, check_real
 from .results import Result
 
 __all__ = ["SaddleManifolds", "saddle_manifolds"]
@@ -219,8 +219,8 @@ def saddle_manifolds(system, x0, *, which="both", h=1e-4, n_iter=40, max_gap=Non
     x0 = check_array("x0", x0, shape=(2,))
     h = check_real("h", h, 0, low_open=True)
     n_iter = check_int("n_iter", n_iter, 1, 200)
-    max_points = check_int("max_points", max_points, 10)
-    n_domain = check_int("n_domain", n_domain, 4)
+    max_points = check_int("max_points", max_points, 10, MAX_SAMPLES)
+    n_domain = check_int("n_domain", n_domain, 4, max_points)
     if bounds is not None:
         b = check_array("bounds", bounds, shape=(2, 2))
         if not (b[0, 0] < b[0, 1] and b[1, 0] < b[1, 1]):

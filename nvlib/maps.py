@@ -13,7 +13,8 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ._validation import check_array, check_int, check_real, check_steps_per_period, stack_states
+from ._validation import (MAX_SAMPLES, check_array, check_int, check_real, check_steps_per_period,
+                          check_work, stack_states)
 from .ensemble import MemberStatus
 from .systems import Model, Param, System
 
@@ -105,11 +106,22 @@ class _MapMethods:
         x = (x[:, None] if x.ndim == 1 else x).copy()
         if x.shape[0] != self.n_states:
             raise ValueError(f"`x0` must have {self.n_states} rows, got {x.shape[0]}.")
-        n_iter = int(check_real("n_iter", n_iter, 1))
-        n_transient = int(check_real("n_transient", n_transient, 0))
-        every = int(check_real("sample_every", sample_every, 1))
+        n_iter, n_transient, every = _check_iteration(n_iter, n_transient, sample_every, x.shape[1])
         return _iterate_map(self, x, n_iter, n_transient, every, params or {},
                             check_real("max_amplitude", max_amplitude, 0, low_open=True), backend)
+
+
+def _check_iteration(n_iter, n_transient, sample_every, n_members, steps=1):
+    """Validated ``(n_iter, n_transient, sample_every)`` of an iteration of ``n_members``
+    states, ``steps`` integration steps per iterate: whole numbers, and a total work and a
+    number of samples within the library's limits."""
+    n_iter = check_int("n_iter", n_iter, 1)
+    n_transient = check_int("n_transient", n_transient, 0)
+    every = check_int("sample_every", sample_every, 1, n_iter)
+    check_work((n_iter + n_transient) * n_members * steps, ("n_iter", "n_transient"))
+    check_work((n_iter // every + 1) * n_members, ("n_iter", "sample_every"), MAX_SAMPLES,
+               "samples")
+    return n_iter, n_transient, every
 
 
 def _iterate_map(mapping, x, n_iter, n_transient, every, params, max_amp, backend):
@@ -320,9 +332,8 @@ class StroboscopicMap(DiscreteMap):
         from .ensemble import integrate_ensemble
         x = check_array("x0", x0, ndim=(1, 2))
         x = x[:, None] if x.ndim == 1 else x
-        n_iter = int(check_real("n_iter", n_iter, 1))
-        n_transient = int(check_real("n_transient", n_transient, 0))
-        every = int(check_real("sample_every", sample_every, 1))
+        n_iter, n_transient, every = _check_iteration(n_iter, n_transient, sample_every, x.shape[1],
+                                                      self.steps_per_period)
         max_amplitude = self.max_amplitude if max_amplitude is None else max_amplitude
         flow = self.flow
         if params and any(_map_period(flow.with_params(**{k: float(np.min(v))}), self._period_arg) !=
@@ -420,10 +431,11 @@ class HyperplaneMap(DiscreteMap):
         normal = check_array("normal", normal, shape=(system.n_states,))
         if not np.any(normal):
             raise ValueError("`normal` must not be the zero vector.")
-        if direction not in (1, -1):
+        if isinstance(direction, (bool, np.bool_)) or direction not in (1, -1):
             raise ValueError(f"`direction` must be +1 or -1, got {direction!r}.")
         offset = check_real("offset", offset)
         t_max = check_real("t_max", t_max, 0, low_open=True)
+        rtol = check_real("rtol", rtol, 0, 1, low_open=True, high_open=True)
 
         def rule(k, x, p):
             x = np.asarray(x, dtype=float)
@@ -478,8 +490,12 @@ def poincare_section(system, x0, n_points, *, n_transient=100, steps_per_period=
     -------
     MapOrbit
     """
-    n_points = check_int("n_points", n_points, 1)
+    n_points = check_int("n_points", n_points, 1, MAX_SAMPLES)
     n_transient = check_int("n_transient", n_transient, 0)
+    steps_per_period = check_steps_per_period(steps_per_period)
+    offset = check_real("offset", offset)
+    check_work((n_points + n_transient) * (steps_per_period if system.period is not None else 1),
+               ("n_points", "n_transient", "steps_per_period"))
     if system.period is not None:
         return StroboscopicMap(system, steps_per_period).iterate(x0, n_points, n_transient=n_transient)
     if normal is None:

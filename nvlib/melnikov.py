@@ -41,7 +41,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_int, check_real
+from ._validation import check_array, check_int, check_real, check_samples, check_steps_per_period
 from .results import Result
 
 __all__ = ["melnikov", "Melnikov", "two_well_melnikov_threshold", "two_well_homoclinic_orbit",
@@ -328,8 +328,8 @@ def melnikov(system, *, delta=None, gamma=None, omega=None, side=None, x_range=(
     lo, hi = check_array("x_range", x_range, shape=(2,))
     if not hi > lo:
         raise ValueError(f"`x_range` must be increasing (a, b) with b > a, got {tuple(x_range)}.")
-    n_grid = check_int("n_grid", n_grid, 11)
-    n_points = check_int("n_points", n_points, 101)
+    n_grid = check_samples(n_grid, "n_grid", 11)
+    n_points = check_samples(n_points, "n_points", 101)
     n_points += 1 - n_points % 2
     rtol = check_real("rtol", rtol, 1e-14, 1e-3)
     if side not in (None, 1, -1):
@@ -648,12 +648,14 @@ def homoclinic_tangency(system, bracket=None, *, param="gamma", loop=None, steps
     from scipy.optimize import brentq
     from .manifolds import saddle_manifolds
     from .maps import StroboscopicMap
+    steps_per_period = check_steps_per_period(steps_per_period)
+    n_iter = check_int("n_iter", n_iter, 1, 1000)
+    n_lines = check_int("n_lines", n_lines, 5, 10_000)
+    rtol = check_real("rtol", rtol, 1e-8, 0.1)
     loop = melnikov(system) if loop is None else loop
     if not isinstance(loop, Melnikov):
         raise ValueError(f"`loop` must be a Melnikov result, got {type(loop).__name__}.")
     system.check_param(param)
-    n_lines = check_int("n_lines", n_lines, 5)
-    rtol = check_real("rtol", rtol, 1e-8, 0.1)
     gc = loop.threshold_at(loop.omega, delta=loop.delta) if param == "gamma" else float("nan")
     if bracket is None:
         if param != "gamma":

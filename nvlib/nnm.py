@@ -30,7 +30,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import check_int, check_real, check_tolerances
+from ._validation import (MAX_HARMONICS, check_harmonics, check_int, check_iterations, check_real,
+                          check_tolerances)
 from .results import Result, ResponseCurve
 from .systems import System
 
@@ -591,9 +592,10 @@ def nnm_backbone(system, mode=0, energy_range=(1e-3, 1.0), *, method="shooting",
     r = check_int("period_multiple", period_multiple, 1)
     if r > 1 and method != "harmonic_balance":
         raise ValueError("`period_multiple` > 1 needs method='harmonic_balance'.")
-    H = check_int("n_harmonics", n_harmonics, r)
+    H = check_harmonics(n_harmonics, low=r)
+    n_time = None if n_time is None else check_int("n_time", n_time, 2 * H + 2, 64 * MAX_HARMONICS)
     rtol, atol, tol = check_tolerances(rtol, atol, tol)
-    max_steps = check_int("max_steps", max_steps, 1)
+    max_steps = check_iterations(max_steps, "max_steps")
     ds = check_real("ds", ds, 0, low_open=True)
     ds_max = check_real("ds_max", ds_max, ds)
     w, P = _linear_modes(system, pos, vel)
@@ -617,7 +619,7 @@ def nnm_backbone(system, mode=0, energy_range=(1e-3, 1.0), *, method="shooting",
         xr[vel] = 0.0
         odd = np.allclose(system.rhs(0.0, -xr), -system.rhs(0.0, xr), rtol=1e-12, atol=1e-14)
         ks = np.arange(1, H + 1, 2) if odd else np.arange(0, H + 1)
-        N = 8 * (H + 1) if n_time is None else check_int("n_time", n_time, 2 * H + 2)
+        N = 8 * (H + 1) if n_time is None else n_time
         prob = _HarmonicNNM(system, pos, vel, ks, N)
         A0 = np.zeros((n, ks.size))
         if not np.any(ks == r):
@@ -774,6 +776,10 @@ def nnm_branch_switch(backbone, special_point=None, *, side=+1, h=0.05, energy_r
     if side not in (1, -1):
         raise ValueError(f"`side` must be +1 or -1, got {side!r}.")
     h = check_real("h", h, 0, low_open=True)
+    ds = check_real("ds", ds, 0, low_open=True)
+    ds_max = check_real("ds_max", ds_max, ds)
+    max_steps = check_iterations(max_steps, "max_steps")
+    tol = check_real("tol", tol, 0, 1, low_open=True, high_open=True)
     E0 = float(special_point.value)
     lo, hi = _check_energy_range((E0 / 10, E0 * 10) if energy_range is None else energy_range)
     system = backbone.system

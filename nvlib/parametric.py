@@ -40,7 +40,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import check_array, check_int, check_real
+from ._validation import (check_array, check_harmonics, check_int, check_real,
+                          check_steps_per_period)
 from .results import Result
 
 __all__ = ["mathieu_characteristic", "hill_trace", "hill_convergence", "HillConvergence",
@@ -92,6 +93,12 @@ def _default_harmonics(r, q):
     return min_hill_harmonics(r) + 8 + int(math.ceil(2.0 * math.sqrt(float(np.max(np.abs(q))))))
 
 
+def _check_orders(n_harmonics):
+    """A 1-D sequence of truncation orders, each a whole number in [1, MAX_HARMONICS]."""
+    orders = check_array("n_harmonics", n_harmonics, ndim=1)
+    return np.array([check_harmonics(n) for n in orders], dtype=int)
+
+
 def mathieu_characteristic(kind, r, q, *, n_harmonics=None):
     r"""Characteristic value :math:`a_r(q)` or :math:`b_r(q)` of Mathieu's equation.
 
@@ -140,7 +147,7 @@ def mathieu_characteristic(kind, r, q, *, n_harmonics=None):
     if n_harmonics is None:
         n_harmonics = _default_harmonics(r, q_arr)
     else:
-        n_harmonics = check_int("n_harmonics", n_harmonics, 1)
+        n_harmonics = check_harmonics(n_harmonics)
         if n_harmonics < need:
             raise ValueError(f"`n_harmonics` = {n_harmonics} is too small to hold the tongue of "
                              f"order r = {r}: it must be >= {need} (r // 2 + 1), and a few "
@@ -224,7 +231,7 @@ def hill_trace(a, q, *, n_harmonics=None):
     if n_harmonics is None:
         n_harmonics = max(need, _hill_harmonics_for(a, q))
     else:
-        n_harmonics = check_int("n_harmonics", n_harmonics, 1)
+        n_harmonics = check_harmonics(n_harmonics)
         if n_harmonics < need:
             raise ValueError(
                 f"`n_harmonics` = {n_harmonics} is too small to hold the tongues up to "
@@ -302,7 +309,7 @@ def hill_convergence(kind, r, q, *, n_harmonics=None, reference=None):
     chosen = _default_harmonics(r, q)
     if n_harmonics is None:
         n_harmonics = np.arange(min_hill_harmonics(r), chosen + 5)
-    n_harmonics = np.asarray(n_harmonics, dtype=int)
+    n_harmonics = _check_orders(n_harmonics)
     vals = np.array([mathieu_characteristic(kind, r, q, n_harmonics=int(n)) for n in n_harmonics])
     if reference is None:
         from scipy.special import mathieu_a, mathieu_b
@@ -319,11 +326,12 @@ def hill_trace_convergence(a, q, *, n_harmonics=None, reference=None, tol=1e-8):
     """
     a = check_real("a", a)
     q = check_real("q", q)
+    tol = check_real("tol", tol, 0, low_open=True)
     need = int(math.ceil(math.sqrt(max(a, 0.0)) / 2.0)) + 2
     chosen = max(need, _hill_harmonics_for(np.array([a]), np.array([q])))
     if n_harmonics is None:
         n_harmonics = np.arange(need, chosen + 9)
-    n_harmonics = np.asarray(n_harmonics, dtype=int)
+    n_harmonics = _check_orders(n_harmonics)
     vals = np.array([float(hill_trace(a, q, n_harmonics=int(n))) for n in n_harmonics])
     if reference is None:
         from .floquet import monodromy
@@ -509,6 +517,9 @@ def ince_strutt_chart(a, q, *, mu=0.0, method="floquet", n_harmonics=None,
     mu = check_real("mu", mu, 0)
     if method not in ("floquet", "hill"):
         raise ValueError(f"`method` must be 'floquet' or 'hill', got {method!r}.")
+    n_harmonics = None if n_harmonics is None else check_harmonics(n_harmonics)
+    steps_per_period = (None if steps_per_period is None
+                        else check_steps_per_period(steps_per_period))
     A, Q = np.meshgrid(a, q)
     if method == "hill":
         trace = hill_trace(A - mu ** 2, Q, n_harmonics=n_harmonics)
@@ -571,8 +582,12 @@ def damped_threshold(mu, *, a_window=(0.5, 1.6), n_a=801, tol=1e-10):
     0.1
     """
     mu = check_real("mu", mu, 0, 0.5, low_open=True)
-    n_a = check_int("n_a", n_a, 3)
-    a = np.linspace(float(a_window[0]), float(a_window[1]), n_a)
+    n_a = check_int("n_a", n_a, 3, 100_000)
+    tol = check_real("tol", tol, 0, 1, low_open=True, high_open=True)
+    a_lo, a_hi = check_array("a_window", a_window, shape=(2,))
+    if not a_hi > a_lo:
+        raise ValueError(f"`a_window` must be an increasing range (a0, a1), got {a_window!r}.")
+    a = np.linspace(float(a_lo), float(a_hi), n_a)
     bound = 2 * math.cosh(mu * math.pi)
 
     def excess(qq):
@@ -946,11 +961,14 @@ def parametric_instability_chart(beam, Omega, P1, *, P0=0.0, method="floquet",
     P0 = _check_load(beam, P0)
     if method not in ("floquet", "hill"):
         raise ValueError(f"`method` must be 'floquet' or 'hill', got {method!r}.")
+    n_harmonics = check_harmonics(n_harmonics, low=2)
+    steps_per_period = (None if steps_per_period is None
+                        else check_steps_per_period(steps_per_period))
     W, P = np.meshgrid(Omega, P1)
     M, C, K, G = beam.matrices()
     Mi = np.linalg.inv(M)
     if method == "hill":
-        H = check_int("n_harmonics", n_harmonics, 2)
+        H = n_harmonics
         z = np.zeros((2, 2))
         A0 = np.block([[z, np.eye(2)], [-Mi @ (K - P0 * G), -Mi @ C]])
         A1u = np.block([[z, z], [Mi @ G, z]]) / 2.0

@@ -41,7 +41,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_int, check_real
+from ._validation import (MAX_STEPS_PER_PERIOD, check_array, check_harmonics, check_int, check_real,
+                          check_samples, check_work)
 from .continuation import SpecialPoint
 from .results import Result, ResponseCurve
 
@@ -313,7 +314,7 @@ def duffing_force_response(system, forcing_range, *, Omega=None, method="mms", n
     if not 0 <= lo < hi:
         raise ValueError(f"`forcing_range` must be (low, high) with 0 <= low < high, got "
                          f"{forcing_range!r}.")
-    n_points = check_int("n_points", n_points, 10)
+    n_points = check_samples(n_points, "n_points", 10)
     q, s1, s0, k = _coefficients(method, d, al, be, W)
 
     def roots(g):   # amplitudes with gamma(a) = g: a cubic in rho
@@ -668,13 +669,15 @@ def resonance_dashboard(system, Omega_range, *, n_harmonics=5, n_omega=61, basin
                          f"{Omega_range!r}.")
     if float(system.params["gamma"]) == 0:
         raise ValueError("`system`: gamma must be non-zero (a forced oscillator).")
-    n_harmonics = check_int("n_harmonics", n_harmonics, 1)
-    n_omega = check_int("n_omega", n_omega, 2)
-    basin_n = check_int("basin_n", basin_n, 10)
+    n_harmonics = check_harmonics(n_harmonics)
+    n_omega = check_int("n_omega", n_omega, 2, 100_000)
+    basin_n = check_int("basin_n", basin_n, 10, 4000)
     n_periods = check_int("n_periods", n_periods, 2)
     n_record = check_int("n_record", n_record, 1, n_periods)
-    spp = check_int("steps_per_period", steps_per_period, 16)
+    spp = check_int("steps_per_period", steps_per_period, 16, MAX_STEPS_PER_PERIOD)
     basin_transient = check_int("basin_transient", basin_transient, 1)
+    check_work(n_omega * n_periods * spp, ("n_omega", "n_periods", "steps_per_period"))
+    check_work(basin_n**2 * basin_transient * spp, ("basin_n", "basin_transient", "steps_per_period"))
     if response is None:
         resp = harmonic_balance_response(system, (lo, hi), n_harmonics=n_harmonics, ds_max=0.05)
     else:

@@ -85,6 +85,12 @@ class Result:
             return defaults[name]
         raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
 
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        own = cls.__dict__.get("__repr__")
+        if own is not None and not getattr(own, "_guarded", False):
+            cls.__repr__ = _guarded_repr(own)
+
     def _repr_body(self):
         return ""
 
@@ -105,6 +111,30 @@ class Result:
         hint = f" {self._no_plot_hint}" if self._no_plot_hint else ""
         raise NotImplementedError(f"{type(self).__name__} has no natural figure, so no "
                                   f"plot.{hint}")
+
+
+def _guarded_repr(method):
+    """``method`` (a result's ``__repr__``) that never raises: a result built from empty or
+    undefined data (a failed computation, a hand-made placeholder) still prints, as its
+    class, status and the error its own repr met."""
+    import functools
+
+    @functools.wraps(method)
+    def __repr__(self):
+        try:
+            return method(self)
+        except Exception as exc:                       # noqa: BLE001 - repr must not raise
+            try:
+                status = f"status={self.status!r}, "
+            except Exception:                          # noqa: BLE001
+                status = ""
+            return f"{type(self).__name__}({status}repr failed: {type(exc).__name__})"
+
+    __repr__._guarded = True
+    return __repr__
+
+
+Result.__repr__ = _guarded_repr(Result.__repr__)
 
 
 class ResponseCurve(Result):

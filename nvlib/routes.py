@@ -30,7 +30,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import check_int, check_array, check_real, check_steps_per_period, progress_bar
+from ._validation import (check_int, check_array, check_real, check_steps_per_period, check_work,
+                          progress_bar)
 from .maps import MapModel
 from .results import Result
 from .systems import Param
@@ -318,6 +319,7 @@ def period_doubling_cascade(system, param, x0, lam_range, *, n_doublings=4, step
     """
     from scipy.optimize import brentq
     system.check_param(param)
+    check_steps_per_period(steps_per_period)
     it = _Iterate(system, param, steps_per_period)
     base = it.system
     x = base.check_state(x0).copy()
@@ -325,9 +327,11 @@ def period_doubling_cascade(system, param, x0, lam_range, *, n_doublings=4, step
     if lo == hi:
         raise ValueError("`lam_range` must have two different ends.")
     n_doublings = check_int("n_doublings", n_doublings, 1, 12)
-    n_scan = check_int("n_scan", n_scan, 2)
+    n_scan = check_int("n_scan", n_scan, 2, 100_000)
     tol = check_real("tol", tol, 0, low_open=True)
-    n_settle = check_int("n_settle", n_settle, 1)
+    n_settle = check_int("n_settle", n_settle, 1, 1_000_000)
+    check_work(n_scan * n_settle * (1 if getattr(system, "is_map", False) else steps_per_period),
+               ("n_scan", "n_settle", "steps_per_period"))
     sign = 1.0 if hi > lo else -1.0
     inside = (lambda v: lo <= v <= hi) if sign > 0 else (lambda v: hi <= v <= lo)
     found, states, mults = [], [], []
@@ -669,6 +673,9 @@ def rotation_numbers(system, params, x0=None, *, n_transient=200, n_record=600,
     max_amplitude = check_real("max_amplitude", max_amplitude, 0, low_open=True)
     n = system.n_states
     is_map = getattr(system, "is_map", False)
+    steps = check_steps_per_period(steps_per_period)
+    check_work(N * (n_transient + n_record) * (1 if is_map else steps),
+               ("params", "n_transient", "n_record", "steps_per_period"))
     if x0 is None:
         X = np.zeros((n, N))
         if not is_map:
@@ -1342,6 +1349,8 @@ def chaos_survey(system, param, values, x0, *, n_transient=300, n_record=128,
     n_record = check_int("n_record", n_record, 4)
     n_lyapunov = check_int("n_lyapunov", n_lyapunov, 1)
     N = values.size
+    check_work(N * (n_transient + n_record + n_lyapunov) * steps,
+               ("values", "n_transient", "n_record", "n_lyapunov", "steps_per_period"))
     X = np.repeat(system.check_state(x0)[:, None], N, axis=1)
     dt = T / steps
     pv = {param: values}

@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from ._validation import check_int, check_real
+from ._validation import check_array, check_int, check_real
 
 __all__ = ["AIRY_ALPHA", "relaxation_period", "froude_amplitude"]
 
@@ -58,7 +58,7 @@ def relaxation_period(eps, terms=2):
     34.858211
     """
     terms = check_int("terms", terms, 1, 3)
-    e = np.asarray(eps, dtype=float)
+    e = check_array("eps", eps, finite=False)
     if e.size == 0 or not np.all(np.isfinite(e)) or np.any(e <= 0):
         raise ValueError(f"`eps` must be finite and > 0, got {eps!r}.")
     T = (3.0 - 2.0 * math.log(2.0)) * e

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import check_int, check_real, check_tolerances
+from ._validation import check_int, check_iterations, check_real, check_tolerances
 from .floquet import FloquetResult, simulate_variational
 from .results import Result
 from .systems import System
@@ -252,7 +252,7 @@ def shoot(system, x0, *, period=None, period_guess=None, phase_index=0, tol=1e-1
                                high_open=True)
     x = system.check_state(x0, "x0")
     t0 = check_real("t0", t0)
-    max_iter = check_int("max_iter", max_iter, 1)
+    max_iter = check_iterations(max_iter)
     max_amplitude = check_real("max_amplitude", max_amplitude, 0, low_open=True)
     if period is not None and period_guess is not None:
         raise ValueError("Give either `period` (fixed, forced system) or `period_guess` "

@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import MAX_SAMPLES, check_int, check_array, check_real, check_t_span
+from ._validation import MAX_SAMPLES, check_int, check_array, check_limit, check_real, check_t_span
 from .results import Result
 
 __all__ = ["simulate", "Trajectory", "measure_oscillation", "Oscillation", "sampled_maxima"]
@@ -197,6 +197,7 @@ def simulate(system, x0, t_span, *, t_eval=None, n_points=2001, method="DOP853",
     >>> traj.status, round(traj.t_stuck, 6), round(float(traj.final_state[0]), 9)
     ('stuck', 15.707963, -0.03)
     """
+    max_step = check_limit("max_step", max_step)
     if static_friction is not None:
         return _simulate_with_sticking(system, x0, t_span, static_friction, velocity,
                                        t_eval=t_eval, n_points=n_points, method=method,

@@ -20,7 +20,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from ._validation import check_int, check_array, check_real, check_steps_per_period
+from ._validation import check_int, check_array, check_real, check_steps_per_period, check_work
 from .results import Result
 
 __all__ = ["amplitude_spectrum", "steady_state_spectrum", "Spectrum", "HarmonicComponent",
@@ -577,6 +577,7 @@ def steady_state_spectrum(system, x0, *, n_transient=100, n_periods=64, steps_pe
     n_transient = check_int("n_transient", n_transient, 0)
     n_periods = check_int("n_periods", n_periods, 1)
     spp = check_steps_per_period(steps_per_period)
+    check_work((n_transient + n_periods) * spp, ("n_transient", "n_periods", "steps_per_period"))
     k = system.state_index(state)
     N = n_periods * spp
     t_start = n_transient * T

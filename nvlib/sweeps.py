@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_int, check_array, check_real, progress_bar
+from ._validation import check_int, check_array, check_real, check_steps_per_period, check_work, progress_bar
 from .continuation import SpecialPoint
 from .results import ResponseCurve
 from .ensemble import integrate_ensemble
@@ -210,7 +210,10 @@ def frequency_sweep(system, values, *, param="omega", x0=None, n_transient=60, n
     values = np.sort(values) if direction == "up" else np.sort(values)[::-1]
     n_transient = check_int("n_transient", n_transient, 0)
     n_record = check_int("n_record", n_record, 1)
-    steps_per_period = check_int("steps_per_period", steps_per_period, 4)
+    steps_per_period = check_steps_per_period(steps_per_period)
+    rtol = check_real("rtol", rtol, 0, 1, low_open=True, high_open=True)
+    check_work(values.size * (n_transient + n_record) * steps_per_period,
+               ("values", "n_transient", "n_record", "steps_per_period"))
     if method not in ("adaptive", "rk4"):
         raise ValueError(f"`method` must be 'adaptive' or 'rk4', got {method!r}.")
     jump_ratio = check_real("jump_ratio", jump_ratio, 1, low_open=True)

@@ -42,7 +42,7 @@ from functools import lru_cache
 import numpy as np
 import sympy as sp
 
-from .._validation import check_array, check_real
+from .._validation import check_array, check_iterations, check_real
 from ..results import Result, ResultList
 from ..systems import Param, System
 from ._modal import ModalScales
@@ -429,6 +429,9 @@ class InternalResonance(Result):
                   check_array("sigma_range", sigma_range, shape=(2,)))
         if not lo < hi:
             raise ValueError(f"`sigma_range` must be increasing, got {tuple(sigma_range)}.")
+        ds = check_real("ds", ds, 0.0, low_open=True)
+        ds_max = check_real("ds_max", ds_max, ds)
+        max_steps = check_iterations(max_steps, "max_steps")
         s = self.system(lo, **params)
         w1, mu1, f1 = self.omega1, s.p.mu1, s.p.f1
         # linear response of mode 1: A1 = -i f1 / (4 w1 (mu1 + i sigma))
@@ -472,7 +475,7 @@ class InternalResonance(Result):
         from ..simulate import simulate
         a0 = check_real("a0", a0, 0.0, low_open=True)
         seed = check_real("seed_amplitude", seed_amplitude, 0.0)
-        if mode not in (1, 2):
+        if isinstance(mode, (bool, np.bool_)) or mode not in (1, 2):
             raise ValueError(f"`mode` must be 1 or 2, got {mode!r}.")
         kw = {"mu1": 0.0, "mu2": 0.0, "f1": 0.0}
         kw.update(params)

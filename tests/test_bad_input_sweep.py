@@ -1,0 +1,453 @@
+"""The wide sweep of bad input across the public API (issue 14), generated, not hand-listed.
+
+Three families of cases, each a ``ValueError`` whose message names the argument at fault:
+
+* every model (each subclass of ``nv.Model`` exported by nvlib, ``Mathieu.standard``,
+  ``SandwichBeam``, ``ForcedMDOF``, the maps): every parameter of its constructor gets NaN,
+  +-inf, a string, a boolean, a one-element list and, where a range is declared, a value
+  just outside it -- generated from the declared parameter tables and signatures;
+* every public function in :data:`CALLS` (a cheap valid call of each): each count argument
+  found in its signature (``n``, ``n_points``, ``n_harmonics``, ``steps_per_period``, ...)
+  gets 2.5, 0, -1, True, "3" and 10**12 (refused before allocating or looping, never a
+  MemoryError or a hang), and each real argument (a float default) NaN, +-inf, a string,
+  a boolean and a one-element list;
+* failed or empty results: ``repr`` and ``str`` never raise.
+
+Deliberate exceptions (a count that may be 0, a real that may be infinite) are listed in
+:data:`ALLOWED` with the reason.  Every test has a timeout, so a hang fails fast.
+"""
+import inspect
+import math
+import re
+
+import numpy as np
+import pytest
+
+import nvlib as nv
+
+pytestmark = pytest.mark.timeout(20)
+
+HUGE = 10**12
+
+# -- 1. models: generated from the parameter tables ----------------------------------------
+
+
+def _model_classes():
+    seen = {}
+    for name in dir(nv):
+        obj = getattr(nv, name)
+        if (inspect.isclass(obj) and issubclass(obj, nv.Model) and getattr(obj, "parameters", ())
+                and obj not in (nv.Model, nv.MapModel)):
+            seen[obj.__name__] = obj
+    return [seen[k] for k in sorted(seen)]
+
+
+MODELS = _model_classes()
+
+
+def _type_cases():
+    """Values that are never a real number, or not a finite one."""
+    return [("nan", math.nan), ("inf", math.inf), ("-inf", -math.inf), ("string", "1.0"),
+            ("bool", True), ("list", [1.0]), ("none", None), ("complex", 1 + 1j)]
+
+
+def _range_cases(low, high, low_open, high_open):
+    """Values just outside a declared range (the bound itself when it is open)."""
+    out = []
+    if low > -math.inf:
+        out.append(("below", low if low_open else low - 1e-6 * max(1.0, abs(low))))
+    if high < math.inf:
+        out.append(("above", high if high_open else high + 1e-6 * max(1.0, abs(high))))
+    return out
+
+
+def _model_cases():
+    cases = []
+    for cls in MODELS:
+        for spec in cls.parameters:
+            values = _type_cases() + _range_cases(spec.low, spec.high, spec.low_open,
+                                                  spec.high_open)
+            for kind, value in values:
+                cases.append(pytest.param(cls, spec.name, value,
+                                          id=f"{cls.__name__}-{spec.name}-{kind}"))
+    return cases
+
+
+@pytest.mark.parametrize("cls, name, value", _model_cases())
+def test_model_parameter_is_validated(cls, name, value):
+    with pytest.raises(ValueError) as err:
+        cls(**{name: value})
+    assert f"`{name}`" in str(err.value), str(err.value)
+
+
+@pytest.mark.parametrize("cls, name, value", _model_cases()[::7])
+def test_with_params_validates_like_the_constructor(cls, name, value):
+    model = cls()
+    with pytest.raises(ValueError) as err:
+        model.with_params(**{name: value})
+    assert f"`{name}`" in str(err.value), str(err.value)
+
+
+#: Model-like classes that are not ``Model`` subclasses: (factory, valid keywords, the
+#: declared ranges ``name -> (low, high, low_open, high_open)``).
+_SANDWICH_RANGES = dict(
+    {name: (0.0, math.inf, True, False) for name in (
+        "length", "width", "face_thickness", "core_thickness", "face_modulus",
+        "core_shear_modulus", "face_density", "core_density")},
+    point_mass=(0.0, math.inf, False, False), mass_position=(0.0, 1.0, True, True),
+    damping_ratio=(0.0, 1.0, False, True))
+
+_DUFF = nv.Duffing(delta=0.1, alpha=1.0, beta=1.0, gamma=0.3, omega=1.2)
+_LORENZ = nv.Lorenz()
+
+MODEL_LIKE = {
+    "Mathieu.standard": (nv.Mathieu.standard, {}, {
+        "a": (-math.inf, math.inf, False, False), "q": (-math.inf, math.inf, False, False),
+        "mu": nv.StandardMathieu._specs["mu"], "gamma": nv.StandardMathieu._specs["gamma"]}),
+    "SandwichBeam": (nv.SandwichBeam, {}, _SANDWICH_RANGES),
+    "ForcedMDOF": (lambda **kw: nv.ForcedMDOF(np.eye(2), 0.02 * np.eye(2), [[2, -1], [-1, 2]],
+                                              [0.1, 0.0], **kw), {},
+                   {"Omega": (0.0, math.inf, True, False),
+                    "amplitude": (-math.inf, math.inf, False, False)}),
+    "StroboscopicMap": (lambda **kw: nv.StroboscopicMap(_DUFF, **kw), {},
+                        {"t0": (-math.inf, math.inf, False, False),
+                         "max_amplitude": (0.0, math.inf, True, False)}),
+    "HyperplaneMap": (lambda **kw: nv.HyperplaneMap(_LORENZ, [0, 0, 1], **kw), {},
+                      {"offset": (-math.inf, math.inf, False, False),
+                       "t_max": (0.0, math.inf, True, False),
+                       "rtol": (0.0, 1.0, True, True)}),
+    "ConservativeSDOF": (lambda **kw: nv.ConservativeSDOF(lambda x: x + kw["x"] * x**3), {},
+                         {}),
+    "entrainment": (nv.entrainment, {"eps": 0.1}, {"eps": (0.0, math.inf, True, False),
+                                                   "omega0": (0.0, math.inf, True, False)}),
+}
+del MODEL_LIKE["ConservativeSDOF"]                 # a restoring function, no real parameter
+
+
+def _bounds(spec):
+    if isinstance(spec, nv.Param):
+        return spec.low, spec.high, spec.low_open, spec.high_open
+    return spec
+
+
+def _model_like_cases():
+    cases = []
+    for label, (factory, base, ranges) in MODEL_LIKE.items():
+        for name, spec in ranges.items():
+            for kind, value in _type_cases() + _range_cases(*_bounds(spec)):
+                cases.append(pytest.param(factory, base, name, value, id=f"{label}-{name}-{kind}"))
+    return cases
+
+
+@pytest.mark.parametrize("factory, base, name, value", _model_like_cases())
+def test_model_like_parameter_is_validated(factory, base, name, value):
+    with pytest.raises(ValueError) as err:
+        factory(**{**base, name: value})
+    assert f"`{name}`" in str(err.value), str(err.value)
+
+
+# -- 2. public functions: counts and reals found in their signatures -----------------------
+
+_SDOF = nv.LinearSDOF(m=1.0, c=0.1, k=1.0)
+_TWO_WELL = nv.Duffing(delta=0.25, alpha=-1.0, beta=1.0, gamma=0.3, omega=1.0)
+_HARD = nv.HardForcedOscillator(mu=0.02, alpha3=0.2)
+_CUBIC2 = nv.CubicTwoDOF()
+_BEAM = nv.SandwichBeam()
+_T = np.linspace(0.0, 60.0, 3001)
+_DECAY = np.exp(-0.05 * _T) * np.cos(_T)
+_MASK = np.zeros((64, 64), bool)
+_MASK[30, :] = True
+_STROBE = nv.StroboscopicMap(_TWO_WELL, steps_per_period=40)
+_HENON = nv.HenonMap()
+_WEAK = nv.Duffing(delta=0.1, alpha=1.0, beta=1.0, gamma=0.01, omega=2.0)
+
+
+def _ir():
+    G = np.zeros((2, 2, 2, 2))
+    G[0, 0, 0, 1] = 1.0
+    G[1, 0, 0, 0] = 1.0
+    return nv.perturbation.internal_resonance((1.0, 3.0), G, damping=0.01, forcing=(0.01, 0.0))
+
+
+def _classifier(X):
+    return (np.asarray(X)[0] > 0.3).astype(int)
+
+
+#: label -> (callable, positional args, keywords, required reals checked as well).  Each is
+#: a cheap valid call; the sweep replaces one argument at a time by a bad value.
+CALLS = {
+    # Module 6 (lectures 31-42)
+    "compare_backbones": (nv.compare_backbones, ([0.2, 0.5], 1.0), dict(simulate=False), ("alpha3",)),
+    "free_harmonic_balance": (nv.free_harmonic_balance, ([0.2, 0.5], 1.0), {}, ("alpha3",)),
+    "free_oscillation_harmonics": (nv.free_oscillation_harmonics, ([0.5], 1.0), {}, ("alpha3",)),
+    "well_escape": (nv.well_escape, (-1.0,), {}, ("alpha3",)),
+    "identify_damping": (nv.identify_damping, (_T, _DECAY), {}, ()),
+    "decay_peaks": (nv.decay_peaks, (_T, _DECAY), {}, ()),
+    "relaxation_period": (nv.relaxation_period, (10.0,), {}, ("eps",)),
+    "froude_amplitude": (nv.froude_amplitude, (1.0,), {}, ("gamma",)),
+    "duffing_force_response": (nv.duffing_force_response, (_DUFF, (0.01, 0.5)), {}, ()),
+    "force_response_folds": (nv.force_response_folds, (_DUFF,), {}, ()),
+    "hard_resonance": (nv.hard_resonance, ("subharmonic",), dict(mu=0.02, alpha3=0.2, F=4.0),
+                       ("mu", "F")),
+    "harmonic_map": (nv.harmonic_map, (_HARD, ([3.1, 3.3], [4.0])),
+                     dict(n_seeds=1, n_transient=5), ()),
+    "entrainment": (nv.entrainment, (0.1,), {}, ("eps",)),
+    "nnm_first_order": (nv.nnm_first_order, (_CUBIC2,), {}, ()),
+    "nnm_backbone": (nv.nnm_backbone, (_CUBIC2,), dict(energy_range=(1e-3, 2e-3), max_steps=3), ()),
+    "melnikov": (nv.melnikov, (_TWO_WELL,), {}, ()),
+    "two_well_melnikov_threshold": (nv.two_well_melnikov_threshold, (0.15, 1.0), {},
+                                    ("delta", "omega")),
+    "homoclinic_tangency": (nv.homoclinic_tangency, (_TWO_WELL, (0.1, 0.4)), {}, ()),
+    "uncertainty_exponent": (nv.uncertainty_exponent, (_classifier, (0, 1), (0, 1)),
+                             dict(n_samples=50), ()),
+    "box_counting_dimension": (nv.box_counting_dimension, (_MASK,), {}, ()),
+    "saddle_manifolds": (nv.saddle_manifolds, (_HENON, [0.6314, 0.1894]),
+                         dict(which="unstable", n_iter=1), ()),
+    "ensemble_monodromy": (nv.ensemble_monodromy, (nv.Mathieu(),), dict(steps_per_period=16), ()),
+    "basin_of_forced": (nv.basin_of_forced, (_DUFF, (-1, 1), (-1, 1)),
+                        dict(n=(2, 2), n_transient=1, n_record=16), ()),
+    "mathieu_characteristic": (nv.mathieu_characteristic, ("a", 1, 1.0), {}, ("q",)),
+    "hill_trace": (nv.hill_trace, (1.0, 1.0), {}, ("a", "q")),
+    "hill_convergence": (nv.hill_convergence, ("a", 1, 1.0), {}, ("q",)),
+    "hill_trace_convergence": (nv.hill_trace_convergence, (1.0, 1.0), {}, ("a", "q")),
+    "min_hill_harmonics": (nv.min_hill_harmonics, (1,), {}, ()),
+    "ince_strutt_chart": (nv.ince_strutt_chart, ([0.5, 1.0], [0.0, 1.0]), dict(method="hill"), ()),
+    "damped_threshold": (nv.damped_threshold, (0.1,), dict(n_a=41), ("mu",)),
+    "mathieu_parametric_amplitude": (nv.mathieu_parametric_amplitude, (1.0, 0.5), {}, ("a", "q")),
+    "parametric_instability_chart": (nv.parametric_instability_chart,
+                                     (_BEAM, [100.0, 200.0], [0.0, 1000.0]), dict(method="hill"), ()),
+    "bolotin_boundaries": (nv.bolotin_boundaries, (_BEAM, [0.0, 1000.0]), {}, ()),
+    "combination_boundaries": (nv.combination_boundaries, (_BEAM, [0.0, 1000.0]), {}, ()),
+    "tuned_mass_positions": (nv.tuned_mass_positions, (1.0,), dict(n_grid=5), ("mass_ratio",)),
+    "attached_mass_roots": (nv.attached_mass_roots, (), dict(mass_ratio=1.0, position=0.5), ()),
+    "attached_mass_modes": (nv.attached_mass_modes, (), dict(mass_ratio=1.0, position=0.5), ()),
+    "attached_mass_galerkin_modes": (nv.attached_mass_galerkin_modes, (2,),
+                                     dict(mass_ratio=1.0, mass_position=0.5), ()),
+    "internal_resonance": (nv.perturbation.internal_resonance, ((1.0, 3.0), np.zeros((2, 2, 2, 2))),
+                           {}, ()),
+    "InternalResonance.frequency_response": (lambda *a, **k: _ir().frequency_response(*a, **k),
+                                             ((-0.05, 0.05),), dict(max_steps=5), ()),
+    "InternalResonance.energy_exchange": (lambda *a, **k: _ir().energy_exchange(*a, **k),
+                                          (0.1, 10.0), {}, ("a0",)),
+    # earlier modules, the ones that take counts
+    "simulate": (nv.simulate, (_SDOF, [1.0, 0.0], 1.0), {}, ()),
+    "measure_oscillation": (nv.measure_oscillation, (_SDOF, [1.0, 0.0], 20.0), {}, ()),
+    "integrate_ensemble": (nv.integrate_ensemble, (_SDOF, [1.0, 0.0], 1.0, 0.1), {}, ()),
+    "shoot": (nv.shoot, (_DUFF, [0.3, 0.0]), dict(max_iter=2), ()),
+    "monodromy": (nv.monodromy, (_DUFF, [0.3, 0.0]), {}, ()),
+    "poincare_section": (nv.poincare_section, (_DUFF, [0.3, 0.0], 3), dict(n_transient=1), ()),
+    "StroboscopicMap.iterate": (_STROBE.iterate, ([0.1, 0.0], 2), {}, ()),
+    "HenonMap.iterate": (_HENON.iterate, ([0.1, 0.0], 2), {}, ()),
+    "frequency_sweep": (nv.frequency_sweep, (_DUFF, [1.0, 1.1]), dict(n_transient=2, n_record=2), ()),
+    "orbit_diagram": (nv.orbit_diagram, (_DUFF, "gamma", [0.3]), dict(n_transient=2, n_record=2), ()),
+    "lyapunov_spectrum": (nv.lyapunov_spectrum, (_DUFF, [0.3, 0.0], 1.0), {}, ()),
+    "largest_lyapunov_exponent": (nv.largest_lyapunov_exponent, (_DECAY,), {}, ()),
+    "steady_state_spectrum": (nv.steady_state_spectrum, (_DUFF, [0.3, 0.0]),
+                              dict(n_transient=1, n_periods=2, steps_per_period=8), ()),
+    "duffing_frequency_response": (nv.duffing_frequency_response, (_DUFF,), {}, ()),
+    "solve_harmonic_balance": (nv.solve_harmonic_balance, (_DUFF,), {}, ()),
+    "harmonic_balance_response": (nv.harmonic_balance_response, (_DUFF, (1.0, 1.1)),
+                                  dict(max_steps=3), ()),
+    "harmonic_balance_branch": (nv.harmonic_balance_branch, (_DUFF, "gamma", (0.3, 0.4)),
+                                dict(max_steps=3), ()),
+    "incremental_harmonic_balance": (nv.incremental_harmonic_balance, (_DUFF,), {}, ()),
+    "harmonic_balance_residual": (nv.harmonic_balance_residual, (_DUFF, 1.2, np.zeros(11)), {}, ()),
+    "continue_periodic_orbits": (nv.continue_periodic_orbits, (_WEAK, "omega", [0.0, 0.0], (2.0, 2.1)),
+                                 dict(max_steps=2), ()),
+    "basin_of_attraction": (nv.basin_of_attraction,
+                            (nv.Duffing(delta=0.2, alpha=-1.0), (-2, 2), (-2, 2), [[1, 0], [-1, 0]]),
+                            dict(n=(2, 2), t_span=1.0), ()),
+    "simple_cell_mapping": (nv.simple_cell_mapping, (_HENON, (-1, 1), (-1, 1)), dict(n=(3, 3)), ()),
+    "beam_roots": (nv.beam_roots, ("cantilever",), {}, ()),
+    "beam_modes": (nv.beam_modes, ("cantilever",), {}, ()),
+    "galerkin_modes": (nv.galerkin_modes, ("cantilever", 2), {}, ()),
+    "reduce_string": (nv.reduce_string, (2,), {}, ()),
+    "reduce_stretched_beam": (nv.reduce_stretched_beam, ("simply-supported", 2), {}, ()),
+    "reduce_inextensible_cantilever": (nv.reduce_inextensible_cantilever, (2,), {}, ()),
+    "period_doubling_cascade": (nv.period_doubling_cascade, (_HENON, "a", [0.1, 0.0], (0.2, 0.3)),
+                                dict(n_scan=3, n_settle=2), ()),
+    "rotation_numbers": (nv.rotation_numbers, (nv.SineCircleMap(), {"Omega": [0.1]}),
+                         dict(n_transient=2, n_record=2), ()),
+    "chaos_survey": (nv.chaos_survey, (_DUFF, "gamma", [0.3, 0.31], [0.3, 0.0]),
+                     dict(n_transient=2, n_record=8, n_lyapunov=4), ()),
+    "check_superposition": (nv.check_superposition, (_SDOF, lambda t: 0 * t, lambda t: 0 * t), {}, ()),
+}
+
+COUNT = re.compile(r"^(n|n_(?!ame)[a-z_]+|[a-z_]*steps_per_period|max_(iter|steps|newton|period|points)"
+                   r"|terms|period_multiple|subharmonic|renorm_every|sample_every|embedding_dimension"
+                   r"|lag|lie_order|min_count|chunk_size|min_length|mode)$")
+NOT_COUNTS = {"n_time"}          # None by default; checked with the counts below all the same
+
+COUNT_VALUES = [("fraction", 2.5), ("zero", 0), ("negative", -1), ("bool", True),
+                ("string", "3"), ("huge", HUGE)]
+REAL_VALUES = [("nan", math.nan), ("inf", math.inf), ("-inf", -math.inf), ("string", "1.0"),
+               ("bool", True), ("list", [1.0])]
+
+#: (label or "*", argument, kind) -> why the value is a valid input there.
+ALLOWED = {
+    ("*", "n_transient", "zero"): "no transient is a valid choice",
+    ("*", "mode", "zero"): "mode 0 is the first mode (an index)",
+    ("*", "n_bisect", "zero"): "no bisection is a valid choice",
+    ("*", "max_step", "inf"): "no step limit is the solve_ivp default",
+    ("*", "chunk_size", "huge"): "a chunk larger than the ensemble is one chunk, no more work",
+    ("integrate_ensemble", "sample_every", "huge"): "a stride beyond the run keeps its two ends",
+    **{(label, name, "list"): "vectorised: an array of values is accepted"
+       for label, name in [("hill_trace", "a"), ("hill_trace", "q"), ("mathieu_characteristic", "q"),
+                           ("two_well_melnikov_threshold", "delta"),
+                           ("two_well_melnikov_threshold", "omega"), ("relaxation_period", "eps"),
+                           ("mathieu_parametric_amplitude", "a")]},
+}
+
+
+def _sig(fn):
+    try:
+        return inspect.signature(fn)
+    except (TypeError, ValueError):
+        return None
+
+
+def _function_cases():
+    cases = []
+    for label, (fn, args, kwargs, reals) in CALLS.items():
+        sig = _sig(fn.__wrapped__ if hasattr(fn, "__wrapped__") else fn)
+        target = fn
+        if label.startswith("InternalResonance."):
+            sig = _sig(getattr(type(_IR_PROTO), label.split(".")[1]))
+        names = list(sig.parameters) if sig else []
+        bound = dict(zip(names, args))
+        for name in names:
+            par = sig.parameters[name]
+            if name in bound or par.kind in (par.VAR_KEYWORD, par.VAR_POSITIONAL) or name == "self":
+                if name not in reals:
+                    continue
+            if COUNT.match(name) or name in NOT_COUNTS:
+                values = COUNT_VALUES
+            elif (isinstance(par.default, float) and name not in ("seed",)) or name in reals:
+                values = REAL_VALUES
+            else:
+                continue
+            for kind, value in values:
+                reason = ALLOWED.get((label, name, kind)) or ALLOWED.get(("*", name, kind))
+                marks = [pytest.mark.skip(reason=reason)] if reason else []
+                cases.append(pytest.param(label, name, value, id=f"{label}-{name}-{kind}",
+                                          marks=marks))
+    return cases
+
+
+_IR_PROTO = _ir()
+
+
+def _call_with(label, name, value):
+    fn, args, kwargs, _ = CALLS[label]
+    sig = _sig(getattr(type(_IR_PROTO), label.split(".")[1])) if label.startswith(
+        "InternalResonance.") else _sig(fn)
+    names = [n for n in sig.parameters if n != "self"]
+    args = list(args)
+    if name in names[:len(args)]:
+        args[names.index(name)] = value
+        return fn(*args, **kwargs)
+    return fn(*args, **{**kwargs, name: value})
+
+
+@pytest.mark.parametrize("label, name, value", _function_cases())
+def test_function_argument_is_validated(label, name, value):
+    with pytest.raises(ValueError) as err:
+        _call_with(label, name, value)
+    assert f"`{name}`" in str(err.value), str(err.value)
+
+
+# -- 3. failed and empty results: repr and str never raise ---------------------------------
+
+def _placeholder(annotation):
+    """An empty or undefined value of a field's annotated type."""
+    text = str(annotation).replace("np.", "").replace("numpy.", "").strip("'\"")
+    for key, value in (("ndarray", np.empty(0)), ("float", math.nan), ("int", 0),
+                       ("bool", False), ("str", ""), ("tuple", ()), ("dict", {}),
+                       ("list", [])):
+        if text.startswith(key) or text == key:
+            return value
+    return None
+
+
+def _result_classes():
+    import dataclasses
+    import importlib
+    import pkgutil
+    found = {}
+    modules = [importlib.import_module(f"nvlib.{m.name}") for m in pkgutil.iter_modules(nv.__path__)
+               if m.name not in ("widgets", "figures", "workbench", "mechanics")]
+    modules.append(importlib.import_module("nvlib.perturbation.internal_resonance"))
+    for module in modules:
+        for obj in vars(module).values():
+            if (inspect.isclass(obj) and issubclass(obj, nv.Result) and dataclasses.is_dataclass(obj)
+                    and obj.__module__.startswith("nvlib")):
+                found[f"{obj.__module__}.{obj.__qualname__}"] = obj
+    return [pytest.param(found[k], id=k.removeprefix("nvlib.")) for k in sorted(found)]
+
+
+@pytest.mark.parametrize("cls", _result_classes())
+def test_empty_result_has_a_repr(cls):
+    import dataclasses
+    fields = {f.name: _placeholder(f.type) for f in dataclasses.fields(cls) if f.init
+              and f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING}
+    try:
+        res = cls(**fields)
+    except (ValueError, TypeError) as exc:        # refuses empty fields at construction
+        pytest.skip(f"not constructible empty: {exc}")
+    text = repr(res)
+    assert text.startswith(type(res).__name__) and "\n" not in text and len(text) < 300, text
+    str(res)
+
+
+def _failed_results():
+    runaway = nv.Duffing(alpha=1.0, beta=-1.0)
+    return {
+        "simulate-escaped": lambda: nv.simulate(runaway, [2.0, 0.0], 50.0),
+        "simulate-work-limit": lambda: nv.simulate(_DUFF, [1.0, 0.0], 1e6, max_nfev=2000),
+        "measure-at-rest": lambda: nv.measure_oscillation(_SDOF, [0.0, 0.0], 10.0),
+        "ensemble-escaped": lambda: nv.integrate_ensemble(runaway, [3.0, 0.0], (0, 20), 0.01,
+                                                          max_amplitude=1e3),
+        "map-escaped": lambda: _HENON.iterate([5.0, 5.0], 50),
+        "shoot-not-converged": lambda: nv.shoot(_DUFF, [5.0, 3.0], max_iter=1),
+        "shoot-runaway": lambda: nv.shoot(runaway, [3.0, 0.0], max_iter=3),
+        "monodromy-not-closed": lambda: nv.monodromy(_DUFF, [5.0, 3.0]),
+        "sweep-empty": lambda: nv.frequency_sweep(_DUFF, [1e-6, 2e-6], max_nfev=2000),
+        "poincare-no-crossing": lambda: nv.poincare_section(_LORENZ, [1, 1, 1], 2,
+                                                            normal=[0, 0, 1], offset=1e6,
+                                                            n_transient=1),
+        "lyapunov-constant": lambda: nv.largest_lyapunov_exponent(np.ones(500), dt=0.01),
+        "hb-not-converged": lambda: nv.solve_harmonic_balance(_DUFF, max_iter=1,
+                                                              x0=np.full(11, 5.0)),
+        "free-hb-not-converged": lambda: nv.free_harmonic_balance([0.5, 3.0], 1.0, max_iter=1),
+        "backbones-escaped": lambda: nv.compare_backbones([0.5, 1.5], -1.0),
+        "nnm-short": lambda: nv.nnm_backbone(_CUBIC2, energy_range=(1e-3, 1.0), max_steps=1),
+        "uncertainty-no-boundary": lambda: nv.uncertainty_exponent(
+            lambda X: np.zeros(np.shape(X)[1], int), (0, 1), (0, 1), n_samples=50),
+        "box-counting-empty": lambda: nv.box_counting_dimension(np.zeros((64, 64), bool)),
+        "forced-basin-unresolved": lambda: nv.basin_of_forced(_DUFF, (-1, 1), (-1, 1), n=(2, 2),
+                                                              n_transient=1, n_record=16),
+        "harmonic-map-escaped": lambda: nv.harmonic_map(nv.Duffing(alpha=1.0, beta=-1.0,
+                                                                   gamma=0.3, omega=1.0),
+                                                        ([1.0], [0.3]), n_seeds=1,
+                                                        x0_amplitude=5.0, n_transient=5),
+        "hard-resonance-no-states": lambda: nv.hard_resonance(
+            "subharmonic", mu=0.02, alpha3=0.2, F=4.0).response_curve((3.0, 3.01)),
+        "identify-undamped": lambda: nv.identify_damping(_T, np.cos(_T)),
+    }
+
+
+FAILED = _failed_results()
+
+
+@pytest.mark.parametrize("label", sorted(FAILED))
+def test_failed_result_has_a_repr(label):
+    try:
+        res = FAILED[label]()
+    except ValueError as exc:                     # refused up front is fine, named
+        assert "`" in str(exc), str(exc)
+        return
+    text = repr(res)
+    assert "\n" not in text and len(text) < 300 and "repr failed" not in text, text
+    str(res)
+    if hasattr(res, "success") and not res.success:
+        assert res.status and isinstance(res.message, str)
