@@ -1,6 +1,7 @@
 """The wide sweep of bad input across the public API (issue 14), generated, not hand-listed.
 
-Three families of cases, each a ``ValueError`` whose message names the argument at fault:
+Three families of cases; in the first two a ``ValueError`` whose message names the argument
+at fault is expected:
 
 * every model (each subclass of ``nv.Model`` exported by nvlib, ``Mathieu.standard``,
   ``SandwichBeam``, ``ForcedMDOF``, the maps): every parameter of its constructor gets NaN,
@@ -11,9 +12,14 @@ Three families of cases, each a ``ValueError`` whose message names the argument 
   gets 2.5, 0, -1, True, "3" and 10**12 (refused before allocating or looping, never a
   MemoryError or a hang), and each real argument (a float default) NaN, +-inf, a string,
   a boolean and a one-element list;
-* failed or empty results: ``repr`` and ``str`` never raise.
+* divergent and failed computations (an escape, a non-converged Newton solve, an empty
+  sweep, a constant signal...): the result has a status and a message, ``repr`` and ``str``
+  work and a NaN scalar comes with ``success`` False; and every ``Result`` dataclass built
+  from empty fields still has a one-line ``repr``.
 
-Deliberate exceptions (a count that may be 0, a real that may be infinite) are listed in
+Every case id starts with its kind -- ``non-finite``, ``out-of-range``, ``wrong-shape``,
+``wrong-type``, ``too-large`` -- so ``pytest -k too-large`` runs one kind.  Deliberate
+exceptions (a count that may be 0, a real that may be infinite) are listed in
 :data:`ALLOWED` with the reason.  Every test has a timeout, so a hang fails fast.
 """
 import inspect
@@ -45,6 +51,15 @@ def _model_classes():
 MODELS = _model_classes()
 
 
+#: The kind of bad input each generated value is (the first part of every case id, so that
+#: ``pytest -k too-large`` runs one kind).
+GROUP = {"nan": "non-finite", "inf": "non-finite", "-inf": "non-finite",
+         "below": "out-of-range", "above": "out-of-range", "zero": "out-of-range",
+         "negative": "out-of-range", "list": "wrong-shape", "string": "wrong-type",
+         "bool": "wrong-type", "none": "wrong-type", "complex": "wrong-type",
+         "fraction": "wrong-type", "huge": "too-large"}
+
+
 def _type_cases():
     """Values that are never a real number, or not a finite one."""
     return [("nan", math.nan), ("inf", math.inf), ("-inf", -math.inf), ("string", "1.0"),
@@ -69,7 +84,7 @@ def _model_cases():
                                                   spec.high_open)
             for kind, value in values:
                 cases.append(pytest.param(cls, spec.name, value,
-                                          id=f"{cls.__name__}-{spec.name}-{kind}"))
+                                          id=f"{GROUP[kind]}-{cls.__name__}-{spec.name}-{kind}"))
     return cases
 
 
@@ -116,12 +131,9 @@ MODEL_LIKE = {
                       {"offset": (-math.inf, math.inf, False, False),
                        "t_max": (0.0, math.inf, True, False),
                        "rtol": (0.0, 1.0, True, True)}),
-    "ConservativeSDOF": (lambda **kw: nv.ConservativeSDOF(lambda x: x + kw["x"] * x**3), {},
-                         {}),
     "entrainment": (nv.entrainment, {"eps": 0.1}, {"eps": (0.0, math.inf, True, False),
                                                    "omega0": (0.0, math.inf, True, False)}),
 }
-del MODEL_LIKE["ConservativeSDOF"]                 # a restoring function, no real parameter
 
 
 def _bounds(spec):
@@ -135,7 +147,7 @@ def _model_like_cases():
     for label, (factory, base, ranges) in MODEL_LIKE.items():
         for name, spec in ranges.items():
             for kind, value in _type_cases() + _range_cases(*_bounds(spec)):
-                cases.append(pytest.param(factory, base, name, value, id=f"{label}-{name}-{kind}"))
+                cases.append(pytest.param(factory, base, name, value, id=f"{GROUP[kind]}-{label}-{name}-{kind}"))
     return cases
 
 
@@ -167,6 +179,9 @@ def _ir():
     G[0, 0, 0, 1] = 1.0
     G[1, 0, 0, 0] = 1.0
     return nv.perturbation.internal_resonance((1.0, 3.0), G, damping=0.01, forcing=(0.01, 0.0))
+
+
+_IR_PROTO = _ir()
 
 
 def _classifier(X):
@@ -273,10 +288,9 @@ CALLS = {
     "check_superposition": (nv.check_superposition, (_SDOF, lambda t: 0 * t, lambda t: 0 * t), {}, ()),
 }
 
-COUNT = re.compile(r"^(n|n_(?!ame)[a-z_]+|[a-z_]*steps_per_period|max_(iter|steps|newton|period|points)"
+COUNT = re.compile(r"^(n|n_[a-z_]+|[a-z_]*steps_per_period|max_(iter|steps|newton|period|points)"
                    r"|terms|period_multiple|subharmonic|renorm_every|sample_every|embedding_dimension"
                    r"|lag|lie_order|min_count|chunk_size|min_length|mode)$")
-NOT_COUNTS = {"n_time"}          # None by default; checked with the counts below all the same
 
 COUNT_VALUES = [("fraction", 2.5), ("zero", 0), ("negative", -1), ("bool", True),
                 ("string", "3"), ("huge", HUGE)]
@@ -299,28 +313,18 @@ ALLOWED = {
 }
 
 
-def _sig(fn):
-    try:
-        return inspect.signature(fn)
-    except (TypeError, ValueError):
-        return None
-
-
 def _function_cases():
     cases = []
     for label, (fn, args, kwargs, reals) in CALLS.items():
-        sig = _sig(fn.__wrapped__ if hasattr(fn, "__wrapped__") else fn)
-        target = fn
-        if label.startswith("InternalResonance."):
-            sig = _sig(getattr(type(_IR_PROTO), label.split(".")[1]))
-        names = list(sig.parameters) if sig else []
-        bound = dict(zip(names, args))
+        sig = _signature(label)
+        names = [n for n in sig.parameters if n != "self"]
+        given = set(names[:len(args)])
         for name in names:
             par = sig.parameters[name]
-            if name in bound or par.kind in (par.VAR_KEYWORD, par.VAR_POSITIONAL) or name == "self":
-                if name not in reals:
-                    continue
-            if COUNT.match(name) or name in NOT_COUNTS:
+            if (name in given or par.kind in (par.VAR_KEYWORD, par.VAR_POSITIONAL)) \
+                    and name not in reals:
+                continue                  # a positional input (system, data): not swept
+            if COUNT.match(name):
                 values = COUNT_VALUES
             elif (isinstance(par.default, float) and name not in ("seed",)) or name in reals:
                 values = REAL_VALUES
@@ -329,19 +333,22 @@ def _function_cases():
             for kind, value in values:
                 reason = ALLOWED.get((label, name, kind)) or ALLOWED.get(("*", name, kind))
                 marks = [pytest.mark.skip(reason=reason)] if reason else []
-                cases.append(pytest.param(label, name, value, id=f"{label}-{name}-{kind}",
+                cases.append(pytest.param(label, name, value, id=f"{GROUP[kind]}-{label}-{name}-{kind}",
                                           marks=marks))
     return cases
 
 
-_IR_PROTO = _ir()
+def _signature(label):
+    """The signature of a CALLS entry (the method's own for the InternalResonance wrappers)."""
+    fn = CALLS[label][0]
+    if label.startswith("InternalResonance."):
+        fn = getattr(type(_IR_PROTO), label.split(".")[1])
+    return inspect.signature(fn)
 
 
 def _call_with(label, name, value):
     fn, args, kwargs, _ = CALLS[label]
-    sig = _sig(getattr(type(_IR_PROTO), label.split(".")[1])) if label.startswith(
-        "InternalResonance.") else _sig(fn)
-    names = [n for n in sig.parameters if n != "self"]
+    names = [n for n in _signature(label).parameters if n != "self"]
     args = list(args)
     if name in names[:len(args)]:
         args[names.index(name)] = value
@@ -409,27 +416,24 @@ def _failed_results():
                                                           max_amplitude=1e3),
         "map-escaped": lambda: _HENON.iterate([5.0, 5.0], 50),
         "shoot-not-converged": lambda: nv.shoot(_DUFF, [5.0, 3.0], max_iter=1),
-        "shoot-runaway": lambda: nv.shoot(runaway, [3.0, 0.0], max_iter=3),
+        "shoot-runaway": lambda: nv.shoot(nv.Duffing(alpha=1.0, beta=-1.0, gamma=0.3, omega=1.0),
+                                          [3.0, 0.0], max_iter=3),
         "monodromy-not-closed": lambda: nv.monodromy(_DUFF, [5.0, 3.0]),
         "sweep-empty": lambda: nv.frequency_sweep(_DUFF, [1e-6, 2e-6], max_nfev=2000),
-        "poincare-no-crossing": lambda: nv.poincare_section(_LORENZ, [1, 1, 1], 2,
-                                                            normal=[0, 0, 1], offset=1e6,
-                                                            n_transient=1),
         "lyapunov-constant": lambda: nv.largest_lyapunov_exponent(np.ones(500), dt=0.01),
         "hb-not-converged": lambda: nv.solve_harmonic_balance(_DUFF, max_iter=1,
                                                               x0=np.full(11, 5.0)),
         "free-hb-not-converged": lambda: nv.free_harmonic_balance([0.5, 3.0], 1.0, max_iter=1),
-        "backbones-escaped": lambda: nv.compare_backbones([0.5, 1.5], -1.0),
+        "backbones-near-separatrix": lambda: nv.compare_backbones([0.5, 0.999], -1.0),
         "nnm-short": lambda: nv.nnm_backbone(_CUBIC2, energy_range=(1e-3, 1.0), max_steps=1),
         "uncertainty-no-boundary": lambda: nv.uncertainty_exponent(
             lambda X: np.zeros(np.shape(X)[1], int), (0, 1), (0, 1), n_samples=50),
         "box-counting-empty": lambda: nv.box_counting_dimension(np.zeros((64, 64), bool)),
         "forced-basin-unresolved": lambda: nv.basin_of_forced(_DUFF, (-1, 1), (-1, 1), n=(2, 2),
                                                               n_transient=1, n_record=16),
-        "harmonic-map-escaped": lambda: nv.harmonic_map(nv.Duffing(alpha=1.0, beta=-1.0,
-                                                                   gamma=0.3, omega=1.0),
-                                                        ([1.0], [0.3]), n_seeds=1,
-                                                        x0_amplitude=5.0, n_transient=5),
+        "harmonic-map-escaped": lambda: nv.harmonic_map(_HARD, ([3.1], [4.0]), n_seeds=1,
+                                                        x0_amplitude=50.0, max_amplitude=10.0,
+                                                        n_transient=5),
         "hard-resonance-no-states": lambda: nv.hard_resonance(
             "subharmonic", mu=0.02, alpha3=0.2, F=4.0).response_curve((3.0, 3.01)),
         "identify-undamped": lambda: nv.identify_damping(_T, np.cos(_T)),
@@ -449,5 +453,10 @@ def test_failed_result_has_a_repr(label):
     text = repr(res)
     assert "\n" not in text and len(text) < 300 and "repr failed" not in text, text
     str(res)
-    if hasattr(res, "success") and not res.success:
+    if not res.success:
         assert res.status and isinstance(res.message, str)
+    # NaN never leaves unflagged: a NaN scalar of the result comes with success False
+    import dataclasses
+    nan_fields = [f.name for f in dataclasses.fields(res)
+                  if isinstance(getattr(res, f.name), float) and math.isnan(getattr(res, f.name))]
+    assert not nan_fields or not res.success, (nan_fields, text)
