@@ -10,9 +10,10 @@ from numbers import Real
 
 import numpy as np
 
-__all__ = ["check_real", "check_int", "check_limit", "check_work", "check_harmonics", "check_iterations",
-           "check_samples", "check_array", "check_state", "check_steps_per_period", "check_grid",
-           "stack_states", "check_t_span", "check_tolerances", "progress_bar"]
+__all__ = ["check_real", "check_int", "check_attractor_options", "check_limit", "check_work",
+           "check_harmonics", "check_iterations", "check_samples", "check_array",
+           "check_state", "check_steps_per_period", "check_grid", "stack_states",
+           "check_t_span", "check_tolerances", "progress_bar"]
 
 #: Fewest RK4 steps per forcing period any fixed-step tool accepts (one rule for the
 #: stroboscopic map, basins, sweeps, orbit diagrams and spectra): below 4 steps the step
@@ -86,9 +87,9 @@ def check_work(work, names, limit=MAX_WORK, what="steps"):
     """
     work = float(work)
     if not work <= limit:
-        args = " x ".join(f"`{n}`" for n in names)
-        raise ValueError(f"{args} ask for {work:.3g} {what}, above the limit of {limit:.0e}: "
-                         f"lower {'them' if len(names) > 1 else 'it'}.")
+        args = ", ".join(f"`{n}`" for n in names)
+        raise ValueError(f"{args} ask{'' if len(names) > 1 else 's'} for {work:.3g} {what}, above "
+                         f"the limit of {limit:.0e}: lower {'them' if len(names) > 1 else 'it'}.")
     return work
 
 
@@ -99,6 +100,23 @@ def check_limit(name, value, low=0.0):
     if v == math.inf:
         return v
     return check_real(name, v, low, low_open=True)
+
+
+#: Most map iterations (forcing periods) of a transient or a record.
+MAX_PERIODS = 10_000_000
+
+
+def check_attractor_options(n_transient, n_record, max_period, tol, merge_tol):
+    """The options of a classification of attractors by iteration (``classify_attractors``,
+    ``basin_of_forced``, ``uncertainty_exponent``): ``n_transient`` >= 0 and ``n_record`` >
+    ``max_period`` iterations (at most :data:`MAX_PERIODS`), ``max_period`` in [1, 1000],
+    positive ``tol`` and ``merge_tol``."""
+    n_transient = check_int("n_transient", n_transient, 0, MAX_PERIODS)
+    max_period = check_int("max_period", max_period, 1, 1000)
+    n_record = check_int("n_record", n_record, max_period + 1, MAX_PERIODS)
+    tol = check_real("tol", tol, 0, low_open=True)
+    merge_tol = check_real("merge_tol", merge_tol, 0, low_open=True)
+    return n_transient, n_record, max_period, tol, merge_tol
 
 
 def check_real(name, value, low=-math.inf, high=math.inf, *, low_open=False, high_open=False):

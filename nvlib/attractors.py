@@ -18,7 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_int, check_array, check_grid, check_real, check_work
+from ._validation import (check_attractor_options, check_int, check_array, check_grid, check_real,
+                          check_work)
 from .plotting import ATTRACTOR_COLORS as _EDGE
 from .plotting import BASIN_COLORS as _COLORS
 from .plotting import PERIOD_MARKERS as _MARKERS
@@ -273,17 +274,6 @@ def _as_known(attractors, n):
     return out
 
 
-#: Most map iterations (forcing periods) of a transient or a record.
-MAX_PERIODS = 10_000_000
-
-
-def _check_options(n_transient, n_record, max_period, tol, merge_tol):
-    n_transient = check_int("n_transient", n_transient, 0, MAX_PERIODS)
-    max_period = check_int("max_period", max_period, 1, 1000)
-    n_record = check_int("n_record", n_record, max_period + 1, MAX_PERIODS)
-    tol = check_real("tol", tol, 0, low_open=True)
-    merge_tol = check_real("merge_tol", merge_tol, 0, low_open=True)
-    return n_transient, n_record, max_period, tol, merge_tol
 
 
 def _classify_record(record, escaped, x0, known, max_period, tol, merge_tol):
@@ -451,7 +441,7 @@ def classify_attractors(step, X0, *, n_transient=100, n_record=32, max_period=8,
         raise ValueError(f"`step` must be callable as step(X) -> X_next, got {step!r}.")
     x0 = check_array("X0", X0, ndim=2)
     n, N = x0.shape
-    n_transient, n_record, max_period, tol, merge_tol = _check_options(
+    n_transient, n_record, max_period, tol, merge_tol = check_attractor_options(
         n_transient, n_record, max_period, tol, merge_tol)
     check_work((n_transient + n_record) * N, ("n_transient", "n_record", "X0"),
                what="map applications")
@@ -608,7 +598,7 @@ def basin_of_forced(system, xlim, ylim, *, n=(100, 100), n_transient=100, n_reco
                            max_amplitude=max_amplitude)
     T = smap.map_period
     (x0, x1), (y0, y1), (nx, ny) = check_grid(xlim, ylim, n)
-    n_transient, n_record, max_period, tol, merge_tol = _check_options(
+    n_transient, n_record, max_period, tol, merge_tol = check_attractor_options(
         n_transient, n_record, max_period, tol, merge_tol)
     check_work(nx * ny * (n_transient + n_record) * smap.steps_per_period,
                ("n", "n_transient", "n_record", "steps_per_period"))

@@ -24,7 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_int, check_real, check_steps_per_period, check_work
+from ._validation import (check_array, check_attractor_options, check_int, check_real,
+                          check_steps_per_period, check_work)
 from .results import Result
 
 __all__ = ["uncertainty_exponent", "UncertaintyExponent", "box_counting_dimension",
@@ -192,8 +193,7 @@ def uncertainty_exponent(system, xlim, ylim, eps=None, *, n_samples=2000, direct
         raise ValueError(f"`eps` must hold positive perturbations, got {eps!r}.")
     eps = np.sort(eps)
     # the options of the forced classifier are checked even for a callable classifier
-    from .attractors import _check_options
-    n_transient, n_record, max_period, tol, merge_tol = _check_options(
+    n_transient, n_record, max_period, tol, merge_tol = check_attractor_options(
         n_transient, n_record, max_period, tol, merge_tol)
     steps_per_period = check_steps_per_period(steps_per_period)
     if isinstance(system, System):
