@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array, check_grid, check_int, check_real, check_work
+from ._validation import MAX_GRID_POINTS, check_array, check_grid, check_int, check_real, check_work
 from .ensemble import integrate_ensemble
 from .results import Result
 
@@ -130,7 +130,7 @@ def basin_of_attraction(system, xlim, ylim, attractors, *, n=(200, 200), t_span=
     tol = check_real("tol", tol, 0, low_open=True)
     t_span = check_real("t_span", t_span, 0, low_open=True)
     dt = check_real("dt", dt, 0, low_open=True)
-    n_chunks = check_int("n_chunks", n_chunks, 1, nx * ny)
+    n_chunks = check_int("n_chunks", n_chunks, 1, MAX_GRID_POINTS)
     check_work(nx * ny * t_span / dt, ("n", "t_span", "dt"))
     dims = tuple(int(d) for d in dims)
     if len(dims) != 2 or dims[0] == dims[1] or not all(0 <= d < system.n_states for d in dims):
@@ -143,7 +143,7 @@ def basin_of_attraction(system, xlim, ylim, attractors, *, n=(200, 200), t_span=
     states[dims[0]] = X.ravel()
     states[dims[1]] = Y.ravel()
     from .sweeps import map_parameters
-    chunks = np.array_split(np.arange(states.shape[1]), n_chunks if (executor or progress) else 1)
+    chunks = np.array_split(np.arange(states.shape[1]), min(n_chunks, nx * ny) if (executor or progress) else 1)
     jobs = [(system, states[:, idx], t_span, dt) for idx in chunks]
     parts = map_parameters(_final_states, jobs, executor=executor, progress=progress,
                            desc="basin")

@@ -9,7 +9,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_array
+from ._validation import check_array, check_real
 from .results import Result
 from .systems import System
 
@@ -165,6 +165,8 @@ def find_fixed_point(system, x0, t=0.0, tol=1e-12):
     (array([1., 0.]), 'stable focus')
     """
     x0 = system.check_state(x0, "x0")
+    t = check_real("t", t)
+    tol = check_real("tol", tol, 0, 1, low_open=True, high_open=True)
     if getattr(system, "is_map", False):
         eye = np.eye(system.n_states)
 

@@ -1041,7 +1041,7 @@ def intermittency_scaling(system, param, values, critical, x0=None, *, period=3,
     period = check_int("period", period, 1)
     tol = check_real("tol", tol, 0, low_open=True)
     n_iter = check_int("n_iter", n_iter, 10 * period)
-    min_length = check_int("min_length", min_length, 1)
+    min_length = check_int("min_length", min_length, 1, n_iter)
     N = values.size
     X = np.full((system.n_states, N), 0.3) if x0 is None else \
         np.repeat(check_array("x0", x0, ndim=1)[:, None], N, axis=1)
@@ -1186,6 +1186,8 @@ def attractor_merging(system, param, values, x0, *, n_transient=200, n_record=10
     n_record = check_int("n_record", n_record, 1)
     steps = check_steps_per_period(steps_per_period)
     n_bisect = check_int("n_bisect", n_bisect, 0, 60)
+    check_work((values.size + n_bisect) * X0.shape[1] * (n_transient + n_record) * steps,
+               ("values", "x0", "n_transient", "n_record", "steps_per_period"))
     state = system.state_index(state)
     threshold = check_real("threshold", threshold)
     from .sweeps import map_parameters
