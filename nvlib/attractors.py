@@ -18,7 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import check_int, check_array, check_grid, check_real
+from ._validation import (check_attractor_options, check_int, check_array, check_grid, check_real,
+                          check_work)
 from .plotting import ATTRACTOR_COLORS as _EDGE
 from .plotting import BASIN_COLORS as _COLORS
 from .plotting import PERIOD_MARKERS as _MARKERS
@@ -273,13 +274,6 @@ def _as_known(attractors, n):
     return out
 
 
-def _check_options(n_transient, n_record, max_period, tol, merge_tol):
-    n_transient = check_int("n_transient", n_transient, 0)
-    max_period = check_int("max_period", max_period, 1)
-    n_record = check_int("n_record", n_record, max_period + 1)
-    tol = check_real("tol", tol, 0, low_open=True)
-    merge_tol = check_real("merge_tol", merge_tol, 0, low_open=True)
-    return n_transient, n_record, max_period, tol, merge_tol
 
 
 def _classify_record(record, escaped, x0, known, max_period, tol, merge_tol):
@@ -447,8 +441,10 @@ def classify_attractors(step, X0, *, n_transient=100, n_record=32, max_period=8,
         raise ValueError(f"`step` must be callable as step(X) -> X_next, got {step!r}.")
     x0 = check_array("X0", X0, ndim=2)
     n, N = x0.shape
-    n_transient, n_record, max_period, tol, merge_tol = _check_options(
+    n_transient, n_record, max_period, tol, merge_tol = check_attractor_options(
         n_transient, n_record, max_period, tol, merge_tol)
+    check_work((n_transient + n_record) * N, ("n_transient", "n_record", "X0"),
+               what="map applications")
     known = _as_known(attractors, n)
 
     X = x0.copy()
@@ -602,8 +598,10 @@ def basin_of_forced(system, xlim, ylim, *, n=(100, 100), n_transient=100, n_reco
                            max_amplitude=max_amplitude)
     T = smap.map_period
     (x0, x1), (y0, y1), (nx, ny) = check_grid(xlim, ylim, n)
-    n_transient, n_record, max_period, tol, merge_tol = _check_options(
+    n_transient, n_record, max_period, tol, merge_tol = check_attractor_options(
         n_transient, n_record, max_period, tol, merge_tol)
+    check_work(nx * ny * (n_transient + n_record) * smap.steps_per_period,
+               ("n", "n_transient", "n_record", "steps_per_period"))
     dims = tuple(system.state_index(d) for d in dims)
     if len(dims) != 2 or dims[0] == dims[1]:
         raise ValueError(f"`dims` must name two different states, got {dims}.")
