@@ -281,3 +281,9 @@ def progress_bar(iterable, enabled, total=None, desc=None):
         return iterable
     from tqdm.auto import tqdm
     return tqdm(iterable, total=total, desc=desc, leave=False)
+
+
+def fraction_true(mask):
+    """Share of True in ``mask`` (NaN for an empty mask, without numpy's empty-mean warning)."""
+    mask = np.asarray(mask)
+    return float(np.count_nonzero(mask)) / mask.size if mask.size else math.nan

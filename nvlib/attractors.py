@@ -18,8 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import (check_attractor_options, check_int, check_array, check_grid, check_real,
-                          check_work)
+from ._validation import (check_attractor_options, check_array, check_grid, check_int, check_real,
+                          check_work, fraction_true)
 from .plotting import ATTRACTOR_COLORS as _EDGE
 from .plotting import BASIN_COLORS as _COLORS
 from .plotting import PERIOD_MARKERS as _MARKERS
@@ -111,17 +111,17 @@ class AttractorClassification(Result):
     @property
     def fractions(self):
         """Share of the members in each attractor's basin, shape (n_attractors,)."""
-        return np.array([(self.labels == i).mean() for i in range(len(self.attractors))])
+        return np.array([fraction_true(self.labels == i) for i in range(len(self.attractors))])
 
     @property
     def aperiodic_fraction(self):
         """Share of members labelled -1."""
-        return float((self.labels == APERIODIC).mean())
+        return fraction_true(self.labels == APERIODIC)
 
     @property
     def escaped_fraction(self):
         """Share of members labelled -2."""
-        return float((self.labels == ESCAPED).mean())
+        return fraction_true(self.labels == ESCAPED)
 
     def __repr__(self):
         per = ", ".join(str(a.period) for a in self.attractors)

@@ -40,7 +40,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ._validation import (check_array, check_harmonics, check_int, check_real,
+from ._validation import (check_array, fraction_true, check_harmonics, check_int, check_real,
                           check_steps_per_period)
 from .results import Result
 
@@ -411,7 +411,7 @@ class StabilityChart(Result):
         if self.stable.shape != other.stable.shape:
             raise ValueError(f"`other` must be on the same grid, {self.stable.shape} != "
                              f"{other.stable.shape}.")
-        return float(np.mean(self.stable == other.stable))
+        return fraction_true(self.stable == other.stable)
 
     def disagreements_near_boundaries(self, other, cells=1.5):
         """True when every point classified differently lies within ``cells`` grid steps
@@ -445,7 +445,7 @@ class StabilityChart(Result):
 
     def __repr__(self):
         return (f"StabilityChart({self.method}, {self.q.size} x {self.a.size}, mu={self.mu:g}, "
-                f"stable fraction={float(np.mean(self.stable)):.3f})")
+                f"stable fraction={fraction_true(self.stable):.3f})")
 
     def plot(self, ax=None, boundaries=True, cmap="Greys", **kwargs):
         """Unstable region shaded over the (q, a) plane, a horizontal; with the
@@ -864,11 +864,11 @@ class InstabilityChart(Result):
         """Fraction of points classified alike by ``self`` and ``other`` (same grid)."""
         if self.growth.shape != other.growth.shape:
             raise ValueError("`other` must be on the same grid.")
-        return float(np.mean(self.stable == other.stable))
+        return fraction_true(self.stable == other.stable)
 
     def __repr__(self):
         return (f"InstabilityChart({self.method}, {self.P1.size} x {self.Omega.size}, "
-                f"P0={self.P0:.4g}, unstable fraction={float(np.mean(~self.stable)):.3f})")
+                f"P0={self.P0:.4g}, unstable fraction={fraction_true(~self.stable):.3f})")
 
     def plot(self, ax=None, Omega_scale=1.0, P_scale=1.0, cmap="Greys", **kwargs):
         """Unstable points shaded in the (Omega/Omega_scale, P1/P_scale) plane."""
