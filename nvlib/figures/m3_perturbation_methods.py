@@ -11,6 +11,7 @@ ipywidgets here: the explorers of :mod:`nvlib.widgets.m3_perturbation_methods` w
 """
 from __future__ import annotations
 
+import functools
 import math
 
 import numpy as np
@@ -470,6 +471,33 @@ def straightforward_expansion_figure(eps=0.1, a=1.0, order=1, t_span=80.0, dt=0.
                   name="straightforward_expansion_figure", lecture="Lecture 11 · 3.1")
 
 
+@functools.lru_cache(maxsize=1)
+def _lp_lambdified():
+    """{(system, order): (omega(a, eps), u(t, a, eps))} of the LP results of
+    :func:`lindstedt_poincare_figure`, derived and lambdified once per session (a first
+    switch of system in the explorer would otherwise spend ~0.5 s in sympy's printer)."""
+    import sympy as sp
+    from ..perturbation import Oscillator, lindstedt_poincare, u
+    from ..perturbation import a as a_sym, eps as eps_sym, t as t_sym, tau as tau_sym
+    # the softening oscillator is the hardening one with eps -> -eps: one derivation for both
+    results = {"Duffing": lindstedt_poincare(
+                   Oscillator.from_expression(-u - eps_sym * u**3, name="Duffing"), 3),
+               "pendulum": lindstedt_poincare(Oscillator.pendulum(order=3), 3)}
+    sources = {"Duffing, hardening": ("Duffing", eps_sym),
+               "Duffing, softening": ("Duffing", -eps_sym), "pendulum": ("pendulum", eps_sym)}
+    out = {}
+    for name, (key, e_sub) in sources.items():
+        lp = results[key]
+        for k in (1, 2, 3):
+            freq = 1 + sum(eps_sym**j * c for j, c in enumerate(lp.corrections[:k], 1))
+            sol = sum(eps_sym**j * term for j, term in enumerate(lp.terms[:k + 1]))
+            freq, sol = freq.subs(eps_sym, e_sub), sol.subs(eps_sym, e_sub)
+            sol = sol.subs(tau_sym, freq * t_sym)
+            out[name, k] = (sp.lambdify((a_sym, eps_sym), freq, "numpy"),
+                            sp.lambdify((t_sym, a_sym, eps_sym), sol, "numpy"))
+    return out
+
+
 def lindstedt_poincare_figure(eps=0.5, a=1.0, order=2, system="Duffing, hardening",
                                 periods=8.0, dt=0.01):
     """Lecture 12 · 3.2: Lindstedt--Poincaré frequency and solution against the exact ones.
@@ -479,8 +507,8 @@ def lindstedt_poincare_figure(eps=0.5, a=1.0, order=2, system="Duffing, hardenin
     ``"pendulum"`` u'' + sin(sqrt(eps) u) / sqrt(eps) = 0, i.e. theta = sqrt(eps) u, the
     library's :meth:`~nvlib.perturbation.Oscillator.pendulum` with its small-amplitude
     bookkeeping (angular amplitude theta0 = sqrt(eps) a).  The LP results to O(eps^3)
-    (:func:`nvlib.perturbation.lindstedt_poincare`) are derived once when the explorer is
-    built; orders 1 and 2 are their truncations.  Controls: eps, a, the order and the
+    (:func:`nvlib.perturbation.lindstedt_poincare`) are derived and lambdified once per
+    session, when the first explorer is built; orders 1 and 2 are their truncations.  Controls: eps, a, the order and the
     system.  Left: backbone omega(a) at the current eps, exact (elliptic integrals, black)
     and LP of orders 1-3 (the chosen one thick), the current amplitude marked.  Middle:
     u(t) over ``periods`` exact periods, numerical (:func:`nvlib.integrate_ensemble`,
@@ -488,13 +516,10 @@ def lindstedt_poincare_figure(eps=0.5, a=1.0, order=2, system="Duffing, hardenin
     their difference on a log scale, with the relative frequency error in the title.  The
     first draw of each model compiles its RK4 kernel (about 1 s).
     """
-    import sympy as sp
     from matplotlib.ticker import LogLocator, MaxNLocator, NullLocator
     from ..conservative import pendulum_period
     from ..ensemble import integrate_ensemble
     from ..models import Duffing, Pendulum
-    from ..perturbation import Oscillator, lindstedt_poincare, u
-    from ..perturbation import a as a_sym, eps as eps_sym, t as t_sym, tau as tau_sym
     systems = ("Duffing, hardening", "Duffing, softening", "pendulum")
     if system not in systems:
         raise ValueError(f"`system` must be one of {systems}, got {system!r}.")
@@ -504,25 +529,10 @@ def lindstedt_poincare_figure(eps=0.5, a=1.0, order=2, system="Duffing, hardenin
         raise ValueError(f"`periods` = {periods!r} is outside the allowed range [1, 40].")
     if not 0.001 <= dt <= 0.05:
         raise ValueError(f"`dt` = {dt!r} is outside the allowed range [0.001, 0.05].")
-    # the softening oscillator is the hardening one with eps -> -eps: one derivation for both
-    results = {"Duffing": lindstedt_poincare(
-                   Oscillator.from_expression(-u - eps_sym * u**3, name="Duffing"), 3),
-               "pendulum": lindstedt_poincare(Oscillator.pendulum(order=3), 3)}
-    sources = {"Duffing, hardening": ("Duffing", eps_sym),
-               "Duffing, softening": ("Duffing", -eps_sym), "pendulum": ("pendulum", eps_sym)}
-    lambdified = {}
+    lambdified = _lp_lambdified()
 
     def lp_fns(name, k):
-        """(omega(a, eps), u(t, a, eps)) of LP order k, lambdified on first use."""
-        if (name, k) not in lambdified:
-            key, e_sub = sources[name]
-            lp = results[key]
-            freq = 1 + sum(eps_sym**j * c for j, c in enumerate(lp.corrections[:k], 1))
-            sol = sum(eps_sym**j * term for j, term in enumerate(lp.terms[:k + 1]))
-            freq, sol = freq.subs(eps_sym, e_sub), sol.subs(eps_sym, e_sub)
-            sol = sol.subs(tau_sym, freq * t_sym)
-            lambdified[name, k] = (sp.lambdify((a_sym, eps_sym), freq, "numpy"),
-                                   sp.lambdify((t_sym, a_sym, eps_sym), sol, "numpy"))
+        """(omega(a, eps), u(t, a, eps)) of LP order k (lambdified when built)."""
         return lambdified[name, k]
 
     models = {"Duffing, hardening": Duffing(delta=0.0, alpha=1.0, beta=1.0),
