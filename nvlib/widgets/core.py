@@ -14,6 +14,7 @@ integrates an ODE runs when the handle is released, not at every pixel.
 """
 from __future__ import annotations
 
+import contextlib
 import io
 
 import numpy as np
@@ -170,6 +171,40 @@ def _place_titles(ax, renderer):
     y = max(t.get_position()[1] for t in titles)
     for t in titles:
         t.set_position((t.get_position()[0], y))
+
+
+@contextlib.contextmanager
+def _titles_at_top(fig):
+    """Pin the titles at the top of their axes while drawing ``fig``, where matplotlib's own
+    placement would put them anyway: it lays out every y tick label once more (to find
+    the y offset text, absent here), about a sixth of a draw.  Axes with ticks or a label
+    on top, a y offset text, twins or inset axes, or a title that would overlap the top
+    keep matplotlib's placement."""
+    renderer = fig.canvas.get_renderer()
+    pinned = []
+    try:
+        for ax in fig.axes:
+            titles = (ax.title, ax._left_title, ax._right_title)
+            if (ax._autotitlepos is False or not ax.axison or ax.child_axes
+                    or not any(t.get_text() for t in titles)
+                    or ax.xaxis.get_ticks_position() in ("top", "unknown")
+                    or ax.xaxis.get_label_position() == "top"
+                    or len(ax._twinned_axes.get_siblings(ax)) > 1
+                    or len(fig._align_label_groups["title"].get_siblings(ax)) > 1):
+                continue
+            ax.yaxis._update_ticks()                 # sets the formatter's offset
+            if ax.yaxis.offsetText.get_visible() and ax.yaxis.get_major_formatter().get_offset():
+                continue
+            top = ax.get_window_extent().ymax
+            for t in titles:
+                t.set_position((t.get_position()[0], 1.0))
+            if all(t.get_window_extent(renderer).ymin >= top for t in titles if t.get_text()):
+                pinned.append((ax, ax._autotitlepos))
+                ax._autotitlepos = False
+        yield
+    finally:
+        for ax, auto in pinned:
+            ax._autotitlepos = auto
 
 
 def _clipped(a):
@@ -351,7 +386,8 @@ class Explorer:
         if plan is None:
             self._frame = None
             buf = io.BytesIO()
-            canvas.print_png(buf, pil_kwargs=_PNG)
+            with _titles_at_top(fig) if self.reuse_frame else contextlib.nullcontext():
+                canvas.print_png(buf, pil_kwargs=_PNG)
             return buf.getvalue()
         key, passes = plan
         if self._frame is not None and _same(self._frame[0], key):
@@ -361,7 +397,8 @@ class Explorer:
             for a in hidden:
                 a.set_visible(False)
             try:
-                canvas.draw()
+                with _titles_at_top(fig):
+                    canvas.draw()
             finally:
                 for a in hidden:
                     a.set_visible(True)
