@@ -8,7 +8,6 @@ import re
 import subprocess
 import sys
 
-import numpy as np
 import pytest
 
 import nvlib as nv
@@ -217,43 +216,16 @@ def test_flat_names_do_not_collide(package):
     assert not clashes, f"names defined differently in two modules of nv.{package}: {clashes}"
 
 
-def _pixels(png):
+def test_png_at_the_fastest_zlib_level_has_the_pixels_of_the_default():
     import io
+
+    import numpy as np
     from PIL import Image
-    return np.asarray(Image.open(io.BytesIO(png))).astype(int)
 
-
-def _full_draw(exp):
-    import io
+    from nvlib import widgets
+    exp = EXPLORERS["frf"](widgets)
+    exp.update()
+    fast = np.asarray(Image.open(io.BytesIO(exp.to_png())))
     buf = io.BytesIO()
     exp.figure.canvas.print_png(buf)
-    return _pixels(buf.getvalue())
-
-
-@pytest.mark.parametrize("name", ["frf", "basin", "integrator", "pendulum_absorber",
-                                  "lindstedt_poincare", "trace_determinant"])
-def test_reused_frame_gives_the_pixels_of_a_full_draw(name):
-    """Explorer.to_png re-uses the frame (tick labels, axis labels) of the last redraw when
-    the limits stay put: the PNG must equal a full matplotlib draw (to rounding where one
-    axes' labels touch another's frame), also after a value that changes the ticks or the
-    titles, and a frame must actually be re-used."""
-    from nvlib import widgets
-    exp = EXPLORERS[name](widgets)
-    sliders = [(k, c) for k, c in exp.controls.items() if hasattr(c, "min")]
-    key, c = sliders[0]
-    settings = [{}, {}, {}, {key: c.min}, {key: c.min}, {key: c.max}, {key: c.max},
-                {key: c.value}, {key: c.value}, {key: c.value + 0.01 * (c.max - c.min)}]
-    reused = 0
-    for setting in settings:
-        exp.update(**setting)
-        before = exp._frame[0] if exp._frame is not None else None
-        shown = _pixels(exp.to_png())
-        reused += exp._frame is not None and exp._frame[0] == before
-        full = _full_draw(exp)
-        assert shown.shape == full.shape
-        assert np.abs(shown - full).max() <= 2, f"{name}({setting}): differs from a full draw"
-    assert reused >= 1
-    # a full draw only, when asked
-    exp.reuse_frame = False
-    exp.update(**{key: c.min})
-    assert (_pixels(exp.to_png()) == _full_draw(exp)).all()
+    assert (fast == np.asarray(Image.open(io.BytesIO(buf.getvalue())))).all()

@@ -14,7 +14,6 @@ integrates an ODE runs when the handle is released, not at every pixel.
 """
 from __future__ import annotations
 
-import contextlib
 import io
 
 import numpy as np
@@ -56,225 +55,6 @@ def forcing_slider(value=1.0, max=2.0, description="force amplitude F", **kw):
 def nonlinearity_slider(value=0.1, min=-1.0, max=1.0, description="nonlinearity ε", **kw):
     """ipywidgets slider for a nonlinearity coefficient (may be negative: softening)."""
     return _fc.nonlinearity_slider(value, min, max, description, **kw).to_widget()
-
-
-#: zlib's fastest level: a third of the default's encoding time, same pixels, ~5 % more bytes
-_PNG = {"compress_level": 1}
-_FRAME_Z = 2.5           # zorder of the spines and axes (the axes' frame)
-
-
-def _same(a, b):
-    try:
-        return bool(a == b)
-    except ValueError:                    # an array somewhere in the keys: not the same
-        return False
-
-
-def _rgba(c):
-    from matplotlib.colors import to_rgba
-    try:
-        return to_rgba(c)
-    except ValueError:
-        return repr(c)
-
-
-def _text_key(t):
-    """A text's look (not its position: the axis labels, offset texts and titles are
-    placed by the draw itself, from the layout and the ticks)."""
-    return (t.get_text(), t.get_visible(), _rgba(t.get_color()), t.get_fontsize(),
-            t.get_fontweight(), t.get_fontstyle(), t.get_fontfamily()[0], t.get_rotation(),
-            t.get_horizontalalignment(), t.get_verticalalignment())
-
-
-def _axis_key(axis, ticks):
-    """Everything of an Axis that its drawing depends on (``ticks``: updated, to draw)."""
-    out = [axis.get_visible(), axis.get_label_position(), _text_key(axis.label),
-           axis.get_major_formatter().get_offset() if hasattr(
-               axis.get_major_formatter(), "get_offset") else None,
-           _text_key(axis.offsetText)]
-    for tick in ticks:
-        if tick.gridline.get_visible() or tick._tickdir != "out":
-            return None                   # drawn inside the axes, in between data artists
-        out.append((tick.get_loc(), _text_key(tick.label1), _text_key(tick.label2),
-                    tick.tick1line.get_visible(), tick.tick2line.get_visible(),
-                    _rgba(tick.tick1line.get_color()), tick.tick1line.get_markersize(),
-                    tick.tick1line.get_markeredgewidth()))
-    return tuple(out)
-
-
-class _TickMarks:
-    """The tick marks of an axis, drawn over the data like the axis itself (its labels stay
-    in the frame): a tick's root touches the axes' edge, where data can reach."""
-
-    def __init__(self, axis, ticks):
-        self.axis = axis
-        self.lines = [line for tick in ticks if tick.get_visible()
-                      for line in (tick.tick1line, tick.tick2line) if line.get_visible()]
-
-    def get_zorder(self):
-        return self.axis.get_zorder()
-
-    def get_animated(self):
-        return False
-
-    def get_visible(self):
-        return bool(self.lines) and self.axis.get_visible()
-
-    def set_visible(self, b):
-        for line in self.lines:
-            line.set_visible(b)
-
-    def draw(self, renderer):
-        for line in self.lines:
-            line.draw(renderer)
-
-
-def _place_titles(ax, renderer):
-    """Put the titles of ``ax`` where ``Axes.draw`` would, with the frame as drawn.
-
-    matplotlib's ``_update_title_position`` also lays out every y tick label (to place the
-    y offset text, which may push a title up); with the frame unchanged that text is
-    already placed, so only the titles' own extents are needed.
-    """
-    titles = (ax.title, ax._left_title, ax._right_title)
-    if ax._autotitlepos is False or not any(t.get_text() for t in titles):
-        return
-    fig = ax.get_figure(root=False)
-    if (len(ax._twinned_axes.get_siblings(ax)) > 1
-            or len(fig._align_label_groups["title"].get_siblings(ax)) > 1):
-        ax._update_title_position(renderer)
-        return
-    if ax.xaxis.get_ticks_position() in ("top", "unknown") or \
-            ax.xaxis.get_label_position() == "top":
-        top = ax.xaxis.get_tightbbox(renderer).ymax
-    else:
-        top = ax.spines.get("outline", ax).get_window_extent().ymax
-    offset = ax.yaxis.offsetText
-    to_axes = ax.transAxes.inverted()
-    for t in titles:
-        x = t.get_position()[0]
-        t.set_position((x, 1.0))
-        if not t.get_text():
-            continue
-        if offset.get_visible() and offset.get_text():
-            bb = offset.get_tightbbox(renderer)
-            if bb.intersection(t.get_tightbbox(renderer), bb):
-                top = bb.ymax
-        if top < 0:
-            return
-        low = t.get_window_extent(renderer).ymin
-        if low < top:
-            t.set_position((x, to_axes.transform((0, top))[1]))
-            low = t.get_window_extent(renderer).ymin
-            if low < top:                   # matplotlib corrects once more
-                t.set_position((x, to_axes.transform((0.0, 2 * top - low))[1]))
-    y = max(t.get_position()[1] for t in titles)
-    for t in titles:
-        t.set_position((t.get_position()[0], y))
-
-
-@contextlib.contextmanager
-def _titles_at_top(fig):
-    """Pin the titles at the top of their axes while drawing ``fig``, where matplotlib's own
-    placement would put them anyway: it lays out every y tick label once more (to find
-    the y offset text, absent here), about a sixth of a draw.  Axes with ticks or a label
-    on top, a y offset text, twins or inset axes, or a title that would overlap the top
-    keep matplotlib's placement."""
-    renderer = fig.canvas.get_renderer()
-    pinned = []
-    try:
-        for ax in fig.axes:
-            titles = (ax.title, ax._left_title, ax._right_title)
-            if (ax._autotitlepos is False or not ax.axison or ax.child_axes
-                    or not any(t.get_text() for t in titles)
-                    or ax.xaxis.get_ticks_position() in ("top", "unknown")
-                    or ax.xaxis.get_label_position() == "top"
-                    or len(ax._twinned_axes.get_siblings(ax)) > 1
-                    or len(fig._align_label_groups["title"].get_siblings(ax)) > 1):
-                continue
-            ax.yaxis._update_ticks()                 # sets the formatter's offset
-            if ax.yaxis.offsetText.get_visible() and ax.yaxis.get_major_formatter().get_offset():
-                continue
-            top = ax.get_window_extent().ymax
-            for t in titles:
-                t.set_position((t.get_position()[0], 1.0))
-            if all(t.get_window_extent(renderer).ymin >= top for t in titles if t.get_text()):
-                pinned.append((ax, ax._autotitlepos))
-                ax._autotitlepos = False
-        yield
-    finally:
-        for ax, auto in pinned:
-            ax._autotitlepos = auto
-
-
-def _clipped(a):
-    return a.get_clip_on() and (a.get_clip_box() is not None or a.get_clip_path() is not None)
-
-
-def _layout_key(fig):
-    """Where the axes are and what they show (limits, scales): cheap, after autoscaling."""
-    key = [fig.bbox.bounds]
-    for ax in fig.axes:
-        ax._unstale_viewLim()
-        if ax.get_axes_locator() is None:
-            ax.apply_aspect()
-        key.append((ax.get_visible(), ax.get_position().bounds, tuple(ax.viewLim.bounds),
-                    ax.get_xscale(), ax.get_yscale()))
-    return tuple(key)
-
-
-def _frame_plan(fig):
-    """``(key, passes)`` for drawing ``fig`` as a saved frame plus its data artists, or None.
-
-    ``key`` identifies the frame (everything drawn that ``draw`` functions do not add);
-    ``passes`` lists, per axes and then for the figure, the artists drawn over the frame,
-    in matplotlib's drawing order.  None when a frame would change what is drawn over what.
-    """
-    if (fig.get_layout_engine() is not None or fig.images or fig.subfigs
-            or not fig.get_visible()):
-        return None
-    key = [fig.bbox.bounds, fig.dpi, tuple(fig.patch.get_facecolor())]
-    passes = []
-    for ax in fig.axes:
-        if ax.child_axes or ax.get_axes_locator() is not None:
-            return None
-        if not ax.get_visible():
-            key.append(None)
-            continue
-        ax._unstale_viewLim()
-        ax.apply_aspect()
-        data = [*ax._children, *([ax.legend_] if ax.legend_ is not None else [])]
-        frame = ax.axison and ax.get_frame_on()
-        for a in data:
-            if a.get_visible() and a.get_zorder() < _FRAME_Z and not _clipped(a):
-                return None               # would draw over the tick labels
-        axes_key = [ax.get_position().bounds, tuple(ax.viewLim.bounds), ax.get_xscale(),
-                    ax.get_yscale(), ax.axison, frame, tuple(ax.patch.get_facecolor()),
-                    ax.patch.get_visible()]
-        marks = []
-        if ax.axison:
-            for axis in (ax.xaxis, ax.yaxis):
-                ticks = axis._update_ticks()
-                k = _axis_key(axis, ticks)
-                if k is None:
-                    return None
-                axes_key.append(k)
-                marks.append(_TickMarks(axis, ticks))
-        key.append(tuple(axes_key))
-        spines = list(ax.spines.values()) if frame else []
-        # matplotlib's order: sorted by zorder, stable in get_children order (the data
-        # artists, the spines, the axes (tick marks; their labels are in the frame), the
-        # titles, the legend)
-        order = [*ax._children, *spines, *marks, ax.title, ax._left_title, ax._right_title,
-                 *([ax.legend_] if ax.legend_ is not None else [])]
-        passes.append((ax, sorted((a for a in order if not a.get_animated()),
-                                  key=lambda a: a.get_zorder())))
-    top = [*fig.artists, *fig.lines, *fig.patches, *fig.texts, *fig.legends]
-    if any(a.get_zorder() <= 0 for a in top):    # drawn before an axes
-        return None
-    passes.append((fig, sorted((a for a in top if not a.get_animated()),
-                               key=lambda a: a.get_zorder())))
-    return tuple(key), passes
 
 
 class Explorer:
@@ -334,8 +114,6 @@ class Explorer:
         self.figure, self.axes = spec.new_figure()
         self._output = None
         self._widgets = None
-        self._frame = None            # (key, saved frame) of the last to_png
-        self._layout = None           # the axes' places and limits at the last to_png
 
     def __repr__(self):
         where = f" ({self.lecture})" if self.lecture else ""
@@ -359,60 +137,13 @@ class Explorer:
         self.spec.draw(self.axes, **vals)
         return self.figure
 
-    #: Re-use the rendered axes frames (ticks, tick labels, axis labels, titles) between
-    #: redraws that leave them unchanged; False: every PNG is a full matplotlib draw.
-    reuse_frame = True
-
     def to_png(self):
         """Render the current figure to PNG bytes (what the widget displays).
 
-        Drawing the tick labels, axis labels and titles is most of a matplotlib draw.  When
-        a redraw leaves them as they were (same limits, ticks, labels and layout), the frame
-        rendered last time is restored and only the data artists (everything ``draw`` added:
-        lines, collections, patches, texts, legends), the spines, the tick marks and the
-        titles are drawn over it, in the order matplotlib draws them -- the same pixels as
-        a full draw (to rounding where one axes' labels touch another's spine).  Figures
-        whose drawing order a frame would change (grid lines, inward ticks, unclipped
-        artists below the axes, layout engines, images or sub-figures at figure level)
-        always get a full draw; so does a redraw that moved the limits.
-        """
-        fig = self.figure
-        canvas = fig.canvas
-        # a frame only pays once the limits stay put: after a redraw that moved them (the
-        # frame would differ anyway), draw in full
-        layout = _layout_key(fig) if self.reuse_frame else None
-        steady, self._layout = layout is not None and _same(layout, self._layout), layout
-        plan = _frame_plan(fig) if steady else None
-        if plan is None:
-            self._frame = None
-            buf = io.BytesIO()
-            with _titles_at_top(fig) if self.reuse_frame else contextlib.nullcontext():
-                canvas.print_png(buf, pil_kwargs=_PNG)
-            return buf.getvalue()
-        key, passes = plan
-        if self._frame is not None and _same(self._frame[0], key):
-            canvas.restore_region(self._frame[1])
-        else:
-            hidden = [a for _, artists in passes for a in artists if a.get_visible()]
-            for a in hidden:
-                a.set_visible(False)
-            try:
-                with _titles_at_top(fig):
-                    canvas.draw()
-            finally:
-                for a in hidden:
-                    a.set_visible(True)
-            self._frame = (key, canvas.copy_from_bbox(fig.bbox))
-        renderer = canvas.get_renderer()
-        for owner, artists in passes:
-            if owner is not fig:
-                _place_titles(owner, renderer)              # as Axes.draw does
-            for a in artists:
-                a.draw(renderer)
-        import matplotlib.image as mimage
+        zlib's fastest level: a third of the default's encoding time, the same pixels,
+        about 5 % more bytes."""
         buf = io.BytesIO()
-        mimage.imsave(buf, canvas.buffer_rgba(), format="png", origin="upper", dpi=fig.dpi,
-                      pil_kwargs=_PNG)
+        self.figure.canvas.print_png(buf, pil_kwargs={"compress_level": 1})
         return buf.getvalue()
 
     # -- the widget (ipywidgets imported from here on only) -----------------------------

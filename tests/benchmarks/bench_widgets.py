@@ -3,9 +3,8 @@ the course asks for well under 200 ms; most explorers take 40-100 ms).
 
 A redraw is what happens when a slider moves: ``Explorer.update`` (recompute and redraw
 the artists of the wrapped :mod:`nvlib.figures` figure) plus ``Explorer.to_png`` (render the
-PNG the widget shows; it re-uses the rendered tick labels while the limits stay put, so an
-explorer with fixed axes redraws faster than one whose limits follow the slider).  Median
-of 15 redraws after one warm-up, each with a different control value.  The explorers are collected from the course-module files
+PNG the widget shows).  Median of 15 redraws after one warm-up, each with a different
+control value.  The explorers are collected from the course-module files
 ``nvlib/widgets/m<M>_*.py``; each row is labelled by the explorer's lecture.
 The last column is the slowest redraw over the slider extremes of
 ``tests/test_explorer_extremes.py`` plus every pairwise corner of two sliders (issue 14's
