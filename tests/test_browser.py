@@ -1,4 +1,5 @@
-"""A real browser: JupyterLab serves lecture 02, headless Chromium runs it and moves a slider.
+"""A real browser: JupyterLab serves lecture 02, headless Chromium runs it and moves a slider,
+and opens its live-lecture path as RISE slides (``/rise/<path>``).
 
 The test starts its own JupyterLab (``python -m jupyterlab``) on a free port of 127.0.0.1
 with a random token, ``root_dir`` = ``lectures/``, and every Jupyter/IPython/matplotlib
@@ -412,6 +413,58 @@ def test_dashboard_slider_redraws_without_code(chromium: str, dashboard_server: 
                 shot = tmp_path / "dashboard-failure.png"
                 page.screenshot(path=str(shot), full_page=True)
                 print(f"screenshot of the failure: {shot}\nserver log:\n{srv.log_tail()}")
+                raise
+        finally:
+            browser.close()
+
+
+# ---------------------------------------------------------------------------------------------
+# The live-lecture path: the same server opens the lecture as RISE slides (jupyterlab-rise's
+# /rise/<path> page); every slide of the path is a top-level reveal.js section, skipped cells
+# (the checks) are not shown, and ArrowRight moves to the next slide.
+_SLIDES = """() => {
+  const top = [...document.querySelectorAll('.reveal .slides > section')];
+  const present = document.querySelector('.reveal .slides > section.present');
+  return {n: top.length, at: top.indexOf(present)};
+}"""
+
+
+def test_slide_path_opens_as_slides(chromium: str, lab: LabServer, tmp_path: Path):
+    import nbformat
+    from playwright.sync_api import sync_playwright
+
+    nb = nbformat.read(LECTURES / NOTEBOOK, as_version=4)
+    types = [c.get("metadata", {}).get("slideshow", {}).get("slide_type") for c in nb.cells]
+    n_slides = types.count("slide")
+    skipped = next(c for c, t in zip(nb.cells, types)
+                   if t == "skip" and c.cell_type == "code" and "assert" in c.source)
+    marker = next(line.strip() for line in skipped.source.splitlines()
+                  if line.strip().startswith("assert"))
+    url = f"{lab.base}/rise/{NOTEBOOK}?token={lab.token}"
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=chromium, args=CHROMIUM_ARGS, headless=True)
+        try:
+            page = browser.new_context(viewport={"width": 1400, "height": 1000}).new_page()
+            errors = []
+            page.on("pageerror", lambda exc: errors.append(str(exc)))
+            try:
+                page.goto(url)
+                page.wait_for_function(f"() => ({_SLIDES})().n >= {n_slides}", timeout=90_000)
+                first = page.evaluate(_SLIDES)
+                assert first["n"] == n_slides, f"{first['n']} slides, the path has {n_slides}"
+                page.locator(".reveal").first.click()
+                page.keyboard.press("ArrowRight")
+                page.wait_for_function(f"() => ({_SLIDES})().at > {first['at']}", timeout=15_000)
+                shown = page.evaluate(
+                    "() => [...document.querySelectorAll('.reveal .slides section')]"
+                    ".filter(s => getComputedStyle(s).display !== 'none')"
+                    ".map(s => s.innerText).join('\\n')")
+                assert marker not in shown, f"a skipped check is on the slides: {marker!r}"
+                assert not errors, f"JavaScript errors on the slides: {errors[:3]}"
+            except BaseException:
+                shot = tmp_path / "slides-failure.png"
+                page.screenshot(path=str(shot), full_page=True)
+                print(f"screenshot of the failure: {shot}\nJupyterLab log:\n{lab.log_tail()}")
                 raise
         finally:
             browser.close()
