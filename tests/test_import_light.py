@@ -50,3 +50,9 @@ def test_every_flat_name_is_its_modules_object_and_never_a_module():
     assert isinstance(nv.figures, types.ModuleType) and isinstance(nv.basins, types.ModuleType)
     with __import__("pytest").raises(AttributeError, match="no attribute 'nonexistent'"):
         nv.nonexistent
+
+
+def test_perturbation_import_leaves_scipy_optimize_out():
+    code = ("import sys; import nvlib.perturbation; "
+            "assert 'scipy.optimize' not in sys.modules and 'scipy.integrate' not in sys.modules")
+    subprocess.run([sys.executable, "-c", code], check=True)

@@ -30,7 +30,6 @@ from functools import cached_property
 
 import numpy as np
 import sympy as sp
-from scipy.optimize import brentq
 
 from . import _symbols as S
 from ._algebra import NumericFunction, keyword_of, latex_rows, short, tidy
@@ -703,6 +702,7 @@ class SlowFlow:
         return float(np.real(np.prod(eig)))
 
     def _folds(self, A_, Bk, params):
+        from scipy.optimize import brentq
         out = []
         for k in np.unique(Bk):
             k = int(k)
@@ -736,6 +736,7 @@ class SlowFlow:
         -------
         tuple of SteadyState
         """
+        from scipy.optimize import brentq
         if self.sigma is None:
             raise ValueError("fixed_points needs a resonant slow flow (use "
                              "limit_cycle_amplitudes for a free one).")
