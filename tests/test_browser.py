@@ -17,6 +17,7 @@ out like ``lectures/``.
 
 from __future__ import annotations
 
+import contextlib
 import http.client
 import json
 import os
@@ -203,6 +204,28 @@ def lab(tmp_path_factory) -> LabServer:
         server.stop()
 
 
+@contextlib.contextmanager
+def _browser_page(chromium: str, server: LabServer, shot: Path, timeout_ms: int | None = None):
+    """A headless Chromium page (1400 x 1000); on any failure inside the block, a full-page
+    screenshot at ``shot`` and the tail of the server's log are printed, then it re-raises."""
+    from playwright.sync_api import sync_playwright
+
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=chromium, args=CHROMIUM_ARGS, headless=True)
+        try:
+            page = browser.new_context(viewport={"width": 1400, "height": 1000}).new_page()
+            if timeout_ms is not None:
+                page.set_default_timeout(timeout_ms)
+            try:
+                yield page
+            except BaseException:
+                page.screenshot(path=str(shot), full_page=True)
+                print(f"screenshot of the failure: {shot}\nserver log:\n{server.log_tail()}")
+                raise
+        finally:
+            browser.close()
+
+
 def test_server_requires_token(lab: LabServer):
     status, _, _ = _request(lab.port, "GET", "/api/contents", lab.token)
     assert status == 200, f"GET /api/contents with the token gave {status}"
@@ -224,23 +247,9 @@ def test_server_requires_token(lab: LabServer):
 
 
 def test_slider_redraws_figure(chromium: str, lab: LabServer, tmp_path: Path):
-    from playwright.sync_api import sync_playwright
-
     url = f"{lab.base}/lab/tree/{NOTEBOOK}?reset&token={lab.token}"
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=chromium, args=CHROMIUM_ARGS, headless=True)
-        try:
-            page = browser.new_context(viewport={"width": 1400, "height": 1000}).new_page()
-            page.set_default_timeout(60_000)
-            try:
-                _run_notebook_and_move_slider(page, url, lab)
-            except BaseException:
-                shot = tmp_path / "failure.png"
-                page.screenshot(path=str(shot), full_page=True)
-                print(f"screenshot of the failure: {shot}\nJupyterLab log:\n{lab.log_tail()}")
-                raise
-        finally:
-            browser.close()
+    with _browser_page(chromium, lab, tmp_path / "failure.png", timeout_ms=60_000) as page:
+        _run_notebook_and_move_slider(page, url, lab)
 
 
 # Run All is over when no prompt shows "[*]", at least one shows a count, the kernel is idle.
@@ -376,46 +385,33 @@ def test_dashboard_requires_token(dashboard_server: LabServer):
 
 def test_dashboard_slider_redraws_without_code(chromium: str, dashboard_server: LabServer,
                                                tmp_path: Path):
-    from playwright.sync_api import sync_playwright
-
     srv = dashboard_server
     url = f"{srv.base}/voila/render/{DASHBOARD}?token={srv.token}"
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=chromium, args=CHROMIUM_ARGS, headless=True)
-        try:
-            page = browser.new_context(viewport={"width": 1400, "height": 1000}).new_page()
-            page_errors = []
-            page.on("pageerror", lambda e: page_errors.append(str(e)))
-            try:
-                page.goto(url, timeout=DASHBOARD_LOAD_TIMEOUT * 1000)
-                page.wait_for_selector(".widget-slider", timeout=DASHBOARD_LOAD_TIMEOUT * 1000)
-                img_sel = ".widget-output img"
-                page.wait_for_selector(img_sel, state="attached", timeout=60_000)
-                # no code on the page, no error output, every explorer drawn
-                text = page.inner_text("body")
-                assert "nv.widgets." not in text and "import nvlib" not in text, "code shows"
-                errors = page.evaluate(_ERRORS)
-                assert not errors, "the dashboard raised:\n" + "\n---\n".join(errors)
-                n_explorers = json.loads((DASHBOARDS / DASHBOARD).read_text())["cells"]
-                n_widgets = sum("widget()" in "".join(c["source"]) for c in n_explorers)
-                page.wait_for_function(f"() => document.querySelectorAll('{img_sel}').length >= {n_widgets}",
-                                       timeout=60_000)
-                before = page.locator(img_sel).first.get_attribute("src")
-                handle = page.locator(".widget-slider .noUi-handle").first
-                handle.scroll_into_view_if_needed()
-                handle.focus()
-                for _ in range(3):
-                    page.keyboard.press("ArrowRight")
-                page.wait_for_function(_SRC_CHANGED, arg=[img_sel, before],
-                                       timeout=REDRAW_TIMEOUT * 1000)
-                assert not page_errors, page_errors
-            except BaseException:
-                shot = tmp_path / "dashboard-failure.png"
-                page.screenshot(path=str(shot), full_page=True)
-                print(f"screenshot of the failure: {shot}\nserver log:\n{srv.log_tail()}")
-                raise
-        finally:
-            browser.close()
+    with _browser_page(chromium, srv, tmp_path / "dashboard-failure.png") as page:
+        page_errors = []
+        page.on("pageerror", lambda e: page_errors.append(str(e)))
+        page.goto(url, timeout=DASHBOARD_LOAD_TIMEOUT * 1000)
+        page.wait_for_selector(".widget-slider", timeout=DASHBOARD_LOAD_TIMEOUT * 1000)
+        img_sel = ".widget-output img"
+        page.wait_for_selector(img_sel, state="attached", timeout=60_000)
+        # no code on the page, no error output, every explorer drawn
+        text = page.inner_text("body")
+        assert "nv.widgets." not in text and "import nvlib" not in text, "code shows"
+        errors = page.evaluate(_ERRORS)
+        assert not errors, "the dashboard raised:\n" + "\n---\n".join(errors)
+        n_explorers = json.loads((DASHBOARDS / DASHBOARD).read_text())["cells"]
+        n_widgets = sum("widget()" in "".join(c["source"]) for c in n_explorers)
+        page.wait_for_function(f"() => document.querySelectorAll('{img_sel}').length >= {n_widgets}",
+                               timeout=60_000)
+        before = page.locator(img_sel).first.get_attribute("src")
+        handle = page.locator(".widget-slider .noUi-handle").first
+        handle.scroll_into_view_if_needed()
+        handle.focus()
+        for _ in range(3):
+            page.keyboard.press("ArrowRight")
+        page.wait_for_function(_SRC_CHANGED, arg=[img_sel, before],
+                               timeout=REDRAW_TIMEOUT * 1000)
+        assert not page_errors, page_errors
 
 
 # ---------------------------------------------------------------------------------------------
@@ -431,7 +427,6 @@ _SLIDES = """() => {
 
 def test_slide_path_opens_as_slides(chromium: str, lab: LabServer, tmp_path: Path):
     import nbformat
-    from playwright.sync_api import sync_playwright
 
     nb = nbformat.read(LECTURES / NOTEBOOK, as_version=4)
     types = [c.get("metadata", {}).get("slideshow", {}).get("slide_type") for c in nb.cells]
@@ -441,30 +436,19 @@ def test_slide_path_opens_as_slides(chromium: str, lab: LabServer, tmp_path: Pat
     marker = next(line.strip() for line in skipped.source.splitlines()
                   if line.strip().startswith("assert"))
     url = f"{lab.base}/rise/{NOTEBOOK}?token={lab.token}"
-    with sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=chromium, args=CHROMIUM_ARGS, headless=True)
-        try:
-            page = browser.new_context(viewport={"width": 1400, "height": 1000}).new_page()
-            errors = []
-            page.on("pageerror", lambda exc: errors.append(str(exc)))
-            try:
-                page.goto(url)
-                page.wait_for_function(f"() => ({_SLIDES})().n >= {n_slides}", timeout=90_000)
-                first = page.evaluate(_SLIDES)
-                assert first["n"] == n_slides, f"{first['n']} slides, the path has {n_slides}"
-                page.locator(".reveal").first.click()
-                page.keyboard.press("ArrowRight")
-                page.wait_for_function(f"() => ({_SLIDES})().at > {first['at']}", timeout=15_000)
-                shown = page.evaluate(
-                    "() => [...document.querySelectorAll('.reveal .slides section')]"
-                    ".filter(s => getComputedStyle(s).display !== 'none')"
-                    ".map(s => s.innerText).join('\\n')")
-                assert marker not in shown, f"a skipped check is on the slides: {marker!r}"
-                assert not errors, f"JavaScript errors on the slides: {errors[:3]}"
-            except BaseException:
-                shot = tmp_path / "slides-failure.png"
-                page.screenshot(path=str(shot), full_page=True)
-                print(f"screenshot of the failure: {shot}\nJupyterLab log:\n{lab.log_tail()}")
-                raise
-        finally:
-            browser.close()
+    with _browser_page(chromium, lab, tmp_path / "slides-failure.png") as page:
+        errors = []
+        page.on("pageerror", lambda exc: errors.append(str(exc)))
+        page.goto(url)
+        page.wait_for_function(f"() => ({_SLIDES})().n >= {n_slides}", timeout=90_000)
+        first = page.evaluate(_SLIDES)
+        assert first["n"] == n_slides, f"{first['n']} slides, the path has {n_slides}"
+        page.locator(".reveal").first.click()
+        page.keyboard.press("ArrowRight")
+        page.wait_for_function(f"() => ({_SLIDES})().at > {first['at']}", timeout=15_000)
+        shown = page.evaluate(
+            "() => [...document.querySelectorAll('.reveal .slides section')]"
+            ".filter(s => getComputedStyle(s).display !== 'none')"
+            ".map(s => s.innerText).join('\\n')")
+        assert marker not in shown, f"a skipped check is on the slides: {marker!r}"
+        assert not errors, f"JavaScript errors on the slides: {errors[:3]}"
