@@ -56,11 +56,9 @@ def pages(root):
     return [p for p in out if p.exists()]
 
 
-PlaywrightTimeout = TimeoutError  # replaced by playwright's own in main()
-
-
 def check_page(page, path):
     """Problems of one page (a list of strings)."""
+    from playwright.sync_api import TimeoutError as PlaywrightTimeout
     errors, outside = [], []
     page.on("pageerror", lambda exc: errors.append(f"JavaScript error: {exc}"))
     page.on("console", lambda msg: errors.append(f"console error: {msg.text}")
@@ -100,8 +98,6 @@ def main(argv):
     if chromium is None:
         print("check_book: Chromium not found; the browser check of the book is skipped")
         return 0
-    global PlaywrightTimeout
-    from playwright.sync_api import TimeoutError as PlaywrightTimeout
     from playwright.sync_api import sync_playwright
     bad = 0
     with sync_playwright() as p:
