@@ -9,8 +9,11 @@ control value.  The explorers are collected from the course-module files
 The last column is the slowest redraw over the slider extremes of
 ``tests/test_explorer_extremes.py`` plus every pairwise corner of two sliders (issue 14's
 budget: each under 200 ms, the median of these maxima under 100 ms).
-Run: ``make bench`` or ``.venv/bin/python tests/benchmarks/bench_widgets.py [l31 l4 ...]``
-(only the lectures whose labels start with the given prefixes).
+Run: ``make bench`` or ``.venv/bin/python tests/benchmarks/bench_widgets.py [--cpu] [l31 l4 ...]``
+(only the lectures whose labels start with the given prefixes; ``--cpu`` times the
+process's CPU instead of the wall clock: less disturbed by other jobs, though not immune,
+since a core shared with them runs slower; the redraw is single-threaded, so on a quiet
+machine the two agree).
 """
 import os
 import statistics
@@ -23,6 +26,8 @@ import nvlib as nv  # noqa: E402
 from nvlib import widgets  # noqa: E402
 
 BUDGET_MS = 150.0
+#: The clock of every timing (``--cpu``: :func:`time.process_time`).
+clock = time.perf_counter
 EXTREME_BUDGET_MS = 200.0
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
@@ -62,10 +67,10 @@ def time_redraws(explorer, n=15):
     times = []
     for i in range(n):
         value = lo + (hi - lo) * (0.2 + 0.6 * i / max(n - 1, 1))
-        t0 = time.perf_counter()
+        t0 = clock()
         explorer.update(**{key: value})
         explorer.to_png()
-        times.append(time.perf_counter() - t0)
+        times.append(clock() - t0)
     return 1e3 * statistics.median(times), 1e3 * max(times)
 
 
@@ -79,10 +84,10 @@ def time_extremes(explorer):
         grid += [{a: va, b: vb} for va in (ca.min, ca.max) for vb in (cb.min, cb.max)]
     worst = 0.0
     for setting in grid:
-        t0 = time.perf_counter()
+        t0 = clock()
         explorer.update(**{**defaults, **setting})
         explorer.to_png()
-        worst = max(worst, time.perf_counter() - t0)
+        worst = max(worst, clock() - t0)
     return 1e3 * worst
 
 
@@ -116,4 +121,8 @@ def main(prefixes=()):
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    args = sys.argv[1:]
+    if "--cpu" in args:
+        args.remove("--cpu")
+        clock = time.process_time
+    sys.exit(main(args))
