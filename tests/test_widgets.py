@@ -138,6 +138,80 @@ def test_explorers_redraw_and_render(name):
     assert box.children
 
 
+def _pixels(png):
+    import io
+
+    import numpy as np
+    from PIL import Image
+    return np.asarray(Image.open(io.BytesIO(png))).astype(int)
+
+
+def _full_draw(exp):
+    import io
+    buf = io.BytesIO()
+    exp.figure.canvas.print_png(buf)
+    return _pixels(buf.getvalue())
+
+
+@pytest.mark.parametrize("name", sorted(EXPLORERS))
+def test_redraw_has_the_pixels_of_a_full_draw(name):
+    """Explorer.to_png draws over a saved frame while limits and ticks stay: its pixels
+    must be those of a full print_png, whether it re-used the frame or drew it again
+    (defaults, then each of the first three sliders at its middle and maximum, then the
+    defaults again)."""
+    import numpy as np
+
+    from nvlib import widgets
+    exp = EXPLORERS[name](widgets)
+    sliders = [(k, c) for k, c in exp.controls.items() if hasattr(c, "min")][:3]
+    settings = [{}]
+    for key, c in sliders:
+        mid = (c.min + c.max) / 2
+        settings += [{key: round(mid) if c.integer else mid}, {key: c.max}]
+    for setting in settings + [{}]:
+        exp.update(**setting)
+        fast = _pixels(exp.to_png())
+        diff = np.abs(fast - _full_draw(exp))
+        where = f"{name}({setting}, frame re-used: {exp.frame_reused})"
+        # a tick mark at an end of a spine may blend in the other order (a few pixels, a
+        # few levels); a title, label or curve left out or stale differs by ~255 on hundreds
+        assert diff.max() <= 48, f"{where}: a pixel differs by {diff.max()}/255"
+        n = int((diff.max(axis=2) > 2).sum())
+        assert n < 20, f"{where}: {n} pixels differ"
+
+
+def test_redraw_reuses_the_frame_only_while_it_is_the_same():
+    import numpy as np
+
+    from nvlib import widgets
+    exp = widgets.frf_explorer()                # fixed limits: a slider moves the curve
+    exp.update(zeta=0.05)
+    exp.to_png()
+    assert not exp.frame_reused                 # the first render draws everything
+    exp.update(zeta=0.2)
+    exp.to_png()
+    assert exp.frame_reused
+    exp.update(zeta=0.2)
+    exp.axes[0].set_ylim(0, 3)                  # new limits: new tick labels, a full draw
+    exp.to_png()
+    assert not exp.frame_reused
+    exp.update(zeta=0.2)
+    exp.axes[0].set_xlabel("another label")
+    exp.to_png()
+    assert not exp.frame_reused
+
+    def gridded(ax, a=1.0):                     # grid lines: never re-used
+        ax.plot([0, 1], [0, a])
+        ax.set_ylim(0, 2)
+        ax.grid(True)
+    grid = widgets.Explorer(gridded, {"a": widgets.slider("a", 1.0, 0.0, 2.0)})
+    for a in (1.0, 1.5):
+        grid.update(a=a)
+        fast = _pixels(grid.to_png())
+        assert not grid.frame_reused
+        assert (fast == _full_draw(grid)).all()
+
+
 @pytest.mark.parametrize("module", [1, 2, 3, 4, 5, 6])
 def test_figures_render_without_ipywidgets(module):
     """Build and render every figure of a module in a fresh interpreter: no ipywidgets."""

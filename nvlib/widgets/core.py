@@ -85,6 +85,9 @@ class Explorer:
         The current controls; ``values`` their values.
     lecture : str
         The lecture the explorer belongs to.
+    frame_reused : bool
+        Whether the last :meth:`to_png` drew over the saved frame of the one before (see
+        there) instead of drawing the whole figure.
 
     Examples
     --------
@@ -114,6 +117,8 @@ class Explorer:
         self.figure, self.axes = spec.new_figure()
         self._output = None
         self._widgets = None
+        self._background = (None, None)        # (key, saved picture) of to_png
+        self.frame_reused = False
 
     def __repr__(self):
         where = f" ({self.lecture})" if self.lecture else ""
@@ -140,11 +145,119 @@ class Explorer:
     def to_png(self):
         """Render the current figure to PNG bytes (what the widget displays).
 
-        zlib's fastest level: a third of the default's encoding time, the same pixels,
-        about 5 % more bytes."""
+        A redraw re-renders only what :meth:`update` drew (lines, collections, patches,
+        texts, images, legends and titles of the explorer's axes) over a saved picture of
+        the rest -- frame, ticks, tick labels and axis labels, which cost most of a full
+        draw -- as long as that rest would come out the same: the same axes positions,
+        limits, scales, tick locations and tick labels, axis labels and tick styles
+        (:meth:`_background_key`).  Otherwise the figure is drawn in full and the picture
+        saved again.  Everything goes through matplotlib's public blitting API
+        (``copy_from_bbox``, ``restore_region``, ``Axes.draw_artist``); the pixels agree
+        with a full ``print_png`` (tested on every explorer at its slider extremes).
+        The PNG is written at zlib's fastest level: a third of the default's encoding
+        time, the same pixels, about 5 % more bytes.
+        """
+        from PIL import Image
+        canvas = self.figure.canvas
+        key = self._background_key()
+        self.frame_reused = key is not None and key == self._background[0]
+        if key is None:                                  # no re-use: a plain full draw
+            self._background = (None, None)
+            canvas.draw()
+        else:
+            if not self.frame_reused:
+                # the frame alone: titles kept but transparent (matplotlib places a title
+                # from the extents of the visible ones), everything else hidden
+                titles = {a: a.get_alpha() for ax in np.atleast_1d(self.axes)
+                          for a in ax.get_children() if a in self._titles(ax)}
+                hidden = [a for a in self._front_artists()
+                          if a.get_visible() and a not in titles]
+                try:
+                    for a in hidden:
+                        a.set_visible(False)
+                    for a in titles:
+                        a.set_alpha(0.0)
+                    canvas.draw()
+                    self._background = (key, canvas.copy_from_bbox(self.figure.bbox))
+                finally:
+                    for a in hidden:
+                        a.set_visible(True)
+                    for a, alpha in titles.items():
+                        a.set_alpha(alpha)
+            else:
+                canvas.restore_region(self._background[1])
+            for ax in np.atleast_1d(self.axes):
+                if ax.get_visible():
+                    # the order of a full draw: by zorder, ties in the order of get_children
+                    for artist in sorted(self._front_artists(ax), key=lambda a: a.get_zorder()):
+                        if artist.get_visible():
+                            ax.draw_artist(artist)
+        width, height = (int(v) for v in canvas.get_width_height(physical=True))
+        image = Image.frombuffer("RGBA", (width, height), canvas.buffer_rgba(), "raw",
+                                 "RGBA", 0, 1)
         buf = io.BytesIO()
-        self.figure.canvas.print_png(buf, pil_kwargs={"compress_level": 1})
+        image.save(buf, format="png", compress_level=1)
         return buf.getvalue()
+
+    def _front_artists(self, ax=None):
+        """What a redraw renders over the saved frame on ``ax`` (default: every axes of the
+        explorer), in the order of ``ax.get_children()``: what :meth:`update` drew (and
+        ``reset_axes`` removes), the titles, the legend and the spines -- spines too, so
+        that none is drawn twice (a second pass of an antialiased line darkens its edges).
+        Left out (the saved frame): the axes' background patch and the two axis objects
+        (ticks, tick labels, axis labels)."""
+        from matplotlib.axis import Axis
+        if ax is None:
+            return [a for ax in np.atleast_1d(self.axes) for a in self._front_artists(ax)]
+        spines = set(ax.spines.values())
+        return [c for c in ax.get_children()
+                if c is not ax.patch and not isinstance(c, Axis)
+                and (ax.axison or c not in spines)]     # axis off: no spines drawn
+
+    @staticmethod
+    def _titles(ax):
+        """The centre, left and right titles of ``ax`` (public getters only)."""
+        from matplotlib.text import Text
+        texts = set(ax.texts)
+        labels = {ax.xaxis.label, ax.yaxis.label}
+        return [c for c in ax.get_children()
+                if isinstance(c, Text) and c not in texts and c not in labels]
+
+    def _background_key(self):
+        """Everything the saved picture of the frame depends on, or None when that picture
+        cannot be re-used safely (other or inset axes, figure-level artists, a layout
+        engine, grid lines): then every redraw is a full draw."""
+        from matplotlib.axes import Axes
+        from matplotlib.colors import to_rgba
+        fig = self.figure
+        axes = list(np.atleast_1d(self.axes))
+        if (len(fig.axes) != len(axes) or fig.get_layout_engine() is not None
+                or fig.texts or fig.lines or fig.patches or fig.images or fig.legends):
+            return None
+        key = [tuple(fig.get_size_inches()), fig.dpi, to_rgba(fig.get_facecolor())]
+        for ax in axes:
+            if any(isinstance(c, Axes) for c in ax.get_children()):
+                return None
+            key += [ax.get_visible(), ax.axison, ax.get_position().bounds,
+                    to_rgba(ax.get_facecolor()), ax.get_frame_on(), ax.get_xlim(),
+                    ax.get_ylim()]
+            for axis in (ax.xaxis, ax.yaxis):
+                ticks = axis.get_major_ticks(1) + axis.get_minor_ticks(1)
+                if any(t.gridline.get_visible() for t in ticks):
+                    return None
+                major, minor = axis.get_majorticklocs(), axis.get_minorticklocs()
+                key += [axis.get_visible(), axis.get_scale(), axis.get_zorder(),
+                        tuple(major), tuple(axis.get_major_formatter().format_ticks(major)),
+                        axis.get_major_formatter().get_offset(), tuple(minor),
+                        tuple(axis.get_minor_formatter().format_ticks(minor)),
+                        axis.get_label_text(), axis.label.get_fontsize(),
+                        to_rgba(axis.label.get_color()), axis.label.get_visible()]
+                for t in ticks:
+                    key += [t.label1.get_visible(), t.label2.get_visible(),
+                            t.label1.get_fontsize(), to_rgba(t.label1.get_color()),
+                            t.tick1line.get_visible(), t.tick2line.get_visible(),
+                            t.tick1line.get_markersize(), to_rgba(t.tick1line.get_color())]
+        return tuple(key)
 
     # -- the widget (ipywidgets imported from here on only) -----------------------------
     def _refresh(self, change=None):
