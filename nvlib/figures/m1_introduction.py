@@ -228,23 +228,62 @@ class EquationFigure(Figure):
         return self._draw_equation(axes, equation, **params)
 
     def _draw_equation(self, axes, equation, **values):
-        from ..simulate import simulate
         if equation not in self.equations:
             raise ValueError(f"Unknown `equation` {equation!r}; choose from {list(self.equations)}.")
         model, x0, t_span = self.equations[equation]
         model = model.with_params(**values)
-        # rtol 1e-5 keeps the drawn curve within ~1e-4 of a tight solution (invisible at
-        # this size) at half the cost of 1e-7: the redraw stays under 100 ms
-        traj = simulate(model, x0, t_span, n_points=self.n_points, rtol=1e-5, atol=1e-8)
+        t, x, status = equation_response(model, x0, t_span, self.n_points)
         ax1, ax2 = axes
-        traj.plot(ax=ax1, lw=0.9)
-        half = traj.t >= traj.t[-1] / 2
-        ax2.plot(traj.x[0], traj.x[1], color="0.75", lw=0.6)
-        ax2.plot(traj.x[0][half], traj.x[1][half], lw=0.9)
-        ax2.set_xlabel(traj.states[0])
-        ax2.set_ylabel(traj.states[1])
-        ax1.set_title(model.name if traj.success else f"{model.name}: {traj.status}")
+        ax1.plot(t, x[0], lw=0.9)
+        ax1.set_xlabel("t")
+        ax1.set_ylabel(model.states[0])
+        half = t >= t[-1] / 2
+        ax2.plot(x[0], x[1], color="0.75", lw=0.6)
+        ax2.plot(x[0][half], x[1][half], lw=0.9)
+        ax2.set_xlabel(model.states[0])
+        ax2.set_ylabel(model.states[1])
+        ax1.set_title(model.name if status in ("completed", "event") else f"{model.name}: {status}")
         ax2.set_title("phase plane (second half darker)")
+
+
+#: RK4 steps per output interval of :func:`equation_response` (38,368 steps for the 1,200
+#: samples of the selector): h = t_span / 38,368 <= 0.004, so h times the fastest rate on
+#: the sliders' box (forcing at 12 rad/s, damping rates up to ~32/s) stays below 0.1 and
+#: the RK4 error is ~1e-7 of the response (tests/test_explorer_speedups.py checks it).
+EQUATION_STEPS_PER_SAMPLE = 32
+
+
+def equation_response(system, x0, t_span, n_points=1200):
+    """The response the equation selector draws: ``(t, x, status)`` on ``n_points`` evenly
+    spaced times over [0, ``t_span``].
+
+    Compiled fixed-step RK4 (:func:`nvlib.integrate_ensemble`, one member,
+    :data:`EQUATION_STEPS_PER_SAMPLE` steps per sample): a few ms where solve_ivp's
+    adaptive steps cost up to a second in Python at the sliders' extremes, and more
+    accurate than the rtol 1e-5 solve_ivp run it replaces.  If the member escapes
+    (|x| > 1e6 or NaN), :func:`nvlib.simulate` takes over from the last finite sample, so
+    the escape is located and reported (``status`` "escaped") exactly as before; without
+    numba the whole run is :func:`nvlib.simulate` (rtol 1e-5).
+    """
+    from ..ensemble import integrate_ensemble
+    from ..simulate import simulate
+    x0 = np.asarray(x0, dtype=float)
+    k = EQUATION_STEPS_PER_SAMPLE
+    try:
+        ens = integrate_ensemble(system, x0, t_span, t_span / ((n_points - 1) * k),
+                                 sample_every=k, backend="numba")
+    except ValueError:                              # no numba, or a rule it cannot compile
+        ens = None
+    if ens is None:
+        traj = simulate(system, x0, t_span, n_points=n_points, rtol=1e-5, atol=1e-8)
+        return traj.t, traj.x, traj.status
+    t, x = ens.t, ens.x[:, :, 0]
+    if not ens.escaped[0]:
+        return t, x, "completed"
+    last = int(np.flatnonzero(np.all(np.isfinite(x), axis=0))[-1])
+    rest = simulate(system, x[:, last], (t[last], t_span), t_eval=t[last:], rtol=1e-5, atol=1e-8)
+    return (np.concatenate([t[:last], rest.t]), np.concatenate([x[:, :last], rest.x], axis=1),
+            rest.status)
 
 
 def equation_figure(equations=None, n_points=1200):
