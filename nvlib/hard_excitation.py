@@ -321,8 +321,75 @@ class HardResonance(Result):
         W = check_array("values", values, ndim=1)
         if np.any(W <= 0) or np.any(np.abs(W - self.omega0) < 1e-9 * self.omega0):
             raise ValueError("`values` must be forcing frequencies > 0 and != omega0.")
-        return ResonanceResponse(Omega=W, states=tuple(tuple(self.steady_states(w)) for w in W),
+        states = (self._grid_states(W) if self.alpha3 != 0 else
+                  tuple(tuple(self.steady_states(w)) for w in W))
+        return ResonanceResponse(Omega=W, states=states,
                                  label=label or f"multiple scales ({self.kind})")
+
+    def _grid_states(self, W):
+        """:meth:`steady_states` at every frequency of ``W`` at once (``alpha3`` != 0):
+        the same polynomial in r = a^2 (its companion matrices' eigenvalues, as np.roots),
+        the same root filter, phase and finite-difference Jacobian, vectorised over the
+        grid (a redraw of the lecture 36/37 explorers solves 121 frequencies)."""
+        L, q, s0, c, nu = self._coefs(W)
+        L, s0, c, nu = (np.broadcast_to(np.asarray(v, float), W.shape) for v in (L, s0, c, nu))
+        q = float(q)
+        w0, mu, n = self.omega0, self.mu, self.n
+        e = s0 - nu
+        one = np.ones_like(W)
+        if self.kind == "superharmonic":
+            coef = [q * q * one, 2 * q * e, e * e + mu * mu, -c * c / w0**2]
+        elif n == 3:
+            coef = [q * q * one, 2 * q * e - c * c / (16 * w0**2), e * e + mu * mu]
+        else:
+            coef = [q * q * one, 2 * q * e, e * e + mu * mu - c * c / (4 * w0**2)]
+        d = len(coef) - 1
+        comp = np.zeros(W.shape + (d, d))
+        comp[:, 0, :] = -np.stack(coef[1:], axis=-1) / coef[0][:, None]
+        comp[:, np.arange(1, d), np.arange(d - 1)] = 1.0
+        roots = np.linalg.eigvals(comp)                    # (n_W, d)
+        scale = np.maximum(1.0, np.max(np.abs(roots), axis=1, keepdims=True))
+        keep = (np.abs(roots.imag) <= 1e-9 * scale) & (roots.real > 1e-14)
+        r = np.sort(np.where(keep, roots.real, np.inf), axis=1)
+        counts = keep.sum(axis=1)
+        amps = np.sqrt(r)
+        if self.kind == "subharmonic":                     # the trivial state first
+            amps = np.concatenate([np.zeros((W.size, 1)), amps], axis=1)
+            counts = counts + 1
+        rows, cols = np.nonzero(np.arange(amps.shape[1]) < counts[:, None])
+        a = amps[rows, cols]
+        Lk, ck, nuk, s0k = L[rows], c[rows], nu[rows], s0[rows]
+        lin = -mu + 1j * (q * a**2 + s0k - nuk)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            if self.kind == "superharmonic":
+                theta = np.angle(-1j * ck / (2 * w0) / lin)
+            else:
+                theta = -np.angle(-lin * 2 * w0 / (1j * ck) / (a / 2)**(n - 2)) / n
+        theta = np.where(a == 0, 0.0, theta)
+        B = 0.5 * a * np.exp(1j * theta)
+        a3, sup = self.alpha3, self.kind == "superharmonic"
+
+        def rhs(z):
+            lin = -mu - 1j * nuk + 1j * (3 * a3 * np.abs(z)**2 + 6 * a3 * Lk * Lk) / (2 * w0)
+            drive = ck if sup else ck * np.conj(z)**(n - 1)
+            return lin * z + 1j * drive / (2 * w0)
+
+        h = 1e-7 * (1.0 + np.abs(B))
+        d1 = (rhs(B + h) - rhs(B - h)) / (2 * h)
+        d2 = (rhs(B + 1j * h) - rhs(B - 1j * h)) / (2 * h)
+        tr, det = d1.real + d2.imag, d1.real * d2.imag - d2.real * d1.imag
+        root = np.sqrt((tr * tr - 4 * det).astype(complex))
+        eig = np.stack([(tr + root) / 2, (tr - root) / 2], axis=1)
+        stable = np.all(eig.real < -1e-12 * (1 + np.abs(eig).max(axis=1, keepdims=True)), axis=1)
+        freq = n * W[rows] if sup else W[rows] / n
+        x0 = np.stack([a * np.cos(theta) + 2 * Lk, -a * freq * np.sin(theta)], axis=1)
+        out = [[] for _ in W]
+        for k, i in enumerate(rows):
+            out[i].append(ResonanceState(Omega=float(W[i]), amplitude=float(a[k]),
+                                         phase=float(theta[k]), eigenvalues=eig[k],
+                                         stable=bool(stable[k]), x0=x0[k], kind=self.kind,
+                                         n=n, Lambda=float(Lk[k])))
+        return tuple(tuple(states) for states in out)
 
     def stable_response(self, Omega):
         """The stable nontrivial state of largest amplitude at ``Omega``.

@@ -56,3 +56,34 @@ def test_equation_response_matches_adaptive_integration(model, x0, t_span, label
     assert status == ref.status
     assert t[-1] == pytest.approx(ref.t[-1], rel=1e-4)
     assert _relative_gap(t, x, ref.t, ref.x) < (1e-5 if tight else 1e-2)
+
+
+# ---------------------------------------------------------------------------------------
+# Lectures 36-37: the hard-resonance response curve solved on the whole grid at once
+# ---------------------------------------------------------------------------------------
+@pytest.mark.parametrize("kind, n", [("superharmonic", 2), ("subharmonic", 2),
+                                     ("superharmonic", 3), ("subharmonic", 3)])
+def test_hard_resonance_curve_on_the_grid_equals_each_frequency(kind, n):
+    """HardResonance.response_curve (vectorised over the 121 frequencies of a redraw) gives
+    the states of steady_states at each frequency: the same number, amplitudes to 1e-12,
+    phases to 1e-12 rad, the same stability and x0, eigenvalues to 1e-6 (both from central
+    differences with h = 1e-7), at the corners of the lecture 36/37 sliders (mu, alpha2,
+    alpha3 of both signs, F up to 12)."""
+    from itertools import product
+    from nvlib.hard_excitation import hard_resonance
+    n_states = 0
+    for mu, a2, a3, F in product((0.002, 0.05), (0.01, 0.1), (-0.1, 0.005, 0.1), (0.1, 6.0, 12.0)):
+        res = hard_resonance(kind, n, mu=mu, alpha2=a2 if n == 2 else 0.0, alpha3=a3, F=F)
+        W = np.linspace(0.9, 1.1, 121) * res.resonant_frequency
+        for w, fast in zip(W, res.response_curve(W).states):
+            slow = res.steady_states(w)
+            assert len(fast) == len(slow)
+            for x, y in zip(fast, slow):
+                n_states += 1
+                assert x.amplitude == pytest.approx(y.amplitude, rel=1e-12, abs=1e-15)
+                assert abs(np.angle(np.exp(1j * (x.phase - y.phase)))) < 1e-12
+                assert x.stable == y.stable and x.kind == y.kind and x.n == y.n
+                assert np.allclose(x.x0, y.x0, rtol=1e-10, atol=1e-13)
+                assert np.allclose(x.eigenvalues, y.eigenvalues, rtol=1e-6,
+                                   atol=1e-6 * np.abs(y.eigenvalues).max())
+    assert n_states > 4000                        # nontrivial states on every curve
