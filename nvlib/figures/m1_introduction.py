@@ -163,7 +163,8 @@ class EquationFigure(Figure):
     ``draw(axes, equation, **params)``: the time history (left) and the phase plane (right,
     the second half darker) of the model ``equation`` (a key of ``equations``, by default
     :data:`nvlib.models.COMMON_EQUATIONS`) with its parameters overridden by ``params``,
-    simulated from the initial state and over the duration stored with it.  The parameter
+    simulated from the initial state and over the duration stored with it
+    (:func:`equation_response`: compiled fixed-step RK4, a few ms).  The parameter
     table holds the equation choice; :meth:`parameter_controls` gives the sliders of one
     equation's parameters (their ranges follow from the model's parameter table).  Also
     used in Lecture 10 · 2.7.
@@ -255,7 +256,7 @@ EQUATION_STEPS_PER_SAMPLE = 32
 
 def equation_response(system, x0, t_span, n_points=1200):
     """The response the equation selector draws: ``(t, x, status)`` on ``n_points`` evenly
-    spaced times over [0, ``t_span``].
+    spaced times over ``t_span`` (a duration from t = 0, or ``(t0, tf)``).
 
     Compiled fixed-step RK4 (:func:`nvlib.integrate_ensemble`, one member,
     :data:`EQUATION_STEPS_PER_SAMPLE` steps per sample): a few ms where solve_ivp's
@@ -268,9 +269,10 @@ def equation_response(system, x0, t_span, n_points=1200):
     from ..ensemble import integrate_ensemble
     from ..simulate import simulate
     x0 = np.asarray(x0, dtype=float)
+    t0, tf = (0.0, float(t_span)) if np.ndim(t_span) == 0 else map(float, t_span)
     k = EQUATION_STEPS_PER_SAMPLE
     try:
-        ens = integrate_ensemble(system, x0, t_span, t_span / ((n_points - 1) * k),
+        ens = integrate_ensemble(system, x0, (t0, tf), abs(tf - t0) / ((n_points - 1) * k),
                                  sample_every=k, backend="numba")
     except ValueError:                              # no numba, or a rule it cannot compile
         ens = None
@@ -281,7 +283,7 @@ def equation_response(system, x0, t_span, n_points=1200):
     if not ens.escaped[0]:
         return t, x, "completed"
     last = int(np.flatnonzero(np.all(np.isfinite(x), axis=0))[-1])
-    rest = simulate(system, x[:, last], (t[last], t_span), t_eval=t[last:], rtol=1e-5, atol=1e-8)
+    rest = simulate(system, x[:, last], (t[last], tf), t_eval=t[last:], rtol=1e-5, atol=1e-8)
     return (np.concatenate([t[:last], rest.t]), np.concatenate([x[:, :last], rest.x], axis=1),
             rest.status)
 
