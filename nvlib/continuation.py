@@ -372,7 +372,12 @@ class Branch(ResponseCurve):
 # The tracer
 # ---------------------------------------------------------------------------------------
 class _Failure(Exception):
-    pass
+    """A corrector failure; ``kind`` is ``"stagnated"`` when Newton's residual stalled at the
+    noise level (corrections below sqrt(tol)), else None."""
+
+    def __init__(self, message, kind=None):
+        super().__init__(message)
+        self.kind = kind
 
 
 def _crosses(a, b):
@@ -433,6 +438,7 @@ class _Tracer:
         if lam_fixed is not None:
             y[n] = lam_fixed
         dy_norm = dy_prev = np.inf
+        history, noise = [], math.sqrt(tol)
         for it in range(self.max_newton + 1):
             u, lam = y[:n].copy(), float(y[n])
             r = self.residual(u, lam)
@@ -443,9 +449,18 @@ class _Tracer:
                 raise _Failure(f"the Jacobian is not finite at lam = {lam:.6g}")
             g = float(t @ (y - y_pred)) if t is not None else 0.0
             res = max(float(np.max(np.abs(r))), abs(g))
-            small_step = dy_norm <= tol * (1.0 + float(np.max(np.abs(y))))
-            if res <= tol or (small_step and res <= math.sqrt(tol)):
+            scale = 1.0 + float(np.max(np.abs(y)))
+            small_step = dy_norm <= tol * scale
+            if res <= tol or (small_step and res <= noise):
                 return y, it, Fu, Fl
+            history.append((res, dy_norm))
+            # stagnation: the residual fell by less than 10 % in 3 iterations while the
+            # corrections are at the noise level -- F is noisier than tol
+            if it >= 3 and res > 0.9 * history[-4][0] \
+                    and max(d for _, d in history[-3:]) <= noise * scale:
+                raise _Failure(f"Newton stagnated at max |F| = {res:.3g} > tol = {tol:.3g} "
+                               f"(corrections of {dy_norm:.2g}, at the noise level of F)",
+                               kind="stagnated")
             if it == self.max_newton:
                 raise _Failure(f"Newton did not converge in {self.max_newton} iterations "
                                f"(max |F| = {res:.3g})")
@@ -466,7 +481,7 @@ class _Tracer:
             else:
                 y[:n] += dy
             dy_prev, dy_norm = dy_norm, float(np.max(np.abs(dy)))
-            if it >= 2 and dy_norm > dy_prev:
+            if it >= 2 and dy_norm > dy_prev and dy_norm > noise * scale:
                 raise _Failure("Newton is not contracting")
             if np.linalg.norm(y - y_pred) > max_dist:
                 raise _Failure("the corrector diverged from the predicted point")
@@ -710,7 +725,8 @@ def _check_range(lam_range, lam0):
 def continuation(F, x0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1e-6,
                  ds_max=0.1, lam_range=(-np.inf, np.inf), max_steps=500, direction=+1,
                  tol=1e-10, max_newton=12, stability=None, kind="equilibrium",
-                 exclude_trivial=False, refine=True, param_name="λ", state_names=None):
+                 exclude_trivial=False, refine=True, param_name="λ", state_names=None,
+                 max_amplitude=None):
     r"""Trace a solution branch of :math:`\mathbf F(\mathbf u, \lambda) = \mathbf 0`.
 
     **Natural-parameter continuation** (``method="natural"``) steps the parameter,
@@ -802,12 +818,24 @@ def continuation(F, x0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
         Parameter name for plots.
     state_names : sequence of str, optional
         Names of the components of ``u`` for plots.
+    max_amplitude : float, optional
+        Escape threshold: the branch stops with ``status="escaped"`` at the first point
+        with :math:`\max_i\lvert u_i\rvert` above it, or :math:`\lvert\lambda\rvert`
+        above it on a side where ``lam_range`` is unbounded (the branch runs off to
+        infinity).  Default :math:`10^6\max(1, \max_i\lvert x_{0,i}\rvert,
+        \lvert\lambda_0\rvert)`.
 
     Returns
     -------
     Branch
         Failures (no solution at the start, a lost branch, a step below ``ds_min``) are
         reported with ``success=False``, ``status`` and ``reason``; nothing is raised.
+        The statuses of a failure: ``"step too small"`` (arclength: no step down to
+        ``ds_min`` is accepted -- the branch is lost there), ``"lost branch"`` (natural:
+        the same, usually at a fold), ``"stagnated"`` (the corrector's residual stalls
+        above ``tol`` with corrections at the noise level for every step down to
+        ``ds_min``: F is noisier than ``tol``), ``"escaped"`` (see ``max_amplitude``).
+        The points computed until then are kept.
 
     Raises
     ------
@@ -841,10 +869,23 @@ def continuation(F, x0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
     >>> br.status, abs(fold.lam) < 1e-8, bool(br.stable[0]), bool(br.stable[-1])
     ('lam_range reached', True, True, False)
     """
+    args = dict(locals())
+    return _trace(monitor=None, **args)
+
+
+def _trace(F, x0, lam0, *, jac, method, ds, ds_min, ds_max, lam_range, max_steps, direction,
+           tol, max_newton, stability, kind, exclude_trivial, refine, param_name, state_names,
+           max_amplitude, monitor):
+    """The body of :func:`continuation`; ``monitor`` (or None) is an object with
+    ``check(y)`` -> None or (status, reason) to stop after an accepted point, and
+    ``explain(points, status, reason)`` -> (status, reason) for a failed end."""
     if not callable(F):
         raise ValueError(f"`F` must be callable as F(u, lam), got {F!r}.")
     x0 = np.atleast_1d(check_array("x0", x0, ndim=(0, 1)))
     lam0 = check_real("lam0", lam0)
+    if max_amplitude is None:
+        max_amplitude = 1e6 * max(1.0, float(np.max(np.abs(x0))), abs(lam0))
+    max_amplitude = check_real("max_amplitude", max_amplitude, 0, low_open=True)
     if method not in _METHODS:
         raise ValueError(f"`method` must be one of {_METHODS}, got {method!r}.")
     if kind not in _KINDS:
@@ -871,6 +912,8 @@ def continuation(F, x0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
                   state_names=None if state_names is None else tuple(state_names))
 
     def finish(points, specials, status, reason):
+        if monitor is not None and status not in _SUCCESS:
+            status, reason = monitor.explain([p.y for p in points], status, reason)
         N = len(points)
         ev = [p.ev for p in points]
         same = len({e.size for e in ev}) <= 1
@@ -894,12 +937,24 @@ def continuation(F, x0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
     specials = []
 
     def accept(p):
+        """Append p (and its special points); (status, reason) when the branch must stop
+        there (escape, or the monitor's verdict), else None."""
         a = points[-1]
         points.append(p)
         for name, key in _events(tr, a, p, method):
             y, ev, refined = _refine(tr, a, p, key, method, refine)
             specials.append(SpecialPoint(kind=name, index=len(points) - 2, u=y[:n].copy(),
                                          lam=float(y[n]), eigenvalues=ev, refined=refined))
+        big = float(np.max(np.abs(p.y[:n])))
+        lam_p = float(p.y[n])
+        if big > max_amplitude or (abs(lam_p) > max_amplitude
+                                   and (lam_p > 0 and hi == np.inf or lam_p < 0 and lo == -np.inf)):
+            what = (f"max |u_i| = {big:.3g}" if big > max_amplitude
+                    else f"|{param_name}| = {abs(lam_p):.3g}")
+            return "escaped", (f"the branch runs off to infinity: {what} exceeds max_amplitude = "
+                               f"{max_amplitude:.3g} at {param_name} = {lam_p:.8g} (the points "
+                               "up to there are kept).")
+        return None if monitor is None else monitor.check(p.y)
 
     def boundary_point(a, y_far):
         """The branch point at the lam bound crossed between a and y_far, or None."""
@@ -926,12 +981,13 @@ def continuation(F, x0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
         while steps < max_steps:
             a = points[-1]
             y_p = a.y + step * a.t
-            why = None
+            why = why_kind = None
             if not in_range(y_p[n]):
                 p = boundary_point(a, y_p)
                 if p is not None and (p.t @ a.t) > 0.8:
-                    accept(p)
-                    status, reason = "lam_range reached", f"reached {param_name} = {p.y[n]:g}."
+                    stop = accept(p)
+                    status, reason = stop or ("lam_range reached",
+                                              f"reached {param_name} = {p.y[n]:g}.")
                     break
             try:
                 y, its, Fu, Fl = tr.correct(y_p, t=a.t, max_dist=4 * step)
@@ -941,23 +997,29 @@ def continuation(F, x0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
                 if p.t @ a.t < 0.8:
                     raise _Failure("the tangent turned too sharply")
             except _Failure as exc:
-                why = str(exc)
+                why, why_kind = str(exc), exc.kind
             if why is not None:
                 step *= 0.5
                 if step < ds_min:
                     status = "step too small"
                     reason = (f"the step fell below ds_min = {ds_min:g} at {param_name} = "
-                              f"{a.y[n]:.8g} (last failure: {why}).")
+                              f"{a.y[n]:.8g}: the branch is lost there (last failure: {why}).")
+                    if why_kind == "stagnated":
+                        status, reason = "stagnated", _stagnation_reason(param_name, a.y[n],
+                                                                         ds_min, why)
                     break
                 continue
             if not in_range(p.y[n]):
                 q = boundary_point(a, p.y)
-                if q is not None:
-                    accept(q)
-                status, reason = "lam_range reached", f"reached {param_name} = {points[-1].y[n]:g}."
+                stop = accept(q) if q is not None else None
+                status, reason = stop or ("lam_range reached",
+                                          f"reached {param_name} = {points[-1].y[n]:g}.")
                 break
-            accept(p)
+            stop = accept(p)
             steps += 1
+            if stop:
+                status, reason = stop
+                break
             d0 = float(np.linalg.norm(p.y - y_start))
             max_dist = max(max_dist, d0)
             if steps > 3 and max_dist > 4 * ds_max and d0 < step and p.t @ t_start > 0.8:
@@ -989,7 +1051,7 @@ def continuation(F, x0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
             dlam = lam_new - a.y[n]
             u_p = a.y[:n] + slope * dlam
             L = math.hypot(float(np.linalg.norm(slope * dlam)), dlam)
-            why = None
+            why = why_kind = None
             try:
                 y, its, Fu, Fl = tr.correct(np.append(u_p, lam_new), lam_fixed=lam_new,
                                             max_dist=4 * L)
@@ -999,12 +1061,16 @@ def continuation(F, x0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
                 if a.t[n] != 0 and np.sign(p.t[n]) != np.sign(a.t[n]):
                     raise _Failure("the step passed a fold (the branch turns back)")
             except _Failure as exc:
-                why = str(exc)
+                why, why_kind = str(exc), exc.kind
             if why is not None:
                 step *= 0.5
                 if step < ds_min:
                     status = "lost branch"
                     near_fold = abs(a.t[n]) < 0.1
+                    if why_kind == "stagnated" and not near_fold:
+                        status, reason = "stagnated", _stagnation_reason(param_name, a.y[n],
+                                                                         ds_min, why)
+                        break
                     reason = (f"natural-parameter continuation cannot go beyond {param_name} = "
                               f"{a.y[n]:.8g}: Newton fails for every step down to ds_min = "
                               f"{ds_min:g} (last failure: {why}).")
@@ -1018,9 +1084,12 @@ def continuation(F, x0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
                                                      refined=False))
                     break
                 continue
-            accept(p)
+            stop = accept(p)
             steps += 1
             slope = (p.y[:n] - a.y[:n]) / dlam
+            if stop:
+                status, reason = stop
+                break
             if clipped:
                 status, reason = "lam_range reached", f"reached {param_name} = {lam_new:g}."
                 break
@@ -1029,6 +1098,27 @@ def continuation(F, x0, lam0, *, jac=None, method="arclength", ds=0.01, ds_min=1
             elif its >= max(5, max_newton // 2):
                 step = max(0.7 * step, ds_min)
     return finish(points, specials, status, reason)
+
+
+def _continuation_options(kw, **fixed):
+    """The keywords of :func:`continuation`: its defaults, updated by ``kw`` and ``fixed``
+    (an unknown keyword is a TypeError, as for a direct call)."""
+    import inspect
+    sig = inspect.signature(continuation)
+    unknown = set(kw) - set(sig.parameters)
+    if unknown:
+        raise TypeError(f"continuation() got unexpected keyword argument(s) {sorted(unknown)}")
+    opts = {k: p.default for k, p in sig.parameters.items()
+            if p.kind is p.KEYWORD_ONLY}
+    opts.update(kw)
+    opts.update(fixed)
+    return opts
+
+
+def _stagnation_reason(param_name, lam, ds_min, why):
+    return (f"the corrector stagnated at {param_name} = {lam:.8g} for every step down to "
+            f"ds_min = {ds_min:g}: {why}. F is noisier than `tol` there (an integration "
+            "tolerance too loose for it?): raise `tol` or tighten rtol/atol.")
 
 
 # ---------------------------------------------------------------------------------------
@@ -1354,8 +1444,77 @@ def _limit_cycle_problem(system, param, problem):
             (lambda w, lam: evaluate(w, lam)[2]))
 
 
+class _CycleMonitor:
+    """Stops a branch of limit cycles whose period leaves ``period_range``, and explains a
+    failed end: a cycle shrinking onto an equilibrium, or a period growing without bound."""
+
+    def __init__(self, system, param, n, T0, period_range, speed0):
+        self.system, self.param, self.n, self.T0 = system, param, n, T0
+        self.T_lo, self.T_hi = period_range
+        self.speed0 = speed0
+        self.at = _Variants(system, param)
+
+    def speed(self, y):
+        s = self.at(y[self.n + 1])
+        return float("nan") if s is None else float(np.linalg.norm(s.rhs(0.0, y[:self.n])))
+
+    def check(self, y):
+        T, lam, p = float(y[self.n]), float(y[self.n + 1]), self.param
+        prev, self.prev = getattr(self, "prev", None), y.copy()
+        if prev is not None:
+            # a cycle shrinking to a point: the speed on the section falls towards 0, and a
+            # step may jump across the equilibrium onto the mirror crossing of the section
+            sa, sb = self.speed(prev), self.speed(y)
+            low = min(sa, sb)
+            th = np.linspace(0.05, 0.95, 19)
+            inner = [self.speed(prev + c * (y - prev)) for c in th] if low < 0.1 * self.speed0 \
+                else [np.inf]
+            sm = float(np.min(inner))
+            if low < 1e-2 * self.speed0 or sm < 0.1 * low:
+                lam_h = (prev[self.n + 1] + th[int(np.argmin(inner))] * (lam - prev[self.n + 1])
+                         if sm < 0.1 * low else lam)
+                return "equilibrium", (
+                    f"the cycle shrinks onto an equilibrium near {p} = {lam_h:.6g} (T = "
+                    f"{T:.6g} s): the speed on the section fell from {self.speed0:.3g} to "
+                    f"{min(low, sm):.3g}. A Hopf point ends the family there; "
+                    "continue_equilibria follows the equilibrium.")
+        if T > self.T_hi:
+            return "period_diverged", (
+                f"the period grew to T = {T:.6g} s at {p} = {lam:.8g}, above period_range's "
+                f"{self.T_hi:.4g} s ({T / self.T0:.3g} times the start): the cycle approaches a "
+                "homoclinic orbit (or a saddle-node on the cycle, an infinite-period "
+                "bifurcation); the points up to there are kept.")
+        if T < self.T_lo:
+            return "period_collapsed", (
+                f"the period collapsed to T = {T:.3g} s at {p} = {lam:.8g}, below period_range's "
+                f"{self.T_lo:.3g} s (the start had {self.T0:.6g} s): the branch no longer "
+                "holds a cycle of the system; the points up to there are kept.")
+        return None
+
+    def explain(self, ys, status, reason):
+        n, p = self.n, self.param
+        y = ys[-1]
+        speed = self.speed(y)
+        if np.isfinite(speed) and speed < 1e-2 * self.speed0:
+            return "equilibrium", (
+                f"the cycle shrinks onto an equilibrium at {p} = {y[n + 1]:.8g}: the speed "
+                f"on the section fell from {self.speed0:.3g} to {speed:.3g} (a Hopf point "
+                "ends the family; continue_equilibria follows the equilibrium). " + reason)
+        T = np.array([z[n] for z in ys])
+        lam = np.array([z[n + 1] for z in ys])
+        if T.size >= 3 and T[-1] > 3 * T.min():
+            dT = abs(T[-1] - T[-3]) / T[-1]
+            dlam = abs(lam[-1] - lam[-3]) / max(1.0, abs(lam[-1]))
+            if dT > 100 * dlam:
+                return "period_diverged", (
+                    f"the period grows without bound as {p} -> {lam[-1]:.8g} (T = {T[-1]:.6g} s, "
+                    f"{T[-1] / T.min():.3g} times its least value on the branch): the cycle "
+                    "approaches a homoclinic orbit (or a saddle-node on the cycle). " + reason)
+        return status, reason
+
+
 def continue_limit_cycles(system, param, x0, lam_range, *, period_guess, phase_index=0,
-                          rtol=1e-10, atol=1e-12, max_amplitude=1e6, **kw):
+                          rtol=1e-10, atol=1e-12, max_amplitude=1e6, period_range=None, **kw):
     r"""Continue the limit cycles of an autonomous system in one of its parameters.
 
     The unknowns are the state :math:`\mathbf x` where the cycle crosses the section
@@ -1400,9 +1559,18 @@ def continue_limit_cycles(system, param, x0, lam_range, *, period_guess, phase_i
     rtol, atol : float
         Integration tolerances.
     max_amplitude : float
-        Trajectories leaving ``abs(x_i) <= max_amplitude`` make F undefined there.
+        Trajectories leaving ``abs(x_i) <= max_amplitude`` make F undefined there; a branch
+        whose section state leaves it stops with ``status="escaped"``.
+    period_range : (float, float), optional
+        The periods (s) a cycle of the branch may have, ``0 < low < period_guess < high``;
+        default ``(period_guess / 100, 100 period_guess)`` (the rule of
+        :func:`nvlib.shoot`).  A period above ``high`` stops the branch with
+        ``status="period_diverged"`` (the cycle approaches a homoclinic orbit or an
+        infinite-period bifurcation: T grows without bound at a finite parameter value),
+        one below ``low`` with ``"period_collapsed"``.
     \*\*kw
-        Passed to :func:`continuation` (``method``, ``ds``, ``ds_max``, ``direction`` ...).
+        Passed to :func:`continuation` (``method``, ``ds``, ``ds_max``, ``direction`` ...);
+        ``tol`` defaults to ``10 rtol`` when ``rtol`` > 1e-10, above the integration noise.
 
     Returns
     -------
@@ -1411,6 +1579,13 @@ def continue_limit_cycles(system, param, x0, lam_range, *, period_guess, phase_i
         the section (``u[:n]``) and the period in s (``u[-1]``, named ``"T"`` in
         ``state_names``); ``amplitude`` defaults to ``u[0]`` (use
         :meth:`Branch.with_orbit_amplitudes` for half the peak-to-peak excursion).
+        Besides the statuses of :func:`continuation`, a branch that stops early says
+        why: ``"period_diverged"``, ``"period_collapsed"`` (see ``period_range``), or
+        ``"equilibrium"`` (the corrector fails where the cycle shrinks onto an
+        equilibrium, at a Hopf point: the speed on the section fell below 1/100 of the
+        start's); a failure where T grows without bound (T above 3 times its least value
+        and changing 100 times faster than the parameter, relatively) is reported as
+        ``"period_diverged"`` too.  The points computed until then are kept.
 
     Raises
     ------
@@ -1446,6 +1621,12 @@ def continue_limit_cycles(system, param, x0, lam_range, *, period_guess, phase_i
         raise ValueError("`period_guess` is required: the period of a limit cycle is an "
                          "unknown; give a guess in s (> 0).")
     T0 = check_real("period_guess", period_guess, 0, low_open=True)
+    if period_range is None:
+        period_range = (T0 / 100, 100 * T0)
+    T_lo, T_hi = check_array("period_range", period_range, shape=(2,))
+    if not 0 < T_lo < T0 < T_hi:
+        raise ValueError(f"`period_range` must be (low, high) in s with 0 < low < "
+                         f"period_guess = {T0:g} < high, got {period_range!r}.")
     k = system.state_index(phase_index)
     problem = {"type": "limit cycle", "phase_index": k, "phase_value": float(x0[k]),
                "t0": 0.0, "period_multiple": 1,
@@ -1453,10 +1634,16 @@ def continue_limit_cycles(system, param, x0, lam_range, *, period_guess, phase_i
                "atol": check_real("atol", atol, 0, low_open=True),
                "max_amplitude": check_real("max_amplitude", max_amplitude, 0, low_open=True)}
     F, jac, mult = _limit_cycle_problem(system, param, problem)
+    if problem["rtol"] > 1e-10:
+        kw.setdefault("tol", 10 * problem["rtol"])          # above the integration noise
+    kw.setdefault("max_amplitude", problem["max_amplitude"])
+    monitor = _CycleMonitor(system, param, system.n_states, T0, (float(T_lo), float(T_hi)),
+                            float(np.linalg.norm(system.rhs(0.0, x0))))
     try:
-        br = continuation(F, np.append(x0, T0), lam0, jac=jac, stability=mult,
-                          lam_range=lam_range, kind="periodic", param_name=param,
-                          state_names=tuple(system.states) + ("T",), **kw)
+        br = _trace(F, np.append(x0, T0), lam0, monitor=monitor,
+                    **_continuation_options(kw, jac=jac, stability=mult, lam_range=lam_range,
+                                            kind="periodic", param_name=param,
+                                            state_names=tuple(system.states) + ("T",)))
     except ValueError as exc:
         if "`x0` is not on" not in str(exc):
             raise
