@@ -13,7 +13,8 @@ import numpy as np
 __all__ = ["check_real", "check_int", "check_attractor_options", "check_limit", "check_work",
            "check_harmonics", "check_iterations", "check_samples", "check_array",
            "check_state", "check_steps_per_period", "check_grid", "stack_states",
-           "check_t_span", "check_tolerances", "progress_bar"]
+           "check_t_span", "check_tolerances", "progress_bar", "check_sign", "check_state_index",
+           "check_special_point"]
 
 #: Fewest RK4 steps per forcing period any fixed-step tool accepts (one rule for the
 #: stroboscopic map, basins, sweeps, orbit diagrams and spectra): below 4 steps the step
@@ -287,3 +288,54 @@ def fraction_true(mask):
     """Share of True in ``mask`` (NaN for an empty mask, without numpy's empty-mean warning)."""
     mask = np.asarray(mask)
     return float(np.count_nonzero(mask)) / mask.size if mask.size else math.nan
+
+
+def check_sign(name, value):
+    """Return ``value`` as the int +1 or -1 (a direction or a side); booleans, strings and
+    every other value are refused, naming ``name``."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (Real, np.integer, np.floating)) \
+            or value not in (1, -1):
+        raise ValueError(f"`{name}` must be +1 or -1, got {value!r}.")
+    return int(value)
+
+
+def check_state_index(name, value, states):
+    """Return the index of a state given by its name or a (possibly negative) int index
+    into ``states`` (a tuple of names); anything else is refused, naming ``name``."""
+    n = len(states)
+    if isinstance(value, (int, np.integer)) and not isinstance(value, (bool, np.bool_)):
+        if not -n <= value < n:
+            raise ValueError(f"`{name}` = {value} is out of range: the index of one of the "
+                             f"{n} states {states} must lie in [{-n}, {n - 1}].")
+        return int(value) % n
+    if isinstance(value, str) and value in states:
+        return states.index(value)
+    raise ValueError(f"`{name}` must be a state name from {states} or an index in "
+                     f"[{-n}, {n - 1}], got {value!r}.")
+
+
+def check_special_point(name, value, curve, curve_name):
+    """Return the special point ``value`` of the response curve ``curve`` (its argument name
+    ``curve_name``): one of ``curve.special_points`` (an int is an index into them), or a
+    point with ``kind``, ``index``, ``lam`` and ``u`` whose index lies within the curve's
+    points and whose parameter value within the curve's range; ValueError naming ``name``
+    otherwise."""
+    points = tuple(getattr(curve, "special_points", ()))
+    if isinstance(value, (int, np.integer)) and not isinstance(value, (bool, np.bool_)):
+        if not points:
+            raise ValueError(f"`{name}` = {value} is an index, but `{curve_name}` has no "
+                             "special points.")
+        return points[check_int(name, value, -len(points), len(points) - 1)]
+    if not all(hasattr(value, a) for a in ("kind", "index", "lam", "u")) \
+            or isinstance(value, np.ndarray):
+        raise ValueError(f"`{name}` must be a SpecialPoint of `{curve_name}` (one of its "
+                         f"special_points) or its index, got {type(value).__name__}.")
+    values = np.asarray(curve.values, dtype=float)
+    lam = float(value.lam)
+    tol = 1e-9 * max(1.0, float(np.max(np.abs(values)))) if values.size else 0.0
+    if not (values.size and 0 <= value.index < values.size
+            and values.min() - tol <= lam <= values.max() + tol):
+        span = f", from {values.min():.6g} to {values.max():.6g}" if values.size else ""
+        raise ValueError(f"`{name}` ({value.kind} at {lam:.6g}, index {value.index}) does not "
+                         f"lie on `{curve_name}` ({values.size} points{span}).")
+    return value

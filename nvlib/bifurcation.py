@@ -23,7 +23,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ._validation import check_int, check_array, check_real
+from ._validation import check_int, check_array, check_real, check_sign
 from .continuation import SpecialPoint, continuation, continue_equilibria
 from .equilibria import find_fixed_point
 from .results import ResponseCurve, Result
@@ -928,6 +928,7 @@ def eigenvalue_path(system, param, values, x0, *, follow="newton", x0_tol=1e-6, 
     """
     if follow not in ("newton", "arclength"):
         raise ValueError(f"`follow` must be 'newton' or 'arclength', got {follow!r}.")
+    x0_tol = check_real("x0_tol", x0_tol, 0, low_open=True)
     if follow == "newton":
         values, X, J, status, msg, k_ok = follow_equilibria(system, param, values, x0, x0_tol)
         ev = np.full((values.size, system.n_states), np.nan, dtype=complex)
@@ -1267,9 +1268,21 @@ def continue_folds(system, params, x0, p2_range, *, p1_range=(-np.inf, np.inf), 
         raise ValueError(f"`params` must be two different parameter names of {system.name}, "
                          f"from {tuple(system.params)}; got {params!r}.")
     if system.period is not None:
-        raise ValueError(f"{system!r} is periodically forced: its equilibria are not defined.")
-    if direction not in (1, -1):
-        raise ValueError(f"`direction` must be +1 or -1, got {direction!r}.")
+        raise ValueError(f"`system` {system!r} is periodically forced: its equilibria are not "
+                         "defined.")
+    direction = check_sign("direction", direction)
+    if not isinstance(both, (bool, np.bool_)):
+        raise ValueError(f"`both` must be True or False, got {both!r}.")
+    if find_kw is not None and not isinstance(find_kw, dict):
+        raise ValueError(f"`find_kw` must be a dict of keywords of continue_equilibria or None, "
+                         f"got {type(find_kw).__name__}.")
+    rng1 = check_array("p1_range", p1_range, shape=(2,), finite=False)
+    if np.any(np.isnan(rng1)) or not rng1[0] < rng1[1]:
+        raise ValueError(f"`p1_range` must be (low, high) with low < high (infinite bounds "
+                         f"allowed), got {p1_range!r}.")
+    if not rng1[0] <= system.params[params[0]] <= rng1[1]:
+        raise ValueError(f"`p1_range` = {p1_range!r} must contain {params[0]} = "
+                         f"{system.params[params[0]]:g}, where the search for a fold starts.")
     taken = {"lam_range", "direction", "stability", "kind", "param_name", "state_names",
              "jac"} & set(kw)
     if taken:

@@ -28,7 +28,8 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ._validation import check_array, check_int, check_iterations, check_real
+from ._validation import (check_array, check_int, check_iterations, check_real, check_samples,
+                          check_sign, check_special_point, check_state_index)
 from .floquet import simulate_variational
 from .results import ResponseCurve
 from .systems import System
@@ -257,12 +258,22 @@ class Branch(ResponseCurve):
         Branch
         """
         from .simulate import simulate
-        k = system.state_index(component)
+        if not isinstance(system, System):
+            raise ValueError(f"`system` must be the nvlib System the branch was traced for, got "
+                             f"{type(system).__name__}.")
+        if self.param_name not in system.params:
+            raise ValueError(f"`system` has no parameter {self.param_name!r} (the branch's); "
+                             f"its parameters are {tuple(system.params)}.")
+        k = check_state_index("component", component, system.states)
+        n_points = check_samples(n_points, "n_points", low=3)
         prob = self.problem or {}
         limit_cycle = prob.get("type") == "limit cycle"
         m = int(prob.get("period_multiple", 1))
         t0 = float(prob.get("t0", 0.0))
         n = system.n_states
+        if self.u.shape[0] < n:
+            raise ValueError(f"`system` has {n} states, more than the branch's {self.u.shape[0]} "
+                             "unknowns: pass the system the branch was traced for.")
         out = []
         for i, W in enumerate(self.lam):
             s = system.with_params(**{self.param_name: float(W)})
@@ -897,8 +908,7 @@ def _trace(F, x0, lam0, *, jac, method, ds, ds_min, ds_max, lam_range, max_steps
         raise ValueError(f"`ds` = {ds:g} must lie in [ds_min, ds_max] = [{ds_min:g}, {ds_max:g}].")
     lo, hi = _check_range(lam_range, lam0)
     max_steps = check_iterations(max_steps, "max_steps")
-    if direction not in (1, -1):
-        raise ValueError(f"`direction` must be +1 or -1, got {direction!r}.")
+    direction = check_sign("direction", direction)
     tol = check_real("tol", tol, 0, 1, low_open=True, high_open=True)
     max_newton = check_int("max_newton", max_newton, 1, 1000)
     if jac is not None and not callable(jac):
@@ -1297,10 +1307,12 @@ def continue_periodic_orbits(system, param, x0, lam_range, *, t0=0.0, period_mul
     rtol, atol : float
         Integration tolerances.
     max_amplitude : float
-        Trajectories leaving ``abs(x_i) <= max_amplitude`` make F undefined there.
+        Trajectories leaving ``abs(x_i) <= max_amplitude`` make F undefined there; a branch
+        whose orbit states leave it stops with ``status="escaped"``.
     \*\*kw
         Passed to :func:`continuation` (``method``, ``ds``, ``ds_max``, ``direction``,
-        ``tol`` ...).
+        ``tol`` ...); ``tol`` defaults to ``10 rtol`` when ``rtol`` > 1e-10, above the
+        integration noise.
 
     Returns
     -------
@@ -1341,6 +1353,9 @@ def continue_periodic_orbits(system, param, x0, lam_range, *, t0=0.0, period_mul
     x0 = system.check_state(x0, "x0")
     problem = _forced_settings(t0, period_multiple, rtol, atol, max_amplitude)
     F, jac = _forced_problem(system, param, problem)
+    if problem["rtol"] > 1e-10:
+        kw.setdefault("tol", 10 * problem["rtol"])          # above the integration noise
+    kw.setdefault("max_amplitude", problem["max_amplitude"])
     br = continuation(F, x0, lam0, jac=jac, lam_range=lam_range, kind="periodic",
                       param_name=param, state_names=system.states, **kw)
     return replace(br, problem=problem)
@@ -1627,7 +1642,7 @@ def continue_limit_cycles(system, param, x0, lam_range, *, period_guess, phase_i
     if not 0 < T_lo < T0 < T_hi:
         raise ValueError(f"`period_range` must be (low, high) in s with 0 < low < "
                          f"period_guess = {T0:g} < high, got {period_range!r}.")
-    k = system.state_index(phase_index)
+    k = check_state_index("phase_index", phase_index, system.states)
     problem = {"type": "limit cycle", "phase_index": k, "phase_value": float(x0[k]),
                "t0": 0.0, "period_multiple": 1,
                "rtol": check_real("rtol", rtol, 0, 1, low_open=True, high_open=True),
@@ -1691,8 +1706,9 @@ def switch_branch(system, branch, special_point, *, h=None, side=+1, lam_range=N
         The system ``branch`` was traced for.
     branch : Branch
         A ``kind="periodic"`` branch of :func:`continue_periodic_orbits`.
-    special_point : SpecialPoint
-        Of kind ``"period doubling"`` or ``"branch point"``.
+    special_point : SpecialPoint or int
+        One of ``branch.special_points`` (or its index there), of kind
+        ``"period doubling"`` or ``"branch point"``.
     h : float, optional
         Distance from the point along :math:`\mathbf d` (> 0); default
         ``0.02 max(1, |u*|)``.
@@ -1733,11 +1749,11 @@ def switch_branch(system, branch, special_point, *, h=None, side=+1, lam_range=N
     >>> br2.problem["period_multiple"], br2.success
     (2, True)
     """
+    if not isinstance(system, System):
+        raise ValueError(f"`system` must be an nvlib System, got {type(system).__name__}.")
     if not isinstance(branch, Branch):
         raise ValueError(f"`branch` must be an nvlib Branch, got {type(branch).__name__}.")
-    if not isinstance(special_point, SpecialPoint):
-        raise ValueError(f"`special_point` must be a SpecialPoint of `branch`, got "
-                         f"{type(special_point).__name__}.")
+    special_point = check_special_point("special_point", special_point, branch, "branch")
     if special_point.kind not in _SWITCHABLE:
         raise ValueError(f"`special_point` must be of kind {_SWITCHABLE}, got "
                          f"{special_point.kind!r}: a {special_point.kind} has no other branch "
@@ -1747,10 +1763,15 @@ def switch_branch(system, branch, special_point, *, h=None, side=+1, lam_range=N
         raise ValueError("`branch` must come from continue_periodic_orbits (forced periodic "
                          "orbits); got a branch of kind "
                          f"{branch.kind!r}{'' if prob is None else ' / ' + prob.get('type')}.")
-    if side not in (1, -1):
-        raise ValueError(f"`side` must be +1 or -1, got {side!r}.")
+    side = check_sign("side", side)
     param = branch.param_name
     n = system.n_states
+    if branch.u.shape[0] != n or param not in system.params:
+        raise ValueError(f"`system` ({n} states, parameters {tuple(system.params)}) is not the "
+                         f"one `branch` was traced for ({branch.u.shape[0]} unknowns, "
+                         f"parameter {param!r}).")
+    if "tol" in kw:
+        kw["tol"] = check_real("tol", kw["tol"], 0, 1, low_open=True, high_open=True)
     u_s = np.asarray(special_point.u, dtype=float)
     lam_s = float(special_point.lam)
     if h is None:

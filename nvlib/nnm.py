@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ._validation import (MAX_HARMONICS, check_harmonics, check_int, check_iterations, check_real,
-                          check_tolerances)
+                          check_samples, check_sign, check_special_point, check_tolerances)
 from .results import Result, ResponseCurve
 from .systems import System
 
@@ -308,7 +308,7 @@ class Backbone(ResponseCurve):
         """
         from .simulate import simulate
         i = check_int("i", i, -self.energy.size, self.energy.size - 1)
-        key = (i % self.energy.size, int(n_points))
+        key = (i % self.energy.size, check_samples(n_points, "n_points", low=2))
         if key not in self._cache:
             x0 = np.zeros(2 * self.x0.shape[0])
             x0[0::2] = self.x0[:, key[0]]
@@ -325,7 +325,8 @@ class Backbone(ResponseCurve):
     def index_near(self, energy, occurrence=0):
         """Index of the branch point whose energy is nearest ``energy`` along the
         ``occurrence``-th crossing of it (0 = the lowest amplitude)."""
-        p = self._crossings(energy)
+        occurrence = check_int("occurrence", occurrence, 0, self.energy.size)
+        p = self._crossings(self._check_value(energy))
         if p.size <= occurrence:
             raise ValueError(f"`energy` = {energy:g} J is reached {p.size} time(s) on the "
                              f"backbone (range [{self.energy.min():.3g}, "
@@ -680,7 +681,7 @@ def internal_resonance_energy(low, high, ratio=3):
     ----------
     low, high : Backbone
     ratio : int
-        The commensurability r >= 2.
+        The commensurability r, a whole number in [2, 1000].
 
     Returns
     -------
@@ -688,7 +689,7 @@ def internal_resonance_energy(low, high, ratio=3):
         The energy, or nan when the two curves do not cross in their common range.
     """
     from scipy.optimize import brentq
-    ratio = check_int("ratio", ratio, 2)
+    ratio = check_int("ratio", ratio, 2, MAX_HARMONICS)
     for name, b in (("low", low), ("high", high)):
         if not isinstance(b, Backbone) or b.energy.size < 2:
             raise ValueError(f"`{name}` must be a Backbone with at least 2 points.")
@@ -741,8 +742,9 @@ def nnm_branch_switch(backbone, special_point=None, *, side=+1, h=0.05, energy_r
     ----------
     backbone : Backbone
         From :func:`nnm_backbone` with ``method="harmonic_balance"``.
-    special_point : SpecialPoint, optional
-        One of ``backbone.special_points`` of kind ``"branch point"``; default the first.
+    special_point : SpecialPoint or int, optional
+        One of ``backbone.special_points`` (or its index there) of kind ``"branch point"``;
+        default the first.
     side : {+1, -1}
         Which half of the new family.
     h : float
@@ -764,17 +766,20 @@ def nnm_branch_switch(backbone, special_point=None, *, side=+1, h=0.05, energy_r
     """
     from .continuation import continuation
     if not isinstance(backbone, Backbone) or backbone.method != "harmonic_balance":
+        got = (f"a {backbone.method!r} Backbone" if isinstance(backbone, Backbone)
+               else type(backbone).__name__)
         raise ValueError("`backbone` must be a Backbone of nnm_backbone(..., "
-                         "method='harmonic_balance').")
+                         f"method='harmonic_balance'), got {got}.")
     bps = backbone.special("branch point")
     if special_point is None:
         if not bps:
             raise ValueError("`backbone` has no branch point to switch at.")
         special_point = bps[0]
-    if getattr(special_point, "kind", None) != "branch point":
-        raise ValueError("`special_point` must be a SpecialPoint of kind 'branch point'.")
-    if side not in (1, -1):
-        raise ValueError(f"`side` must be +1 or -1, got {side!r}.")
+    special_point = check_special_point("special_point", special_point, backbone, "backbone")
+    if special_point.kind != "branch point":
+        raise ValueError(f"`special_point` must be a SpecialPoint of kind 'branch point', got "
+                         f"{special_point.kind!r}.")
+    side = check_sign("side", side)
     h = check_real("h", h, 0, low_open=True)
     ds = check_real("ds", ds, 0, low_open=True)
     ds_max = check_real("ds_max", ds_max, ds)

@@ -490,3 +490,240 @@ def test_failed_result_has_a_repr(label):
     nan_fields = [f.name for f in dataclasses.fields(res)
                   if isinstance(getattr(res, f.name), float) and math.isnan(getattr(res, f.name))]
     assert not nan_fields or not res.success, (nan_fields, text)
+
+
+# -- 4. functions that take a computed branch, special point or backbone -------------------
+#
+# Their inputs are built once per module (``computed``); the sweep is the one of section 2
+# (counts and reals found in the signature), plus wrong objects where a computed input is
+# expected (a plain array, None, a branch of the wrong kind, a special point that is not
+# one of the branch's, an index out of range), each a ValueError naming the argument.
+
+class _Computed:
+    """The computed inputs, built on first use (a few seconds in all)."""
+
+    def __init__(self):
+        self.duff = nv.Duffing(delta=0.3, alpha=-1.0, beta=1.0, gamma=0.2, omega=1.2)
+        # a forced orbit with a period doubling near gamma = 0.25
+        self.orbits = nv.continue_periodic_orbits(self.duff, "gamma", [1.1, 0.4], (0.2, 0.28),
+                                                  ds=0.02, ds_max=0.05)
+        (self.pd,) = self.orbits.special("period doubling")
+        # equilibria with a branch point (pitchfork at alpha = 0): a branch of the wrong kind
+        self.equilibria = nv.continue_equilibria(nv.Duffing(delta=0.2, alpha=1.0, beta=1.0),
+                                                 "alpha", [0.0, 0.0], (-1.0, 1.0), direction=-1)
+        # the 3:1 backbone of NNM 2 with its branch point, and two backbones without one
+        self.s31 = nv.nnm_backbone(_CUBIC2, 1, (0.1, 600.0), method="harmonic_balance",
+                                   n_harmonics=39, period_multiple=3, ds_max=0.5)
+        (self.bp,) = self.s31.special("branch point")
+        self.hb = nv.nnm_backbone(_CUBIC2, 0, (1e-3, 0.1), method="harmonic_balance",
+                                  n_harmonics=3)
+        self.shooting = nv.nnm_backbone(_CUBIC2, 0, (1e-3, 0.01), method="shooting")
+
+
+@pytest.fixture(scope="module")
+def computed():
+    return _Computed()
+
+
+_VDP = nv.VanDerPol(eps=1.0)
+_PITCHFORK = nv.ImperfectPitchfork(h=0.0, mu=1.0)
+_HOPF_NF = nv.Hopf(mu=-1.0)
+
+#: label -> (the call given the computed inputs, the function whose signature is swept,
+#: positional args, keywords (both functions of the computed inputs), reals also swept).
+BRANCH_CALLS = {
+    "switch_branch": (lambda c: nv.switch_branch, nv.switch_branch,
+                      lambda c: (c.duff, c.orbits, c.pd), lambda c: {}, ("h",)),
+    "nnm_branch_switch": (lambda c: nv.nnm_branch_switch, nv.nnm_branch_switch,
+                          lambda c: (c.s31, c.bp), lambda c: {}, ()),
+    "continue_limit_cycles": (lambda c: nv.continue_limit_cycles, nv.continue_limit_cycles,
+                              lambda c: (_VDP, "eps", [2.0, 0.0], (1.0, 1.2)),
+                              lambda c: dict(period_guess=6.6, phase_index="v"),
+                              ("period_guess",)),
+    "continue_folds": (lambda c: nv.continue_folds, nv.continue_folds,
+                       lambda c: (_PITCHFORK, ("h", "mu"), [1.0], (-0.5, 2.0)), lambda c: {},
+                       ()),
+    "eigenvalue_path": (lambda c: nv.eigenvalue_path, nv.eigenvalue_path,
+                        lambda c: (_HOPF_NF, "mu", np.linspace(-1.0, 1.0, 5), [0.0, 0.0]),
+                        lambda c: {}, ()),
+    "internal_resonance_energy": (lambda c: nv.internal_resonance_energy,
+                                  nv.internal_resonance_energy,
+                                  lambda c: (c.hb, c.hb), lambda c: {}, ()),
+    "Branch.with_orbit_amplitudes": (lambda c: c.orbits.with_orbit_amplitudes,
+                                     nv.Branch.with_orbit_amplitudes,
+                                     lambda c: (c.duff,), lambda c: {}, ()),
+    "Backbone.motion": (lambda c: c.hb.motion, nv.Backbone.motion, lambda c: (0,),
+                        lambda c: {}, ()),
+    "Backbone.index_near": (lambda c: c.hb.index_near, nv.Backbone.index_near,
+                            lambda c: (0.01,), lambda c: {}, ("energy",)),
+    "Backbone.frequency_at": (lambda c: c.hb.frequency_at, nv.Backbone.frequency_at,
+                              lambda c: (0.01,), lambda c: {}, ("energy",)),
+}
+
+#: (label, argument, kind, the bad value as a function of the computed inputs).  Kinds:
+#: ``wrong-type`` (not the object expected, or a computed object of the wrong kind),
+#: ``out-of-range`` (an index or a value outside what the input allows, a special point that
+#: is not on the branch), ``wrong-shape``, ``non-finite``.
+WRONG_OBJECTS = [
+    # switch_branch: a branch of continue_periodic_orbits and one of its special points
+    ("switch_branch", "branch", "wrong-type", "array", lambda c: np.zeros((2, 5))),
+    ("switch_branch", "branch", "wrong-type", "none", lambda c: None),
+    ("switch_branch", "branch", "wrong-type", "equilibrium-branch", lambda c: c.equilibria),
+    ("switch_branch", "branch", "wrong-type", "backbone", lambda c: c.s31),
+    ("switch_branch", "special_point", "wrong-type", "none", lambda c: None),
+    ("switch_branch", "special_point", "wrong-type", "array", lambda c: np.zeros(3)),
+    ("switch_branch", "special_point", "wrong-type", "bool", lambda c: True),
+    ("switch_branch", "special_point", "out-of-range", "index", lambda c: 5),
+    ("switch_branch", "special_point", "out-of-range", "negative-index", lambda c: -9),
+    ("switch_branch", "special_point", "out-of-range", "of-another-branch",
+     lambda c: c.equilibria.special_points[0]),
+    ("switch_branch", "special_point", "wrong-type", "cyclic-fold",
+     lambda c: nv.SpecialPoint(kind="cyclic fold", index=0, u=c.orbits.u[:, 0],
+                               lam=float(c.orbits.lam[0]))),
+    ("switch_branch", "system", "wrong-type", "none", lambda c: None),
+    ("switch_branch", "system", "wrong-type", "another-system", lambda c: _LORENZ),
+    ("switch_branch", "side", "out-of-range", "zero", lambda c: 0),
+    ("switch_branch", "side", "out-of-range", "two", lambda c: 2),
+    ("switch_branch", "side", "wrong-type", "bool", lambda c: True),
+    ("switch_branch", "side", "wrong-type", "string", lambda c: "1"),
+    ("switch_branch", "lam_range", "out-of-range", "reversed", lambda c: (0.28, 0.2)),
+    ("switch_branch", "lam_range", "out-of-range", "missing-the-point", lambda c: (0.1, 0.15)),
+    ("switch_branch", "lam_range", "non-finite", "nan", lambda c: (math.nan, 0.3)),
+    ("switch_branch", "lam_range", "wrong-shape", "one-value", lambda c: [0.2]),
+    ("switch_branch", "tol", "wrong-type", "string", lambda c: "1e-9"),
+    ("switch_branch", "tol", "out-of-range", "zero", lambda c: 0.0),
+    # nnm_branch_switch: a harmonic-balance backbone and its branch point
+    ("nnm_branch_switch", "backbone", "wrong-type", "array", lambda c: np.zeros(4)),
+    ("nnm_branch_switch", "backbone", "wrong-type", "none", lambda c: None),
+    ("nnm_branch_switch", "backbone", "wrong-type", "shooting-backbone", lambda c: c.shooting),
+    ("nnm_branch_switch", "backbone", "wrong-type", "branch", lambda c: c.orbits),
+    ("nnm_branch_switch", "special_point", "out-of-range", "index", lambda c: 3),
+    ("nnm_branch_switch", "special_point", "wrong-type", "string", lambda c: "branch point"),
+    ("nnm_branch_switch", "special_point", "wrong-type", "period-doubling", lambda c: c.pd),
+    ("nnm_branch_switch", "special_point", "out-of-range", "of-another-backbone",
+     lambda c: nv.SpecialPoint(kind="branch point", index=0, u=c.bp.u, lam=1e4)),
+    ("nnm_branch_switch", "side", "out-of-range", "zero", lambda c: 0),
+    ("nnm_branch_switch", "side", "wrong-type", "bool", lambda c: True),
+    ("nnm_branch_switch", "energy_range", "out-of-range", "missing-the-point",
+     lambda c: (1.0, 2.0)),
+    ("nnm_branch_switch", "energy_range", "out-of-range", "reversed", lambda c: (400.0, 1.0)),
+    ("nnm_branch_switch", "energy_range", "non-finite", "nan", lambda c: (math.nan, 400.0)),
+    # continue_limit_cycles: a start on the cycle
+    ("continue_limit_cycles", "x0", "wrong-shape", "one-value", lambda c: [2.0]),
+    ("continue_limit_cycles", "x0", "non-finite", "nan", lambda c: [math.nan, 0.0]),
+    ("continue_limit_cycles", "x0", "out-of-range", "an-equilibrium", lambda c: [0.0, 0.0]),
+    ("continue_limit_cycles", "phase_index", "out-of-range", "index", lambda c: 5),
+    ("continue_limit_cycles", "phase_index", "wrong-type", "bool", lambda c: True),
+    ("continue_limit_cycles", "phase_index", "wrong-type", "unknown-state", lambda c: "q"),
+    ("continue_limit_cycles", "period_guess", "wrong-type", "none", lambda c: None),
+    ("continue_limit_cycles", "period_range", "out-of-range", "missing-the-guess",
+     lambda c: (7.0, 20.0)),
+    ("continue_limit_cycles", "period_range", "non-finite", "nan", lambda c: (math.nan, 20.0)),
+    ("continue_limit_cycles", "period_range", "wrong-shape", "one-value", lambda c: [20.0]),
+    ("continue_limit_cycles", "lam_range", "out-of-range", "reversed", lambda c: (1.2, 1.0)),
+    ("continue_limit_cycles", "ds", "out-of-range", "zero", lambda c: 0.0),
+    # continue_folds: an equilibrium and a parameter pair
+    ("continue_folds", "params", "wrong-shape", "one-name", lambda c: ("h",)),
+    ("continue_folds", "params", "out-of-range", "same-twice", lambda c: ("h", "h")),
+    ("continue_folds", "params", "wrong-type", "unknown", lambda c: ("h", "zz")),
+    ("continue_folds", "x0", "wrong-shape", "two-values", lambda c: [1.0, 2.0]),
+    ("continue_folds", "x0", "out-of-range", "not-an-equilibrium", lambda c: [0.3]),
+    ("continue_folds", "p2_range", "out-of-range", "reversed", lambda c: (2.0, -0.5)),
+    ("continue_folds", "p2_range", "out-of-range", "missing-the-start", lambda c: (2.0, 3.0)),
+    ("continue_folds", "p1_range", "out-of-range", "reversed", lambda c: (1.0, -1.0)),
+    ("continue_folds", "p1_range", "out-of-range", "missing-the-start", lambda c: (2.0, 3.0)),
+    ("continue_folds", "p1_range", "wrong-shape", "one-value", lambda c: [1.0]),
+    ("continue_folds", "direction", "out-of-range", "zero", lambda c: 0),
+    ("continue_folds", "direction", "wrong-type", "bool", lambda c: True),
+    ("continue_folds", "both", "wrong-type", "string", lambda c: "yes"),
+    ("continue_folds", "find_kw", "wrong-type", "list", lambda c: [1]),
+    # eigenvalue_path: an equilibrium at values[0]
+    ("eigenvalue_path", "x0", "wrong-shape", "one-value", lambda c: [0.0]),
+    ("eigenvalue_path", "x0", "out-of-range", "not-an-equilibrium", lambda c: [1.0, 1.0]),
+    ("eigenvalue_path", "values", "wrong-shape", "empty", lambda c: []),
+    ("eigenvalue_path", "values", "non-finite", "nan", lambda c: [math.nan, 1.0]),
+    ("eigenvalue_path", "follow", "wrong-type", "unknown", lambda c: "secant"),
+    # internal_resonance_energy: two backbones
+    ("internal_resonance_energy", "low", "wrong-type", "none", lambda c: None),
+    ("internal_resonance_energy", "high", "wrong-type", "array", lambda c: np.ones(3)),
+    ("internal_resonance_energy", "ratio", "out-of-range", "one", lambda c: 1),
+    ("internal_resonance_energy", "ratio", "wrong-type", "fraction", lambda c: 2.5),
+    ("internal_resonance_energy", "ratio", "wrong-type", "bool", lambda c: True),
+    ("internal_resonance_energy", "ratio", "too-large", "huge", lambda c: HUGE),
+    # methods of computed results
+    ("Branch.with_orbit_amplitudes", "system", "wrong-type", "none", lambda c: None),
+    ("Branch.with_orbit_amplitudes", "system", "wrong-type", "another-system",
+     lambda c: _LORENZ),
+    ("Branch.with_orbit_amplitudes", "component", "out-of-range", "index", lambda c: 5),
+    ("Branch.with_orbit_amplitudes", "component", "wrong-type", "unknown-state", lambda c: "q"),
+    ("Branch.with_orbit_amplitudes", "component", "wrong-type", "bool", lambda c: True),
+    ("Backbone.motion", "i", "out-of-range", "index", lambda c: 10**6),
+    ("Backbone.motion", "i", "wrong-type", "fraction", lambda c: 0.5),
+    ("Backbone.index_near", "occurrence", "out-of-range", "negative", lambda c: -1),
+    ("Backbone.index_near", "occurrence", "out-of-range", "not-reached", lambda c: 5),
+    ("Backbone.index_near", "occurrence", "wrong-type", "string", lambda c: "0"),
+    ("Backbone.index_near", "energy", "out-of-range", "negative", lambda c: -1.0),
+]
+
+
+def _branch_cases():
+    cases = []
+    for label, (_, sig_of, _, _, reals) in BRANCH_CALLS.items():
+        sig = inspect.signature(sig_of)
+        names = [n for n in sig.parameters if n != "self"]
+        n_given = {"switch_branch": 3, "nnm_branch_switch": 2, "continue_limit_cycles": 4,
+                   "continue_folds": 4, "eigenvalue_path": 4, "internal_resonance_energy": 2,
+                   "Branch.with_orbit_amplitudes": 1, "Backbone.motion": 1,
+                   "Backbone.index_near": 1, "Backbone.frequency_at": 1}[label]
+        given = set(names[:n_given])
+        for name in names:
+            par = sig.parameters[name]
+            if (name in given or par.kind in (par.VAR_KEYWORD, par.VAR_POSITIONAL)) \
+                    and name not in reals:
+                continue
+            if COUNT.match(name):
+                values = COUNT_VALUES
+            elif (isinstance(par.default, float) and name not in ("seed",)) or name in reals:
+                values = REAL_VALUES
+            else:
+                continue
+            for kind, value in values:
+                reason = ALLOWED.get((label, name, kind)) or ALLOWED.get(("*", name, kind))
+                marks = [pytest.mark.skip(reason=reason)] if reason else []
+                cases.append(pytest.param(label, name, (lambda c, v=value: v),
+                                          id=f"{GROUP[kind]}-{label}-{name}-{kind}", marks=marks))
+    for label, name, group, what, make in WRONG_OBJECTS:
+        cases.append(pytest.param(label, name, make, id=f"{group}-{label}-{name}-{what}"))
+    return cases
+
+
+
+def _call_branch(computed, label, name, value):
+    get, sig_of, make_args, make_kwargs, _ = BRANCH_CALLS[label]
+    fn = get(computed)
+    names = [n for n in inspect.signature(sig_of).parameters if n != "self"]
+    args, kwargs = list(make_args(computed)), dict(make_kwargs(computed))
+    if name in names[:len(args)]:
+        args[names.index(name)] = value
+    else:
+        kwargs[name] = value
+    return fn(*args, **kwargs)
+
+
+@pytest.mark.parametrize("label, name, make", _branch_cases())
+def test_branch_input_is_validated(computed, label, name, make):
+    with pytest.raises(ValueError) as err:
+        _call_branch(computed, label, name, make(computed))
+    assert f"`{name}`" in str(err.value), str(err.value)
+
+
+@pytest.mark.parametrize("label", sorted(BRANCH_CALLS))
+def test_the_valid_branch_calls_are_valid(computed, label):
+    """The base calls the sweep perturbs are themselves accepted (the cheap ones are run; a
+    continuation is only started, with max_steps=1)."""
+    get, sig_of, make_args, make_kwargs, _ = BRANCH_CALLS[label]
+    kwargs = dict(make_kwargs(computed))
+    if "max_steps" in inspect.signature(sig_of).parameters or label in (
+            "switch_branch", "continue_limit_cycles", "continue_folds"):
+        kwargs["max_steps"] = 1
+    get(computed)(*make_args(computed), **kwargs)
