@@ -159,9 +159,14 @@ class Branch(ResponseCurve):
     status : str
         Why the continuation stopped: ``"lam_range reached"``, ``"completed"`` (the
         branch closed on itself), ``"max_steps"``, ``"step too small"`` (pseudo-arclength
-        could not continue with ``ds >= ds_min``), ``"lost branch"`` (natural continuation
-        failed, usually at a fold) or ``"failed"`` (:func:`switch_branch` could not leave
-        the old branch; a start off any branch raises ``ValueError`` naming ``x0``).
+        could not continue with ``ds >= ds_min``: the branch is lost there), ``"lost
+        branch"`` (natural continuation failed, usually at a fold), ``"stagnated"`` (the
+        corrector's residual stalled above ``tol`` at the noise level of F),
+        ``"escaped"`` (the branch ran past ``max_amplitude``), for limit cycles
+        (:func:`continue_limit_cycles`) ``"period_diverged"``, ``"period_collapsed"`` and
+        ``"equilibrium"``, or ``"failed"`` (:func:`switch_branch` could not leave the old
+        branch; a start off any branch raises ``ValueError`` naming ``x0``).  The points
+        computed before the stop are kept.
     reason : str
         Readable explanation of ``status`` (also available as ``message``).
     success : bool
@@ -1084,7 +1089,14 @@ def _trace(F, x0, lam0, *, jac, method, ds, ds_min, ds_max, lam_range, max_steps
                     reason = (f"natural-parameter continuation cannot go beyond {param_name} = "
                               f"{a.y[n]:.8g}: Newton fails for every step down to ds_min = "
                               f"{ds_min:g} (last failure: {why}).")
-                    if near_fold:
+                    grew = float(np.max(np.abs(a.y[:n]))) / max(1.0, float(np.max(np.abs(x0))))
+                    if near_fold and grew > 1e3:
+                        reason += (f" The branch is nearly perpendicular to the {param_name} axis "
+                                   f"there (dlam/ds = {a.t[n]:.2g}) and max |u| grew {grew:.3g} "
+                                   f"times from the start: it runs off to infinity as "
+                                   f"{param_name} -> {a.y[n]:.8g} (or turns back at a fold; "
+                                   "method='arclength' tells which).")
+                    elif near_fold:
                         reason += (f" The branch is nearly perpendicular to the {param_name} axis "
                                    f"there (dlam/ds = {a.t[n]:.2g}): it turns back at a fold; "
                                    "use method='arclength' to follow it round.")
@@ -1502,8 +1514,8 @@ class _CycleMonitor:
         if T < self.T_lo:
             return "period_collapsed", (
                 f"the period collapsed to T = {T:.3g} s at {p} = {lam:.8g}, below period_range's "
-                f"{self.T_lo:.3g} s (the start had {self.T0:.6g} s): the branch no longer "
-                "holds a cycle of the system; the points up to there are kept.")
+                f"{self.T_lo:.3g} s (the start had {self.T0:.6g} s): the period collapses "
+                "towards 0, the cycle traversed ever faster; the points up to there are kept.")
         return None
 
     def explain(self, ys, status, reason):

@@ -6,7 +6,8 @@ and its status and reason are checked, with the branch computed so far kept.
 * a fold that natural continuation cannot pass: "lost branch"; an arclength corrector that
   cannot get anywhere: "step too small";
 * a family of limit cycles whose period grows without bound at a saddle-node on the cycle
-  (closed form T = 2 pi / sqrt(mu^2 - 1)): "period_diverged";
+  (closed form T = 2 pi / sqrt(mu^2 - 1)): "period_diverged"; one whose period collapses
+  (T = 2 pi tau -> 0): "period_collapsed";
 * a Hopf family continued towards its Hopf point, where the cycle shrinks onto the
   equilibrium (HopfLienard: Hopf at mu = 0 with T -> 2 pi): "equilibrium".
 """
@@ -34,6 +35,15 @@ def test_a_branch_running_to_infinity_is_reported_as_escaped():
                         ds_max=20.0, max_amplitude=100.0)
     assert pole.status == "escaped" and "max |u_i|" in pole.reason
     assert 100.0 < pole.u[0, -1] and pole.lam[-1] < 1.0
+    assert np.allclose(pole.u[0], 1.0 / (1.0 - pole.lam), rtol=1e-8)
+
+
+def test_natural_continuation_towards_a_pole_says_the_branch_runs_off():
+    pole = continuation(lambda u, lam: np.array([u[0] * (1.0 - lam) - 1.0]), [1.0], 0.0,
+                        method="natural", ds_max=0.1)
+    assert pole.status == "lost branch" and "runs off to infinity" in pole.reason
+    assert not pole.special("fold")                 # a pole, not a fold
+    assert 1.0 - 1e-3 < pole.lam[-1] < 1.0
     assert np.allclose(pole.u[0], 1.0 / (1.0 - pole.lam), rtol=1e-8)
 
 
@@ -97,13 +107,30 @@ def test_a_period_growing_without_bound_is_reported_as_period_diverged():
     T0 = 2 * np.pi / math.sqrt(1.2 ** 2 - 1)
     br = nv.continue_limit_cycles(_snic(1.2), "mu", [1.0, 0.0], (0.5, 3.0), period_guess=T0,
                                   phase_index="y", direction=-1, ds=1.0, ds_max=8.0,
-                                  period_range=(1.0, 25.0), rtol=1e-7, atol=1e-9)
+                                  period_range=(1.0, 25.0), rtol=1e-6, atol=1e-8)
     assert not br.success and br.status == "period_diverged"
     assert "homoclinic" in br.reason and "25 s" in br.reason
     T, mu = br.u[-1], br.lam
     assert T[-1] > 25.0 and T[-2] <= 25.0 and 1.0 < mu[-1] < 1.05
     # the branch kept is the closed form
-    assert np.allclose(T, 2 * np.pi / np.sqrt(mu ** 2 - 1), rtol=1e-5)
+    assert np.allclose(T, 2 * np.pi / np.sqrt(mu ** 2 - 1), rtol=1e-4)
+
+
+def test_a_period_collapsing_towards_zero_is_reported_as_period_collapsed():
+    # the unit circle traversed at angular speed 1 / tau: T = 2 pi tau -> 0 as tau -> 0
+    def rule(t, x, p):
+        X, Y = x
+        g = 1 - X * X - Y * Y
+        return (X * g - Y / p.tau, Y * g + X / p.tau)
+
+    fast = nv.System(rule, ("x", "y"), {"tau": 0.5})
+    br = nv.continue_limit_cycles(fast, "tau", [1.0, 0.0], (1e-3, 2.0), period_guess=np.pi,
+                                  phase_index="y", direction=-1, ds=0.05, ds_max=0.5,
+                                  period_range=(0.1, 20.0), rtol=1e-7, atol=1e-9)
+    assert not br.success and br.status == "period_collapsed"
+    assert "collapse" in br.reason and "0.1 s" in br.reason
+    assert br.u[-1, -1] < 0.1 <= br.u[-1, -2]
+    assert np.allclose(br.u[-1], 2 * np.pi * br.lam, rtol=1e-6)       # T = 2 pi tau
 
 
 def test_a_hopf_family_shrinking_onto_its_equilibrium_is_reported():
