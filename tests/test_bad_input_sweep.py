@@ -13,9 +13,17 @@ at fault is expected:
   MemoryError or a hang), and each real argument (a float default) NaN, +-inf, a string,
   a boolean and a one-element list;
 * divergent and failed computations (an escape, a non-converged Newton solve, an empty
-  sweep, a constant signal...): the result has a status and a message, ``repr`` and ``str``
-  work and a NaN scalar comes with ``success`` False; and every ``Result`` dataclass built
-  from empty fields still has a one-line ``repr``.
+  sweep, a constant signal, a continuation whose branch runs off or whose corrector
+  stagnates...): the result has a status and a message, ``repr`` and ``str`` work and a NaN
+  scalar comes with ``success`` False; and every ``Result`` dataclass built from empty
+  fields still has a one-line ``repr``;
+* the functions that take a computed input (a branch, a special point, a backbone, an
+  equilibrium to start from: ``switch_branch``, ``nnm_branch_switch``,
+  ``continue_limit_cycles``, ``continue_folds``, ``eigenvalue_path``, methods of ``Branch``
+  and ``Backbone`` ...): the inputs are computed once per module, their other arguments
+  swept as in the second family, and wrong objects passed where a computed one is expected
+  (a plain array, None, a branch of the wrong kind, a special point not on the branch, an
+  index out of range), each a ``ValueError`` naming the argument.
 
 Every case id starts with its kind -- ``non-finite``, ``out-of-range``, ``wrong-shape``,
 ``wrong-type``, ``too-large`` -- so ``pytest -k too-large`` runs one kind.  Deliberate
@@ -467,6 +475,16 @@ def _failed_results():
         "hard-resonance-no-states": lambda: nv.hard_resonance(
             "subharmonic", mu=0.02, alpha3=0.2, F=4.0).response_curve((3.0, 3.01)),
         "identify-undamped": lambda: nv.identify_damping(_T, np.cos(_T)),
+        "continuation-escaped": lambda: nv.continuation(
+            lambda u, lam: np.array([lam - u[0] ** 2]), [1.0], 1.0, ds_max=50.0,
+            max_amplitude=1e3),
+        "continuation-stagnated": lambda: nv.continuation(
+            lambda u, lam: np.array([u[0] - lam + (1e-7 * ((math.sin(u[0] * 12.9898e6) * 43758.5453)
+                                                          % 1.0 - 0.5) if lam > 0.5 else 0.0)]),
+            [0.0], 0.0, lam_range=(-1.0, 1.0), jac=lambda u, lam: np.array([[1.0, -1.0]])),
+        "continuation-lost-branch": lambda: nv.continuation(
+            lambda u, lam: np.array([u[0] ** 3 - u[0] - lam]), [-1.2], -0.5, method="natural",
+            lam_range=(-1.0, 1.0)),
     }
 
 
@@ -558,6 +576,9 @@ BRANCH_CALLS = {
                             lambda c: (0.01,), lambda c: {}, ("energy",)),
     "Backbone.frequency_at": (lambda c: c.hb.frequency_at, nv.Backbone.frequency_at,
                               lambda c: (0.01,), lambda c: {}, ("energy",)),
+    "ResponseCurve.relative_error": (lambda c: c.orbits.relative_error,
+                                     nv.ResponseCurve.relative_error,
+                                     lambda c: (c.orbits,), lambda c: {}, ()),
 }
 
 #: (label, argument, kind, the bad value as a function of the computed inputs).  Kinds:
@@ -663,6 +684,9 @@ WRONG_OBJECTS = [
     ("Backbone.index_near", "occurrence", "out-of-range", "not-reached", lambda c: 5),
     ("Backbone.index_near", "occurrence", "wrong-type", "string", lambda c: "0"),
     ("Backbone.index_near", "energy", "out-of-range", "negative", lambda c: -1.0),
+    ("ResponseCurve.relative_error", "reference", "wrong-type", "none", lambda c: None),
+    ("ResponseCurve.relative_error", "reference", "wrong-type", "array",
+     lambda c: np.ones((2, 5))),
 ]
 
 
@@ -674,7 +698,8 @@ def _branch_cases():
         n_given = {"switch_branch": 3, "nnm_branch_switch": 2, "continue_limit_cycles": 4,
                    "continue_folds": 4, "eigenvalue_path": 4, "internal_resonance_energy": 2,
                    "Branch.with_orbit_amplitudes": 1, "Backbone.motion": 1,
-                   "Backbone.index_near": 1, "Backbone.frequency_at": 1}[label]
+                   "Backbone.index_near": 1, "Backbone.frequency_at": 1,
+                   "ResponseCurve.relative_error": 1}[label]
         given = set(names[:n_given])
         for name in names:
             par = sig.parameters[name]
