@@ -801,15 +801,30 @@ def nnm_branch_switch(backbone, special_point=None, *, side=+1, h=0.05, energy_r
     d = null @ np.array([-c[1], c[0]])
     d /= np.linalg.norm(d)
     y = y_s + side * h * d
+    why = "Newton did not converge in 30 iterations"
     for _ in range(30):
-        r = np.concatenate([prob.F(y[:-1], y[-1]), [d @ (y - y_s) - side * h]])
-        if np.max(np.abs(r)) < tol:
+        with np.errstate(all="ignore"):
+            r = np.concatenate([prob.F(y[:-1], y[-1]), [d @ (y - y_s) - side * h]])
+        if not np.all(np.isfinite(r)):
+            why = "the residual is not finite (Newton diverged)"
             break
-        A = np.vstack([prob.jac(y[:-1], y[-1]), d])
-        y = y - np.linalg.solve(A, r)
-    else:
-        raise ValueError("`h` is too large or small: Newton did not converge onto the new "
-                         "branch; try another `h`.")
+        if np.max(np.abs(r)) < tol:
+            why = None
+            break
+        with np.errstate(all="ignore"):
+            A = np.vstack([prob.jac(y[:-1], y[-1]), d])
+        try:
+            step = np.linalg.solve(A, r)
+        except np.linalg.LinAlgError:
+            why = "the bordered Jacobian is singular"
+            break
+        if not np.all(np.isfinite(step)):
+            why = "the bordered Jacobian is singular"
+            break
+        y = y - step
+    if why is not None:
+        raise ValueError(f"`h` = {h:g} is too large or small: {why} onto the new branch; try "
+                         "another `h`.")
     if not lo < 10 ** y[-1] < hi:
         raise ValueError(f"`energy_range` ({lo:g}, {hi:g}) J must contain the first point "
                          f"of the new branch, E = {10 ** y[-1]:.6g} J.")
