@@ -1529,10 +1529,10 @@ class _CycleMonitor:
                 "ends the family; continue_equilibria follows the equilibrium). " + reason)
         T = np.array([z[n] for z in ys])
         lam = np.array([z[n + 1] for z in ys])
-        if T.size >= 3 and T[-1] > 3 * T.min():
-            dT = abs(T[-1] - T[-3]) / T[-1]
-            dlam = abs(lam[-1] - lam[-3]) / max(1.0, abs(lam[-1]))
-            if dT > 100 * dlam:
+        if T.size >= 2 and T[-1] > 3 * T.min() and T[-1] > T[-2]:
+            dT = (T[-1] - T[-2]) / T[-1]
+            dlam = abs(lam[-1] - lam[-2]) / max(1.0, abs(lam[-1]))
+            if dT > 10 * dlam:
                 return "period_diverged", (
                     f"the period grows without bound as {p} -> {lam[-1]:.8g} (T = {T[-1]:.6g} s, "
                     f"{T[-1] / T.min():.3g} times its least value on the branch): the cycle "
@@ -1611,8 +1611,8 @@ def continue_limit_cycles(system, param, x0, lam_range, *, period_guess, phase_i
         ``"equilibrium"`` (the corrector fails where the cycle shrinks onto an
         equilibrium, at a Hopf point: the speed on the section fell below 1/100 of the
         start's); a failure where T grows without bound (T above 3 times its least value
-        and changing 100 times faster than the parameter, relatively) is reported as
-        ``"period_diverged"`` too.  The points computed until then are kept.
+        and growing over the last step 10 times faster than the parameter, relatively) is
+        reported as ``"period_diverged"`` too.  The points computed until then are kept.
 
     Raises
     ------

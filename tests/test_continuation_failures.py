@@ -151,3 +151,25 @@ def test_a_period_range_that_excludes_the_guess_is_refused():
     with pytest.raises(ValueError, match="`period_range`"):
         nv.continue_limit_cycles(nv.VanDerPol(eps=1.0), "eps", [2.0, 0.0], (1.0, 1.2),
                                  period_guess=6.6, phase_index="v", period_range=(7.0, 20.0))
+
+
+def test_a_failed_end_of_a_cycle_branch_is_explained():
+    """When the corrector gives up (step too small) instead of crossing a limit, the last
+    points say why: closed-form points of the saddle-node-on-the-cycle family (T -> inf at
+    mu = 1) and of a Hopf family whose cycle has shrunk to 1e-4 of its start."""
+    import sys
+    monitor_cls = sys.modules["nvlib.continuation"]._CycleMonitor
+    mu = np.array([1.2, 1.05, 1.01, 1.002])
+    T = 2 * np.pi / np.sqrt(mu ** 2 - 1)
+    ys = [np.array([1.0, 0.0, T_, mu_]) for T_, mu_ in zip(T, mu)]
+    m = monitor_cls(_snic(1.2), "mu", 2, T[0], (T[0] / 100, 100 * T[0]), 1.0)
+    status, reason = m.explain(ys, "step too small", "the step fell below ds_min.")
+    assert status == "period_diverged" and "without bound" in reason and "ds_min" in reason
+    # the same points with a period that stays bounded are left as they were
+    flat = [np.array([1.0, 0.0, 10.0 + 0.1 * k, 1.2 - 0.05 * k]) for k in range(4)]
+    assert m.explain(flat, "step too small", "r") == ("step too small", "r")
+    hl = nv.HopfLienard(mu=0.2, c=-1.0)
+    m = monitor_cls(hl, "mu", 2, 6.3, (0.063, 630.0), 0.78)
+    tiny = [np.array([-1e-4, 0.0, 2 * np.pi, 1e-8])]
+    status, reason = m.explain(tiny, "step too small", "r")
+    assert status == "equilibrium" and "Hopf" in reason
