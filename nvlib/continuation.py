@@ -1589,8 +1589,8 @@ def continue_limit_cycles(system, param, x0, lam_range, *, period_guess, phase_i
         Trajectories leaving ``abs(x_i) <= max_amplitude`` make F undefined there; a branch
         whose section state leaves it stops with ``status="escaped"``.
     period_range : (float, float), optional
-        The periods (s) a cycle of the branch may have, ``0 < low < period_guess < high``;
-        default ``(period_guess / 100, 100 period_guess)`` (the rule of
+        The periods (s) a cycle of the branch may have, ``0 < low < period_guess < high``
+        (``high`` may be ``numpy.inf``: no limit); default ``(period_guess / 100, 100 period_guess)`` (the rule of
         :func:`nvlib.shoot`).  A period above ``high`` stops the branch with
         ``status="period_diverged"`` (the cycle approaches a homoclinic orbit or an
         infinite-period bifurcation: T grows without bound at a finite parameter value),
@@ -1650,8 +1650,8 @@ def continue_limit_cycles(system, param, x0, lam_range, *, period_guess, phase_i
     T0 = check_real("period_guess", period_guess, 0, low_open=True)
     if period_range is None:
         period_range = (T0 / 100, 100 * T0)
-    T_lo, T_hi = check_array("period_range", period_range, shape=(2,))
-    if not 0 < T_lo < T0 < T_hi:
+    T_lo, T_hi = check_array("period_range", period_range, shape=(2,), finite=False)
+    if not (np.isfinite(T_lo) and 0 < T_lo < T0 < T_hi):
         raise ValueError(f"`period_range` must be (low, high) in s with 0 < low < "
                          f"period_guess = {T0:g} < high, got {period_range!r}.")
     k = check_state_index("phase_index", phase_index, system.states)
