@@ -173,3 +173,16 @@ def test_a_failed_end_of_a_cycle_branch_is_explained():
     tiny = [np.array([-1e-4, 0.0, 2 * np.pi, 1e-8])]
     status, reason = m.explain(tiny, "step too small", "r")
     assert status == "equilibrium" and "Hopf" in reason
+
+
+def test_switch_branch_that_cannot_leave_the_old_branch_reports_failed():
+    # period doubling of the two-well Duffing orbit at gamma ~ 0.2656; h = 3 is far beyond
+    # the reach of the new branch's corrector
+    duff = nv.Duffing(delta=0.3, alpha=-1.0, beta=1.0, gamma=0.2, omega=1.2)
+    br = nv.continue_periodic_orbits(duff, "gamma", [1.1, 0.4], (0.2, 0.28), ds=0.02,
+                                     ds_max=0.05)
+    (pd,) = br.special("period doubling")
+    far = nv.switch_branch(duff, br, pd, h=3.0)
+    assert not far.success and far.status == "failed" and far.n_points == 0
+    assert "h = 3" in far.reason and "smaller h" in far.reason
+    assert far.problem["period_multiple"] == 2
