@@ -87,3 +87,41 @@ def test_hard_resonance_curve_on_the_grid_equals_each_frequency(kind, n):
                 assert np.allclose(x.eigenvalues, y.eigenvalues, rtol=1e-6,
                                    atol=1e-6 * np.abs(y.eigenvalues).max())
     assert n_states > 4000                        # nontrivial states on every curve
+
+
+# ---------------------------------------------------------------------------------------
+# Lecture 20 · 3.10: the chain's response curves, continued at a coarser step
+# ---------------------------------------------------------------------------------------
+def _polyline_distance(P, Q):
+    """Largest distance from the points P (n, 2) to the polyline through Q (m, 2)."""
+    a, b = Q[:-1], Q[1:]
+    d = b - a
+    length2 = np.maximum((d ** 2).sum(axis=1), 1e-300)
+    t = np.clip(((P[:, None, :] - a[None]) * d[None]).sum(axis=2) / length2[None], 0, 1)
+    nearest = a[None] + t[..., None] * d[None]
+    return float(np.sqrt(((P[:, None, :] - nearest) ** 2).sum(axis=2)).min(axis=1).max())
+
+
+@pytest.mark.parametrize("F, kc", [(0.05, 0.5), (0.1, 1.0), (0.15, 0.5), (0.15, 1.5)])
+def test_chain_curve_at_the_coarse_step_has_the_fine_ones_folds_and_shape(F, kc):
+    from nvlib.figures.m3_perturbation_methods import CHAIN_CURVE_DS_MAX
+    window = (0.4, 2.2)
+    chain = nv.ForcedMDOF.chain((1.0, 1.0), [1.0, kc], [0.02, 0.02], cubic=[0.5, 0.0],
+                                forcing=[F, 0.0], Omega=window[0])
+    coarse = nv.harmonic_balance_response(chain, window, n_harmonics=3,
+                                          ds_max=CHAIN_CURVE_DS_MAX)
+    fine = nv.harmonic_balance_response(chain, window, n_harmonics=3, ds_max=0.05)
+    assert coarse.success and fine.success
+    folds_c = sorted(sp.value for sp in coarse.special("fold"))
+    folds_f = sorted(sp.value for sp in fine.special("fold"))
+    assert len(folds_c) == len(folds_f) >= 2
+    assert np.allclose(folds_c, folds_f, atol=1e-6)
+    # the drawn curve (Omega, amplitude), scaled to the plot: within 2 % of the fine one
+    scale = np.array([window[1] - window[0], 1.15 * fine.amplitude.max()])
+    P = np.c_[fine.Omega, fine.amplitude] / scale
+    Q = np.c_[coarse.Omega, coarse.amplitude] / scale
+    assert _polyline_distance(P, Q) < 0.02
+    # the same stability wherever both curves are away from a fold
+    for W in np.linspace(0.45, 2.15, 35):
+        if min(abs(W - f) for f in folds_f) > 0.01:
+            assert list(coarse.stable_at(W)) == list(fine.stable_at(W))

@@ -1279,6 +1279,11 @@ def intrinsic_hb_figure(q=0.5, mu_max=0.3, n_table=10):
 
 #: Response curves of the lecture-20 chain, shared by the static figure and the explorer.
 _CHAIN_CURVES = {}
+#: The forcing and coupling options of lecture 20's chain explorer.
+CHAIN_FORCINGS, CHAIN_COUPLINGS = (0.05, 0.1, 0.15), (0.5, 1.0, 1.5)
+#: Largest continuation step of its response curves (0.1 gives the same folds and a curve
+#: within ~1.5 % of the plot's size, at 1.5-2 times the cost).
+CHAIN_CURVE_DS_MAX = 0.2
 
 
 def incremental_hb_figure(masses=(1.0, 1.0), damping=0.02, cubic=0.5, H_curve=3, H_ref=9):
@@ -1294,10 +1299,13 @@ def incremental_hb_figure(masses=(1.0, 1.0), damping=0.02, cubic=0.5, H_curve=3,
     Right: one period of x1 and x2 of each solution with H harmonics (colour) against
     ``H_ref`` (black dashed); the title gives the largest difference.
 
-    Each (F, kc) response is one continuation (about half a second), computed the first
-    time it is shown and kept for the session (shared by figures with the same
-    arguments); a redraw solves at most six small balance problems (a few
-    ms each) started from the curve's solutions at Omega, and nothing is integrated.
+    The nine (F, kc) responses are continued when the figure is built (about 0.2-0.35 s
+    each, kept for the session and shared by figures with the same arguments), at a
+    step of at most :data:`CHAIN_CURVE_DS_MAX`: the drawn curve stays within about 1.5 %
+    of the plot's size of a continuation at half that step, with the same folds (each
+    refined), so switching F or kc in a class redraws at once.  A redraw solves at most
+    six small balance problems (a few ms each) started from the curve's solutions at
+    Omega, and nothing is integrated.
     """
     from matplotlib.ticker import MaxNLocator
     from ..harmonic_balance import ForcedMDOF, harmonic_balance_response, solve_harmonic_balance
@@ -1323,7 +1331,8 @@ def incremental_hb_figure(masses=(1.0, 1.0), damping=0.02, cubic=0.5, H_curve=3,
         key = (float(F), float(kc))
         if key not in curves:
             curves[key] = harmonic_balance_response(chain(F, kc, window[0]), window,
-                                                    n_harmonics=H_curve, ds_max=0.1)
+                                                    n_harmonics=H_curve,
+                                                    ds_max=CHAIN_CURVE_DS_MAX)
         return curves[key]
 
     colours = ("tab:blue", "tab:red", "tab:green")
@@ -1372,13 +1381,15 @@ def incremental_hb_figure(masses=(1.0, 1.0), damping=0.02, cubic=0.5, H_curve=3,
             ax.xaxis.set_major_locator(MaxNLocator(5))
             ax.yaxis.set_major_locator(MaxNLocator(5))
 
-    curve(0.1, 1.0)                                  # the default, built with the figure
     controls = {"Omega": slider("frequency Ω", 0.72, window[0], window[1], 0.005),
                 "H": int_slider(value=1, min=1, max=9, description="harmonics H",
                                  continuous_update=False, width="260px"),
-                "forcing": dropdown(options=(0.05, 0.1, 0.15), value=0.1,
+                "forcing": dropdown(options=CHAIN_FORCINGS, value=0.1,
                                     description="forcing F"),
-                "coupling": dropdown(options=(0.5, 1.0, 1.5), value=1.0,
+                "coupling": dropdown(options=CHAIN_COUPLINGS, value=1.0,
                                      description="coupling kc")}
+    for F in CHAIN_FORCINGS:                         # every option, built with the figure
+        for kc in CHAIN_COUPLINGS:
+            curve(F, kc)
     return Figure(draw, controls, ncols=2, figsize=(9.4, 3.5),
                   name="incremental_hb_figure", lecture="Lecture 20 · 3.10")
