@@ -1051,8 +1051,13 @@ class HarmonicBalanceSolution(Result):
         :math:`\max_t \lvert u(t)\rvert` (largest sample refined by Newton on u' = 0).
     success : bool
     status : str
-        ``"converged"`` (residual below ``tol``), ``"not converged"`` (the root finder
-        stopped without reaching it) or ``"failed"`` (the residual is not finite).
+        ``"converged"`` (residual below ``tol``; the message states the period found),
+        ``"max_iter"`` (the evaluation budget ran out), ``"stagnated"`` (the root finder
+        stopped making progress above ``tol``: a non-zero local minimum of the residual),
+        ``"runaway"`` (an iterate grew past 10^4 times the scale of the guess and of its
+        first Newton correction), ``"non_finite"`` (the residual is not finite) or
+        ``"failed"`` (the root finder raised).  The statuses mean what they mean for
+        :func:`nvlib.shoot`.
     message : str
     residual_norm : float
         :math:`\max_i\lvert R_i\rvert` of the balance equations at the solution.
@@ -1064,6 +1069,10 @@ class HarmonicBalanceSolution(Result):
         Name of the forcing-frequency parameter.
     n_dof : int
         Number of degrees of freedom.
+    period_multiple : int
+        The period of the solution found, in forcing periods: :math:`\nu`, or a divisor
+        of it when the harmonics of :math:`\Omega/\nu` that make the period
+        :math:`\nu T` vanish (e.g. the harmonic solution of a subharmonic search).
     """
 
     system: object
@@ -1082,6 +1091,7 @@ class HarmonicBalanceSolution(Result):
     param: str
     _cache: dict = field(default_factory=dict, repr=False, compare=False)
     n_dof: int = 1
+    period_multiple: int = 1
 
     def __repr__(self):
         mx = np.atleast_1d(self.max_amplitude)
@@ -1240,7 +1250,7 @@ def _harmonic_amplitudes(z):
     return np.concatenate([[abs(z[0])], np.hypot(z[1::2], z[2::2])])
 
 
-def _solution(aft, Omega, z, success, status, msg, res):
+def _solution(aft, Omega, z, success, status, msg, res, tol=1e-10):
     n, H, nu = aft.n, aft.H, aft.nu
     Z = z.reshape(n, -1)
     finite = np.all(np.isfinite(z))
@@ -1252,7 +1262,7 @@ def _solution(aft, Omega, z, success, status, msg, res):
         coefficients=z if one else Z, harmonic_amplitudes=amps[0] if one else amps,
         max_amplitude=float(mx[0]) if one else mx, success=success, status=status,
         message=msg, residual_norm=res, nfev=aft.nfev, n_time=aft.N, param=aft.param,
-        n_dof=n)
+        n_dof=n, period_multiple=_period_multiple(n, nu, z, tol) if finite else nu)
 
 
 def solve_harmonic_balance(system, Omega=None, n_harmonics=5, x0=None, *, param=None,
@@ -1399,35 +1409,137 @@ def _newton(aft, Omega, z0, tol, n_iter):
     return None
 
 
+#: an iterate larger than this many times the scale of the guess and of its first Newton
+#: correction (the linear response from a zero guess) is a runaway: no solution near it
+_RUNAWAY = 1e4
+
+
+class _Stop(Exception):
+    """Raised inside the root finder's residual to end a runaway or non-finite iteration."""
+
+    def __init__(self, status, message, z):
+        super().__init__(message)
+        self.status, self.message, self.z = status, message, z
+
+
+def _runaway_scale(aft, Omega, z0):
+    """(scale, R(z0), J(z0)): scale = max(1, max abs(z0), max abs(first Newton correction
+    from z0)), the size a solution near the guess can be expected to have (from zeros, the
+    linear response)."""
+    r, X, V = aft.residual(z0, Omega)
+    J = aft.jacobian(z0, Omega, X, V)
+    big = 0.0
+    with np.errstate(all="ignore"):
+        try:
+            dz = np.linalg.solve(J, -r)
+        except np.linalg.LinAlgError:
+            try:
+                dz = np.linalg.lstsq(J, -r, rcond=None)[0]
+            except (np.linalg.LinAlgError, ValueError):
+                dz = np.zeros(1)
+    if np.all(np.isfinite(dz)):
+        big = float(np.max(np.abs(dz)))
+    return max(1.0, float(np.max(np.abs(z0))), big), r, J
+
+
+def _runaway_message(zmax, scale):
+    return (f"the iterate ran away to max |z| = {zmax:.3g}, more than {_RUNAWAY:.0e} times "
+            f"the scale {scale:.3g} of the guess and its first Newton correction: no periodic "
+            "solution near the guess (e.g. a mean force the restoring force cannot balance).")
+
+
+def _period_multiple(n, nu, z, tol):
+    """The solution's period in forcing periods: nu / g, g the greatest common divisor of
+    nu and the harmonics (of Omega/nu) whose amplitude exceeds 1e3 tol max(1, max abs(z))."""
+    from math import gcd
+    if nu == 1:
+        return 1
+    Z = np.asarray(z, float).reshape(n, -1)
+    amp = np.max(np.hypot(Z[:, 1::2], Z[:, 2::2]), axis=0)
+    thr = 1e3 * tol * max(1.0, float(np.max(np.abs(z))))
+    g = nu
+    for k in np.flatnonzero(amp > thr) + 1:
+        g = gcd(g, int(k))
+    return nu // g
+
+
 def _solve(aft, Omega, z0, tol, max_iter):
     from scipy.optimize import root
     sol = None
     msg = ""
+    stop = None
     fast = _newton(aft, Omega, z0, tol, min(8, max_iter)) if np.any(z0 != 0) else None
     if fast is not None:
         z = fast[0]
     else:
+        scale0, r0, J0 = _runaway_scale(aft, Omega, z0)
+        limit = _RUNAWAY * scale0
+        fj0 = aft.fun_and_jac(Omega)
+        first = [True]
+
+        def fj(z_):
+            zmax = float(np.max(np.abs(z_)))
+            if not zmax <= limit:
+                raise _Stop("runaway", _runaway_message(zmax, scale0), z_.copy())
+            if first[0] and np.array_equal(z_, z0):       # hybr starts where we looked
+                first[0] = False
+                r_, J_ = r0, J0
+            else:
+                r_, J_ = fj0(z_)
+            if not np.all(np.isfinite(r_)):
+                raise _Stop("non_finite", "the balance residual is not finite at an iterate "
+                            f"with max |z| = {zmax:.3g} (the nonlinear force overflows or is "
+                            "undefined there).", z_.copy())
+            return r_, J_
+
         try:
-            sol = root(aft.fun_and_jac(Omega), z0, jac=True, method="hybr",
+            sol = root(fj, z0, jac=True, method="hybr",
                        options={"xtol": 1e-13, "maxfev": max_iter * (aft.M + 1)})
             z = np.asarray(sol.x, dtype=float)
+        except _Stop as exc:
+            stop, z = exc, exc.z
         except (ValueError, np.linalg.LinAlgError, FloatingPointError) as exc:
             z = z0.copy()
             msg = f"the root finder failed: {exc}"
+    if stop is not None:
+        with np.errstate(all="ignore"):
+            r = aft.residual(z, Omega)[0]
+        res = float(np.max(np.abs(r))) if np.all(np.isfinite(r)) else np.inf
+        return _solution(aft, Omega, z, False, stop.status, stop.message, res)
     r = aft.residual(z, Omega)[0]
     res = float(np.max(np.abs(r))) if np.all(np.isfinite(r)) else np.inf
     scale = max(1.0, float(np.max(np.abs(z)))) if np.all(np.isfinite(z)) else 1.0
     if not np.isfinite(res):
-        status, success = "failed", False
+        status, success = "non_finite", False
         msg = "the balance residual is not finite (the iterate diverged)."
     elif res <= tol * scale:
         status, success = "converged", True
-        msg = f"converged, max |R| = {res:.3g}."
+        msg = f"converged, max |R| = {res:.3g}" + _period_note(aft, z, tol)
+    elif sol is None:
+        status, success = "failed", False
+        msg = f"no convergence (max |R| = {res:.3g} > tol): {msg}"
+    elif sol.status == 2:
+        status, success = "max_iter", False
+        msg = (f"no convergence in {sol.nfev} residual evaluations (max |R| = {res:.3g} > "
+               f"tol): raise `max_iter`.")
     else:
-        status, success = "not converged", False
-        why = sol.message if sol is not None else msg
-        msg = f"no convergence (max |R| = {res:.3g} > tol): {why}"
-    return _solution(aft, Omega, z, success, status, msg, res)
+        status, success = "stagnated", False
+        msg = (f"Newton (MINPACK hybr) stagnated at max |R| = {res:.3g} > tol = "
+               f"{tol * scale:.3g}: {' '.join(sol.message.split())} The residual has a "
+               "non-zero local minimum here: no periodic solution near the guess.")
+    return _solution(aft, Omega, z, success, status, msg, res, tol)
+
+
+def _period_note(aft, z, tol):
+    """The period check of a converged solution, as the end of its message."""
+    m = _period_multiple(aft.n, aft.nu, z, tol)
+    nu = aft.nu
+    if m == nu:
+        return (f"; period {nu} forcing period(s)." if nu > 1 else
+                "; period = the forcing period.")
+    return (f"; its period is {m} forcing period(s), not the {nu} sought (subharmonic={nu}): "
+            f"the harmonics of Omega/{nu} that are not multiples of {nu // m} vanish, e.g. the "
+            f"harmonic solution; start from a guess with an Omega/{nu} component.")
 
 
 @dataclass(frozen=True, repr=False)
@@ -1555,7 +1667,8 @@ class HarmonicBalanceResponse(ResponseCurve):
                            else self.max_amplitude[:, i].copy()),
             success=True, status="converged", message="point of a continued branch.",
             residual_norm=np.nan, nfev=0, n_time=self.n_time,
-            param=self.forcing_param or self.param, n_dof=self.n_dof)
+            param=self.forcing_param or self.param, n_dof=self.n_dof,
+            period_multiple=_period_multiple(self.n_dof, self.subharmonic, z, 1e-10))
 
     def _state(self, i, s, value):
         z = self._flat(i) + s * (self._flat(i + 1) - self._flat(i))
@@ -1992,7 +2105,14 @@ class IncrementalHarmonicBalance(Result):
         \mathbf R_{mc}\Delta\Omega`).
     arclength : float or None
         The arc length of the step (None for the frequency-incremental form).
-    success, status, message : convergence of the iterations.
+    success, status, message : convergence of the iterations: ``status`` is
+        ``"converged"`` (max abs(R) below ``tol``, and in the arclength form the arc
+        length met; the message states the period found), ``"max_iter"``,
+        ``"stagnated"`` (max abs(R) fell by less than 10 % in 7 iterations),
+        ``"runaway"`` (the coefficients grew past 10^4 times the start and the first
+        increment, or Omega fell below 1/100 of the previous point's: the period runs
+        away), ``"period_collapsed"`` (Omega above 100 times the previous point's),
+        ``"singular"`` (K_mc singular) or ``"non_finite"``, as for :func:`nvlib.shoot`.
     """
 
     solution: object
@@ -2154,23 +2274,45 @@ def incremental_harmonic_balance(system, Omega=None, n_harmonics=5, x0=None, *, 
     else:
         z = np.zeros(aft.M)
     its, hist = [np.append(z, W)], []
-    status, msg = "not converged", f"no convergence in {max_iter} iterations."
+    status, msg = "max_iter", f"no convergence in {max_iter} iterations."
     step = 0.0
+    scale0 = max(1.0, float(np.max(np.abs(z))))        # grows to the first increment below
     for it in range(max_iter + 1):
         K, R, Rw = _ihb_matrices(aft, z, W)
         g = (float((z - zp) @ (z - zp) + (W - Wp) ** 2 - ds**2)) if arc else 0.0
         res = float(np.max(np.abs(R))) if np.all(np.isfinite(R)) else np.inf
         hist.append((res, step, W))
         if not np.isfinite(res):
-            status, msg = "failed", "the residual is not finite (the iterates diverged)."
+            status, msg = "non_finite", "the residual is not finite (the iterates diverged)."
             break
         conv = res <= tol * max(1.0, float(np.max(np.abs(z))))
         if arc:
             conv = conv and abs(g) <= tol * ds
         if conv:
-            status, msg = "converged", f"converged in {it} iterations, max |R| = {res:.3g}."
+            status, msg = "converged", (f"converged in {it} iterations, max |R| = {res:.3g}"
+                                        + _period_note(aft, z, tol))
+            break
+        if it >= 1 and float(np.max(np.abs(z))) > _RUNAWAY * scale0:
+            status, msg = "runaway", _runaway_message(float(np.max(np.abs(z))), scale0)
+            break
+        if arc and W > 1e2 * Wp:
+            status, msg = "period_collapsed", (
+                f"the frequency ran from {Wp:.6g} to {W:.3g}: the period 2 pi nu/Omega "
+                "collapses; no solution near the predictor, use a smaller `ds`.")
+            break
+        if arc and W < 1e-2 * Wp:
+            status, msg = "runaway", (
+                f"the frequency fell from {Wp:.6g} to {W:.3g}: the period 2 pi nu/Omega runs "
+                "away; no solution near the predictor, use a smaller `ds`.")
+            break
+        if it >= 7 and res > 0.9 * hist[-8][0]:
+            status, msg = "stagnated", (
+                f"the increments stagnated: max |R| fell only from {hist[-8][0]:.3g} to "
+                f"{res:.3g} in 7 iterations (no solution near the start, or a poor one).")
             break
         if it == max_iter:
+            status, msg = "max_iter", (f"no convergence in {max_iter} iterations "
+                                       f"(max |R| = {res:.3g}).")
             break
         try:
             if arc:
@@ -2181,12 +2323,14 @@ def incremental_harmonic_balance(system, Omega=None, n_harmonics=5, x0=None, *, 
             else:
                 dz, dW = np.linalg.solve(K, -R), 0.0
         except np.linalg.LinAlgError:
-            status, msg = "failed", "singular incremental stiffness K_mc (a fold: use ds)."
+            status, msg = "singular", "singular incremental stiffness K_mc (a fold: use ds)."
             break
+        if it == 0:
+            scale0 = max(scale0, float(np.max(np.abs(dz))))
         z, W = z + dz, W + dW
         step = float(max(np.max(np.abs(dz)), abs(dW)))
         its.append(np.append(z, W))
-    sol = _solution(aft, W, z, status == "converged", status, msg, hist[-1][0])
+    sol = _solution(aft, W, z, status == "converged", status, msg, hist[-1][0], tol)
     return IncrementalHarmonicBalance(
         solution=sol, Omega=float(W), history=np.array(hist).T,
         iterates=np.array(its[:len(hist)]).T, jacobian=K, dR_dOmega=Rw,

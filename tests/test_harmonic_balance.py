@@ -179,10 +179,11 @@ def test_bad_inputs_raise_value_errors_naming_the_argument():
 def test_non_convergence_is_reported_not_raised():
     duff = nv.Duffing(delta=0.2, alpha=1.0, beta=1.0, gamma=2.0, omega=1.6)
     hb = solve_harmonic_balance(duff, n_harmonics=1)          # from zero: stalls
-    assert not hb.success and hb.status == "not converged" and "max |R|" in hb.message
+    assert not hb.success and hb.status == "stagnated" and "max |R|" in hb.message
+    assert "not making good progress" in hb.message
     hb = solve_harmonic_balance(duff, n_harmonics=3, x0=np.r_[0, 1.9, 0, 0, 0, 0, 0],
                                 max_iter=1)
-    assert not hb.success and hb.status == "not converged"
+    assert not hb.success and hb.status == "max_iter" and "max_iter" in hb.message
     hb = solve_harmonic_balance(duff, n_harmonics=3, x0=np.r_[0, 1.9, 0, 0, 0, 0, 0])
     assert hb.success
 
