@@ -68,6 +68,13 @@ class FixedPoint(Result):
         No eigenvalue on the imaginary axis.
     success : bool
         Whether the root finder converged; ``message`` says why not.
+    message : str
+    system : System
+    status : str
+        ``"converged"``, ``"stagnated"`` (the root finder stopped above the tolerance: no
+        fixed point near the guess, or a non-zero local minimum of abs(F)), ``"max_iter"``,
+        ``"runaway"`` (an iterate left 10^6 max(1, max abs(x0))) or ``"non_finite"`` (F is
+        not finite at an iterate), as for :func:`nvlib.shoot`.
     """
 
     x: np.ndarray
@@ -80,6 +87,7 @@ class FixedPoint(Result):
     success: bool
     message: str
     system: System
+    status: str = "converged"
 
     def __repr__(self):
         loc = ", ".join(f"{v:.6g}" for v in self.x)
@@ -129,8 +137,9 @@ def classify_map_multipliers(multipliers, tol=1e-9):
     return f"stable {kind}" if inside.all() else f"unstable {kind}"
 
 
-def _make_fixed_point(system, x, t, success, message):
-    J = system.jacobian(t, x)
+def _make_fixed_point(system, x, t, success, message, status="converged", J=None):
+    if J is None:
+        J = system.jacobian(t, x)
     lam, vec = np.linalg.eig(J)
     if getattr(system, "is_map", False):        # eigenvalues are multipliers
         kind = classify_map_multipliers(lam)
@@ -138,24 +147,51 @@ def _make_fixed_point(system, x, t, success, message):
         return FixedPoint(x=np.asarray(x, float), jacobian=J, eigenvalues=lam, eigenvectors=vec,
                           kind=kind, stable=bool(np.all(r < 1 - 1e-9)),
                           hyperbolic=bool(np.all(np.abs(r - 1) > 1e-9)), success=success,
-                          message=message, system=system)
+                          message=message, system=system, status=status)
     kind = classify_eigenvalues(lam)
     scale = 1e-9 * max(1.0, float(np.abs(lam).max()))
     return FixedPoint(x=np.asarray(x, float), jacobian=J, eigenvalues=lam, eigenvectors=vec,
                       kind=kind, stable=bool(np.all(lam.real < -scale)),
                       hyperbolic=bool(np.all(np.abs(lam.real) > scale)), success=success,
-                      message=message, system=system)
+                      message=message, system=system, status=status)
+
+
+#: an iterate beyond this many times max(1, max abs(x0)) is a runaway (no fixed point near)
+_RUNAWAY = 1e6
+
+
+class _Stop(Exception):
+    def __init__(self, status, message, x):
+        super().__init__(message)
+        self.status, self.message, self.x = status, message, x
 
 
 def find_fixed_point(system, x0, t=0.0, tol=1e-12):
-    """Solve F(x) = 0 from ``x0`` with :func:`scipy.optimize.root` and classify it.
+    r"""Solve F(x) = 0 from ``x0`` with :func:`scipy.optimize.root` and classify it.
 
     For a forced system the field is frozen at time ``t``. For a map (``system.is_map``,
     e.g. a :class:`~nvlib.maps.StroboscopicMap`, whose fixed points are the periodic
     orbits of the flow) the equation is g(x) - x = 0 and the eigenvalues are the
     multipliers of the Jacobian, classified by :func:`classify_map_multipliers`.
-    Non-convergence is reported on the result (``success=False`` with the solver's
-    message), not raised.
+
+    **Accepted** when the root finder converged with
+    :math:`\max_i\lvert F_i\rvert < 10^{-8}\max(1, \max_i\lvert x_i\rvert)`, or
+    whatever the root finder says (e.g. MINPACK's "not making good progress", which it
+    reports at a residual of 1e-16 when a multiplier is in the hundreds) when the residual
+    is at rounding level for the scale of F,
+
+    .. math::
+
+        \max_i\lvert F_i(x)\rvert \le 64\,\varepsilon\,\max\bigl(1,\;
+        \lVert A\rVert_{\max}\max(1, \max_i\lvert x_i\rvert)\bigr),
+
+    :math:`\varepsilon` the machine epsilon and A the Jacobian at x: a change of x by
+    one unit in the last place changes F by about that much, so no smaller residual can be
+    asked for.  Failures are reported on the result (``success=False``, ``status`` and a
+    ``message`` saying why), not raised: ``"runaway"`` when an iterate leaves
+    :math:`10^6\max(1, \max_i\lvert x_{0,i}\rvert)`, ``"non_finite"`` when F is not
+    finite at an iterate, ``"stagnated"`` or ``"max_iter"`` when the root finder stops
+    above the tolerance.
 
     Examples
     --------
@@ -170,27 +206,77 @@ def find_fixed_point(system, x0, t=0.0, tol=1e-12):
     if getattr(system, "is_map", False):
         eye = np.eye(system.n_states)
 
-        def residual_fn(x):
+        def F(x):
             return system.image(x) - x
         jac = (lambda x: system.jacobian(t, x) - eye) if system.has_jacobian else None
     else:
-        def residual_fn(x):
+        def F(x):
             return system.rhs(t, x)
         jac = (lambda x: system.jacobian(t, x)) if system.has_jacobian else None
+    limit = _RUNAWAY * max(1.0, float(np.abs(x0).max()))
+
+    def residual_fn(x):
+        xmax = float(np.abs(x).max())
+        if not xmax <= limit:
+            raise _Stop("runaway", f"no fixed point found from {x0}: the iterate ran away to "
+                        f"max |x| = {xmax:.3g}, beyond {_RUNAWAY:.0e} times the guess (no "
+                        "fixed point near it).", np.array(x, float))
+        r = np.asarray(F(x), float)
+        if not np.all(np.isfinite(r)):
+            raise _Stop("non_finite", f"no fixed point found from {x0}: F is not finite at "
+                        f"the iterate {np.asarray(x)} (the field overflows or is undefined "
+                        "there).", np.array(x, float))
+        return r
+
+    stop = None
     with np.errstate(all="ignore"):
         from scipy.optimize import root
-        sol = root(residual_fn, x0, jac=jac, tol=tol)
-    x = sol.x
-    residual = np.abs(residual_fn(x)).max() if np.all(np.isfinite(x)) else np.inf
-    ok = bool(sol.success and residual < 1e-8 * max(1.0, np.abs(x).max()))
-    msg = sol.message if ok else f"no fixed point found from {x0}: {sol.message} (|F| = {residual:.3g})"
-    if not np.all(np.isfinite(x)):
-        return FixedPoint(x=x, jacobian=np.full((system.n_states,) * 2, np.nan),
-                          eigenvalues=np.full(system.n_states, np.nan, complex),
-                          eigenvectors=np.full((system.n_states,) * 2, np.nan, complex),
-                          kind="unknown", stable=False, hyperbolic=False, success=False,
-                          message=msg, system=system)
-    return _make_fixed_point(system, x, t, ok, msg)
+        try:
+            sol = root(residual_fn, x0, jac=jac, tol=tol)
+            x = sol.x
+        except _Stop as exc:
+            stop, x = exc, exc.x
+    if stop is not None:
+        with np.errstate(all="ignore"):
+            J = system.jacobian(t, x) if np.all(np.isfinite(x)) else None
+        if J is None or not np.all(np.isfinite(J)):
+            return _unknown_fixed_point(system, x, stop.message, stop.status)
+        return _make_fixed_point(system, x, t, False, stop.message, stop.status, J)
+    with np.errstate(all="ignore"):
+        r = F(x) if np.all(np.isfinite(x)) else np.full(system.n_states, np.inf)
+    residual = float(np.abs(r).max()) if np.all(np.isfinite(r)) else np.inf
+    if not np.isfinite(residual):
+        return _unknown_fixed_point(system, x, f"no fixed point found from {x0}: F is not "
+                                    f"finite at {x}.", "non_finite")
+    with np.errstate(all="ignore"):
+        J = system.jacobian(t, x)
+    if not np.all(np.isfinite(J)):
+        return _unknown_fixed_point(system, x, f"no fixed point found from {x0}: the "
+                                    f"Jacobian is not finite at {x}.", "non_finite")
+    xs = max(1.0, float(np.abs(x).max()))
+    rounding = 64 * np.finfo(float).eps * max(1.0, float(np.abs(J).max()) * xs)
+    if sol.success and residual < 1e-8 * xs:
+        status, ok, msg = "converged", True, sol.message
+    elif residual <= rounding:
+        status, ok = "converged", True
+        msg = (f"converged: |F| = {residual:.3g} is at rounding level for the scale of F "
+               f"({rounding:.3g}); the root finder said: {' '.join(sol.message.split())}")
+    else:
+        status = "max_iter" if getattr(sol, "status", None) == 2 else "stagnated"
+        ok = False
+        msg = (f"no fixed point found from {x0}: {' '.join(sol.message.split())} "
+               f"(|F| = {residual:.3g} stays above the tolerance: no fixed point near the "
+               "guess, or a non-zero local minimum of |F|).")
+    return _make_fixed_point(system, x, t, ok, msg, status, J)
+
+
+def _unknown_fixed_point(system, x, message, status):
+    n = system.n_states
+    return FixedPoint(x=np.asarray(x, float), jacobian=np.full((n, n), np.nan),
+                      eigenvalues=np.full(n, np.nan, complex),
+                      eigenvectors=np.full((n, n), np.nan, complex), kind="unknown",
+                      stable=False, hyperbolic=False, success=False, message=message,
+                      system=system, status=status)
 
 
 def find_fixed_points(system, guesses, t=0.0, decimals=8):

@@ -683,20 +683,7 @@ def homoclinic_tangency(system, bracket=None, *, param="gamma", loop=None, steps
         x0 = _saddle_guess(loop, float(getattr(p, "delta", loop.delta)),
                            float(getattr(p, "gamma", loop.gamma)),
                            float(getattr(p, "omega", loop.omega)))
-        W = None
-        # find_fixed_point may report "no progress" at a residual of 1e-16 when the
-        # unstable multiplier is large (hundreds): retry from slightly moved guesses
-        for shift in (0.0, 1e-3, -1e-3, 1e-2):
-            try:
-                W = saddle_manifolds(P, [x0[0] + shift * abs(x0[0]), x0[1]], n_iter=n_iter,
-                                     bounds=bounds)
-                break
-            except ValueError as err:
-                if "No fixed point" not in str(err):
-                    raise
-                last = err
-        if W is None:
-            raise last
+        W = saddle_manifolds(P, x0, n_iter=n_iter, bounds=bounds)
         g = manifold_splitting(W.stable, W.unstable, loop, s).min_gap
         tried.append(float(value))
         gaps.append(g)
