@@ -60,7 +60,8 @@ class RootResult(Result):
         True when the stopping test was met; ``success`` is the same flag.
     status : str
         ``"converged"``, ``"max_iter"`` (no convergence within ``max_iter``),
-        ``"diverged"`` (NaN/inf, or the residual grew for several iterations in a row) or
+        ``"diverged"`` (NaN/inf, or the residual grew for several iterations in a row),
+        ``"stagnated"`` (the residual stuck for 8 steps while the steps do not shrink) or
         ``"zero_derivative"`` (Newton met f'(x) = 0 or a singular Jacobian).
     message : str
         Human-readable reason.
@@ -296,6 +297,27 @@ def _scalar_derivative(f, x, fx):
     return float((_safe_call(f, x + h) - _safe_call(f, x - h)) / (2 * h))
 
 
+def _cycle_period(hist, n=4):
+    """The period p <= n of a cycle the last 2p iterates repeat exactly (to 1e-12), or 0."""
+    h = np.array(hist[-2 * n - 1:], dtype=float).reshape(len(hist[-2 * n - 1:]), -1)
+    for p in range(1, n + 1):
+        if len(h) >= 2 * p + 1:
+            scale = max(1.0, float(np.abs(h[-2 * p - 1:]).max()))
+            if np.all(np.abs(h[-p - 1:] - h[-2 * p - 1:-p]) <= 1e-12 * scale):
+                return p
+    return 0
+
+
+def _stagnated(res, steps, hist, scale):
+    """Stagnation: in the last 8 steps the best residual fell by less than 10 % and the
+    steps did not shrink (the largest of the last 4 at least half the largest of the 4
+    before), and the iterates are not an exact cycle (that is reported at max_iter)."""
+    if len(steps) < 8 or _cycle_period(hist):
+        return False
+    return (min(res[-8:]) > 0.9 * min(res[:-8])
+            and max(steps[-4:]) >= 0.5 * max(steps[-8:-4]))
+
+
 def newton(f, x0, *, jac=None, tol=1e-12, max_iter=50):
     """Newton-Raphson iteration for f(x) = 0, scalar or vector.
 
@@ -325,8 +347,11 @@ def newton(f, x0, *, jac=None, tol=1e-12, max_iter=50):
     RootResult
         Divergence is reported on the result, not raised: ``status="diverged"`` for a
         NaN/inf iterate or residual, or a residual that grew in each of 6 successive
-        steps; ``"zero_derivative"`` for f'(x) = 0 or a singular Jacobian; ``"max_iter"``
-        when the iteration neither converged nor diverged (e.g. a cycle).
+        steps; ``"stagnated"`` when in the last 8 steps the best residual fell by less
+        than 10 % while the steps did not shrink (no root nearby, e.g. x^2 + 1 = 0);
+        ``"zero_derivative"`` for f'(x) = 0 or a singular Jacobian; ``"max_iter"``
+        when the iteration neither converged nor diverged (e.g. a cycle, which the
+        message names).
 
     Raises
     ------
@@ -361,7 +386,7 @@ def newton(f, x0, *, jac=None, tol=1e-12, max_iter=50):
     def residual(fx):
         return float(np.linalg.norm(fx)) if vector else abs(float(fx))
 
-    hist, res = [np.array(x, dtype=float)], []
+    hist, res, steps = [np.array(x, dtype=float)], [], []
     status, message = "max_iter", f"No convergence within {max_iter} Newton steps."
     growing = 0
     with np.errstate(all="ignore"):
@@ -417,6 +442,18 @@ def newton(f, x0, *, jac=None, tol=1e-12, max_iter=50):
             if growing >= 6:
                 status, message = "diverged", "The residual grew in 6 successive steps."
                 break
+            steps.append(step)
+            if _stagnated(res, steps, hist, scale):
+                status, message = "stagnated", (
+                    f"Stagnated: the best residual of the last 8 steps, {min(res[-8:]):.3g}, "
+                    f"is not 10 % below the best before, {min(res[:-8]):.3g}, while the steps "
+                    f"do not shrink (last {step:.3g}): no root near the iterates (e.g. "
+                    "x^2 + 1 = 0 over the reals).")
+                break
+    if status == "max_iter":
+        p = _cycle_period(hist)
+        if p:
+            message += f" The iterates cycle with period {p}."
     history = np.array(hist)
     root = history[-1].copy() if vector else float(history[-1])
     return RootResult(root=root, iterations=len(hist) - 1, history=history,
