@@ -127,7 +127,12 @@ class PeriodDoublingCascade(Result):
     multipliers : ndarray, shape (n_states, n_found)
         Its multipliers there (one of them -1 to the solver tolerance).
     success, status, message
-        False when fewer than ``n_doublings`` points were found in ``lam_range``.
+        False when fewer than ``n_doublings`` points were found in ``lam_range``:
+        ``status`` is ``"incomplete"`` (no multiplier -1 in the range) or the reason
+        Newton's method lost the orbit, as for :func:`nvlib.shoot` (``"runaway"``,
+        ``"stagnated"``, ``"singular"``, ``"non_finite"``, ``"max_iter"``, or
+        ``"period_mismatch"`` when the period-2p Newton fell back onto the period-p
+        orbit); ``message`` says where and why.
     """
 
     param: str
@@ -247,23 +252,59 @@ class _Iterate:
         return run.final_state[:, 0]
 
 
-def _newton_orbit(it, sys_, x, p, tol, max_iter=30):
-    """Newton's method on P^p(x) - x = 0; returns (x, M) or (None, None)."""
+def _newton_orbit(it, sys_, x, p, tol, max_iter=30, check_period=False):
+    """Newton's method on P^p(x) - x = 0: (x, M, None), or (None, None, (status, reason)).
+
+    Converged: the step is below tol max(1, |x|) and the closure residual below
+    10 tol max(1, |x|) max(1, |M - I|); with ``check_period`` (p even) also
+    P^(p/2)(x) != x, so that the orbit has period p and not a divisor of it.  Failures, as
+    for :func:`nvlib.shoot`: ``"non_finite"`` (the orbit escaped), ``"singular"``
+    (a multiplier +1), ``"runaway"`` (|x| beyond 100 times the start), ``"stagnated"``
+    (the residual fell by less than 10 % in 7 steps), ``"max_iter"``,
+    ``"period_mismatch"``.
+    """
     n = x.size
+    eye = np.eye(n)
+    scale0 = max(1.0, float(np.max(np.abs(x))))
+    history = []
     for _ in range(max_iter):
         y, M = it(sys_, x, p)
         if not np.all(np.isfinite(y)):
-            return None, None
+            return None, None, ("non_finite", f"the orbit from x = {np.round(x, 6).tolist()} "
+                                "escaped within the period (P^p is not finite)")
         r = y - x
+        res = float(np.max(np.abs(r)))
+        history.append(res)
+        if len(history) >= 8 and history[-1] > 0.9 * history[-8]:
+            return None, None, ("stagnated", f"Newton stagnated: the residual fell only from "
+                                f"{history[-8]:.3g} to {res:.3g} in 7 steps (no period-{p} "
+                                "orbit near the guess)")
         try:
-            dx = np.linalg.solve(M - np.eye(n), -r)
+            dx = np.linalg.solve(M - eye, -r)
         except np.linalg.LinAlgError:
-            return None, None
+            return None, None, ("singular", "M - I is singular (a multiplier +1: a fold or a "
+                                "branch point of the orbit)")
         x = x + dx
-        if np.max(np.abs(dx)) <= tol * max(1.0, np.max(np.abs(x))):
+        xs = max(1.0, float(np.max(np.abs(x))))
+        if xs > 1e2 * scale0:
+            return None, None, ("runaway", f"the iterate ran away to max |x| = {xs:.3g} (100 "
+                                f"times the start): no period-{p} orbit near the guess")
+        if np.max(np.abs(dx)) <= tol * xs:
             y, M = it(sys_, x, p)
-            return x, M
-    return None, None
+            if not np.all(np.isfinite(y)):
+                return None, None, ("non_finite", "the converged orbit escaped")
+            res = float(np.max(np.abs(y - x)))
+            bound = 10 * tol * xs * max(1.0, float(np.max(np.abs(M - eye))))
+            if not res <= bound:
+                return None, None, ("stagnated", f"the Newton step is below tol but the "
+                                    f"closure residual {res:.3g} is not (> {bound:.3g})")
+            if check_period and p % 2 == 0:
+                h = it(sys_, x, p // 2)[0]
+                if np.all(np.isfinite(h)) and np.max(np.abs(h - x)) <= 1e3 * tol * xs:
+                    return None, None, ("period_mismatch", f"Newton converged to an orbit of "
+                                        f"period {p // 2} (or a divisor), not {p}")
+            return x, M, None
+    return None, None, ("max_iter", f"no convergence in {max_iter} Newton steps")
 
 
 def period_doubling_cascade(system, param, x0, lam_range, *, n_doublings=4, steps_per_period=256,
@@ -337,12 +378,13 @@ def period_doubling_cascade(system, param, x0, lam_range, *, n_doublings=4, step
     found, states, mults = [], [], []
     lam_s, step, p = lo, (hi - lo) / n_scan, 1
     x = it.settle(it.at(lam_s), x, n_settle)
-    message = ""
+    message, fail = "", None
     for _ in progress_bar(range(n_doublings), progress, n_doublings, "period doubling"):
         s0 = it.at(lam_s)
-        xs, M = _newton_orbit(it, s0, x, p, tol)
+        xs, M, why = _newton_orbit(it, s0, x, p, tol, check_period=True)
         if xs is None:
-            message = f"no period-{p} orbit found at {param} = {lam_s:.8g}"
+            fail = why[0]
+            message = f"no period-{p} orbit found at {param} = {lam_s:.8g}: {why[1]}"
             break
         g_prev, lam_prev, x_prev = np.linalg.det(M + np.eye(M.shape[0])), lam_s, xs
         bracket = None
@@ -351,8 +393,11 @@ def period_doubling_cascade(system, param, x0, lam_range, *, n_doublings=4, step
             lam = lam + step
             if not inside(lam):
                 break
-            xn, Mn = _newton_orbit(it, it.at(lam), x_prev, p, tol)
+            xn, Mn, why = _newton_orbit(it, it.at(lam), x_prev, p, tol)
             if xn is None:
+                fail = why[0]
+                message = (f"the period-{p} orbit was lost at {param} = {lam:.8g} before a "
+                           f"multiplier -1: {why[1]}")
                 break
             gn = np.linalg.det(Mn + np.eye(Mn.shape[0]))
             if np.sign(gn) != np.sign(g_prev):
@@ -360,20 +405,30 @@ def period_doubling_cascade(system, param, x0, lam_range, *, n_doublings=4, step
                 break
             g_prev, lam_prev, x_prev = gn, lam, xn
         if bracket is None:
-            message = f"no multiplier -1 of the period-{p} orbit in {param} in {tuple(lam_range)}"
+            message = message or (f"no multiplier -1 of the period-{p} orbit in {param} in "
+                                  f"{tuple(lam_range)}")
             break
         a, b, xa = bracket
         memo = {"x": xa}
 
+        class _Lost(Exception):
+            pass
+
         def g(v):
-            xv, Mv = _newton_orbit(it, it.at(v), memo["x"], p, tol)
+            xv, Mv, why_ = _newton_orbit(it, it.at(v), memo["x"], p, tol)
             if xv is None:
-                raise RuntimeError("the orbit was lost inside the bracket")
+                raise _Lost(why_)
             memo["x"], memo["M"] = xv, Mv
             return np.linalg.det(Mv + np.eye(Mv.shape[0]))
 
-        lam_k = brentq(g, min(a, b), max(a, b), xtol=tol * max(1.0, abs(a)), rtol=1e-15)
-        g(lam_k)
+        try:
+            lam_k = brentq(g, min(a, b), max(a, b), xtol=tol * max(1.0, abs(a)), rtol=1e-15)
+            g(lam_k)
+        except _Lost as lost:
+            fail = lost.args[0][0]
+            message = (f"the period-{p} orbit was lost inside the bracket ({a:.8g}, {b:.8g}) "
+                       f"of {param}: {lost.args[0][1]}")
+            break
         found.append(lam_k)
         states.append(memo["x"].copy())
         mults.append(np.sort_complex(np.linalg.eigvals(memo["M"])))
@@ -393,7 +448,7 @@ def period_doubling_cascade(system, param, x0, lam_range, *, n_doublings=4, step
         param=param, values=np.array(found), periods=2 ** np.arange(n_found),
         states=np.array(states).T if states else np.empty((n, 0)),
         multipliers=np.array(mults).T if mults else np.empty((n, 0)),
-        success=ok, status="completed" if ok else "incomplete",
+        success=ok, status="completed" if ok else (fail or "incomplete"),
         message=f"{n_found} period-doubling points" + ("" if ok else f"; {message}"))
 
 
