@@ -2111,7 +2111,8 @@ class IncrementalHarmonicBalance(Result):
         ``"stagnated"`` (max abs(R) fell by less than 10 % in 7 iterations),
         ``"runaway"`` (the coefficients grew past 10^4 times the start and the first
         increment, or Omega fell below 1/100 of the previous point's: the period runs
-        away), ``"period_collapsed"`` (Omega above 100 times the previous point's),
+        away), ``"period_collapsed"`` (Omega above 100 times the previous point's; for
+        these two, ``solution`` is the last point evaluated with Omega in range),
         ``"singular"`` (K_mc singular) or ``"non_finite"``, as for :func:`nvlib.shoot`.
     """
 
@@ -2277,8 +2278,23 @@ def incremental_harmonic_balance(system, Omega=None, n_harmonics=5, x0=None, *, 
     status, msg = "max_iter", f"no convergence in {max_iter} iterations."
     step = 0.0
     scale0 = max(1.0, float(np.max(np.abs(z))))        # grows to the first increment below
+    K = None
+    z_ok, W_ok = (zp, Wp) if arc else (z, W)           # the last point evaluated
     for it in range(max_iter + 1):
+        if arc and not 1e-2 * Wp <= W <= 1e2 * Wp:     # Omega leaves its range: stop first
+            if W > 1e2 * Wp:
+                status, msg = "period_collapsed", (
+                    f"the frequency ran from {Wp:.6g} to {W:.3g}: the period 2 pi nu/Omega "
+                    "collapses; no solution near the predictor, use a smaller `ds`.")
+            else:
+                status, msg = "runaway", (
+                    f"the frequency fell from {Wp:.6g} to {W:.3g}: the period 2 pi nu/Omega "
+                    "runs away; no solution near the predictor, use a smaller `ds`.")
+            hist.append((np.nan, step, W))
+            z, W = z_ok, W_ok
+            break
         K, R, Rw = _ihb_matrices(aft, z, W)
+        z_ok, W_ok = z, W
         g = (float((z - zp) @ (z - zp) + (W - Wp) ** 2 - ds**2)) if arc else 0.0
         res = float(np.max(np.abs(R))) if np.all(np.isfinite(R)) else np.inf
         hist.append((res, step, W))
@@ -2295,20 +2311,11 @@ def incremental_harmonic_balance(system, Omega=None, n_harmonics=5, x0=None, *, 
         if it >= 1 and float(np.max(np.abs(z))) > _RUNAWAY * scale0:
             status, msg = "runaway", _runaway_message(float(np.max(np.abs(z))), scale0)
             break
-        if arc and W > 1e2 * Wp:
-            status, msg = "period_collapsed", (
-                f"the frequency ran from {Wp:.6g} to {W:.3g}: the period 2 pi nu/Omega "
-                "collapses; no solution near the predictor, use a smaller `ds`.")
-            break
-        if arc and W < 1e-2 * Wp:
-            status, msg = "runaway", (
-                f"the frequency fell from {Wp:.6g} to {W:.3g}: the period 2 pi nu/Omega runs "
-                "away; no solution near the predictor, use a smaller `ds`.")
-            break
         if it >= 7 and res > 0.9 * hist[-8][0]:
             status, msg = "stagnated", (
-                f"the increments stagnated: max |R| fell only from {hist[-8][0]:.3g} to "
-                f"{res:.3g} in 7 iterations (no solution near the start, or a poor one).")
+                f"the increments stagnated: max |R| went from {hist[-8][0]:.3g} to "
+                f"{res:.3g} in 7 iterations, not 10 % lower (no solution near the start, or "
+                "a poor start).")
             break
         if it == max_iter:
             status, msg = "max_iter", (f"no convergence in {max_iter} iterations "
@@ -2330,6 +2337,8 @@ def incremental_harmonic_balance(system, Omega=None, n_harmonics=5, x0=None, *, 
         z, W = z + dz, W + dW
         step = float(max(np.max(np.abs(dz)), abs(dW)))
         its.append(np.append(z, W))
+    if K is None:                                      # stopped at the predictor
+        K, _, Rw = _ihb_matrices(aft, z, W)
     sol = _solution(aft, W, z, status == "converged", status, msg, hist[-1][0], tol)
     return IncrementalHarmonicBalance(
         solution=sol, Omega=float(W), history=np.array(hist).T,

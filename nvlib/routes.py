@@ -202,21 +202,31 @@ class _Iterate:
 
     def __call__(self, sys_, x, p):
         """(P^p(x), D P^p(x)) at the parameters of ``sys_``."""
-        n = sys_.n_states
         if self.is_map:
-            rule, jac, pp = sys_.rule, sys_.jacobian_function(), sys_.p
-            M = np.eye(n)
-            x = np.array(x, dtype=float)
-            for k in range(p):
-                if jac is None:
-                    J = np.asarray(sys_.jacobian(k, x), dtype=float).reshape(n, n)
-                elif n == 1:
-                    J = jac(k, x, pp)[0][0]
-                else:
-                    J = np.array(jac(k, x, pp), dtype=float)
-                x = np.array(rule(k, x, pp), dtype=float).reshape(n)
-                M = J * M if n == 1 else J @ M
-            return x, np.atleast_2d(M)
+            with np.errstate(all="ignore"):          # an escaping orbit: inf/NaN, reported
+                return self._map_power(sys_, x, p)
+        return self._flow_power(sys_, x, p, sys_.n_states)
+
+    @staticmethod
+    def _map_power(sys_, x, p):
+        n = sys_.n_states
+        rule, jac, pp = sys_.rule, sys_.jacobian_function(), sys_.p
+        M = np.eye(n)
+        x = np.array(x, dtype=float)
+        for k in range(p):
+            if jac is None:
+                J = np.asarray(sys_.jacobian(k, x), dtype=float).reshape(n, n)
+            elif n == 1:
+                J = jac(k, x, pp)[0][0]
+            else:
+                J = np.array(jac(k, x, pp), dtype=float)
+            x = np.array(rule(k, x, pp), dtype=float).reshape(n)
+            M = J * M if n == 1 else J @ M
+            if not np.all(np.isfinite(x)):
+                break
+        return x, np.atleast_2d(M)
+
+    def _flow_power(self, sys_, x, p, n):
         T = sys_.period
         h = T / self.steps
         m = p * self.steps
@@ -241,8 +251,11 @@ class _Iterate:
         """x after n iterates (forcing periods): onto the attractor."""
         if self.is_map:
             x = np.array(x, dtype=float)
-            for k in range(n):                 # plain loop: no kernel to compile for a few
-                x = np.array(sys_.rule(k, x, sys_.p), dtype=float).reshape(x.shape)
+            with np.errstate(all="ignore"):   # an escaping orbit ends at inf/NaN, reported
+                for k in range(n):             # plain loop: no kernel to compile for a few
+                    x = np.array(sys_.rule(k, x, sys_.p), dtype=float).reshape(x.shape)
+                    if not np.all(np.isfinite(x)):
+                        break
             return x
         from .ensemble import integrate_ensemble
         T = sys_.period
@@ -252,11 +265,16 @@ class _Iterate:
         return run.final_state[:, 0]
 
 
+_EPS = float(np.finfo(float).eps)
+
+
 def _newton_orbit(it, sys_, x, p, tol, max_iter=30, check_period=False):
     """Newton's method on P^p(x) - x = 0: (x, M, None), or (None, None, (status, reason)).
 
-    Converged: the step is below tol max(1, |x|) and the closure residual below
-    10 tol max(1, |x|) max(1, |M - I|); with ``check_period`` (p even) also
+    Converged: the step is below tol max(1, |x|) and the closure residual max abs(P^p(x)
+    - x) below max(10 tol, 1e3 eps max(1, max abs(M))) max(1, |x|) (rounding of P^p
+    grows with the multipliers; measured up to 26 eps max abs(M) on 8 periods of 256 RK4
+    steps); with ``check_period`` (p even) also
     P^(p/2)(x) != x, so that the orbit has period p and not a divisor of it.  Failures, as
     for :func:`nvlib.shoot`: ``"non_finite"`` (the orbit escaped), ``"singular"``
     (a multiplier +1), ``"runaway"`` (|x| beyond 100 times the start), ``"stagnated"``
@@ -276,9 +294,9 @@ def _newton_orbit(it, sys_, x, p, tol, max_iter=30, check_period=False):
         res = float(np.max(np.abs(r)))
         history.append(res)
         if len(history) >= 8 and history[-1] > 0.9 * history[-8]:
-            return None, None, ("stagnated", f"Newton stagnated: the residual fell only from "
-                                f"{history[-8]:.3g} to {res:.3g} in 7 steps (no period-{p} "
-                                "orbit near the guess)")
+            return None, None, ("stagnated", f"Newton stagnated: the residual went from "
+                                f"{history[-8]:.3g} to {res:.3g} in 7 steps, not 10 % lower "
+                                f"(no period-{p} orbit near the guess)")
         try:
             dx = np.linalg.solve(M - eye, -r)
         except np.linalg.LinAlgError:
@@ -294,7 +312,7 @@ def _newton_orbit(it, sys_, x, p, tol, max_iter=30, check_period=False):
             if not np.all(np.isfinite(y)):
                 return None, None, ("non_finite", "the converged orbit escaped")
             res = float(np.max(np.abs(y - x)))
-            bound = 10 * tol * xs * max(1.0, float(np.max(np.abs(M - eye))))
+            bound = max(10 * tol, 1e3 * _EPS * max(1.0, float(np.max(np.abs(M))))) * xs
             if not res <= bound:
                 return None, None, ("stagnated", f"the Newton step is below tol but the "
                                     f"closure residual {res:.3g} is not (> {bound:.3g})")
@@ -439,6 +457,12 @@ def period_doubling_cascade(system, param, x0, lam_range, *, n_doublings=4, step
         v = np.real(V[:, np.argmin(np.abs(w + 1))])
         x = it.settle(it.at(lam_s), memo["x"] + 1e-3 * v * max(1.0, np.abs(memo["x"]).max()),
                       n_settle * 2 * p)
+        if len(found) < n_doublings and not np.all(np.isfinite(x)):
+            fail = "escaped"
+            message = (f"the orbit escaped while settling past {param} = {lam_k:.8g} (at "
+                       f"{lam_s:.8g}): no stable period-{2 * p} orbit born there (a "
+                       "subcritical doubling?)")
+            break
         p *= 2
         step = gap / 10 if len(found) >= 2 else step / 4
     n_found = len(found)
