@@ -1574,7 +1574,8 @@ class HarmonicBalanceResponse(ResponseCurve):
         turns back) and branch points of the balance equations, in branch order; ``u``
         holds the (flat) coefficients, ``amplitude`` max abs(x_dof(t)).
     n_harmonics, subharmonic, param : as passed
-    success, status, message : from :func:`nvlib.continuation.continuation`
+    success, status, message : from :func:`nvlib.continuation.continuation`, or (an
+        empty curve) the status and reason of the failed balance at the start point
     n_dof : int
     dof : int
         The DOF whose amplitude is ``amplitude`` (0-based).
@@ -1925,7 +1926,7 @@ def harmonic_balance_response(system, Omega_range, n_harmonics=5, x0=None, *, pa
     if not start.success:
         return _empty_response(system, H, nu, param, N, aft.n,
                                f"no balance solution at the start {param} = {Omega0:g}: "
-                               f"{start.message}")
+                               f"{start.message}", start.status)
 
     def F(z, lam):
         return aft.residual(z, lam)[0]
@@ -2017,7 +2018,8 @@ def harmonic_balance_branch(system, param, lam_range, x0=None, *, Omega=None, n_
     start = _solve(a0, W, _coefficient_vector(x0, H, nu, n=a0.n), tol, 200)
     if not start.success:
         return _empty_response(system, H, nu, param, N, a0.n,
-                               f"no balance solution at {param} = {lam0:g}: {start.message}")
+                               f"no balance solution at {param} = {lam0:g}: {start.message}",
+                               start.status)
     analytic = isinstance(system, ForcedMDOF) and param == "amplitude"
 
     def F(z, lam):
@@ -2039,7 +2041,7 @@ def harmonic_balance_branch(system, param, lam_range, x0=None, *, Omega=None, n_
                      Omega_fixed=W, forcing_param=fp)
 
 
-def _empty_response(system, H, nu, param, N, n, message):
+def _empty_response(system, H, nu, param, N, n, message, status="failed"):
     e = np.zeros(0)
     one = n == 1
     return HarmonicBalanceResponse(
@@ -2047,7 +2049,7 @@ def _empty_response(system, H, nu, param, N, n, message):
         harmonic_amplitudes=np.zeros((H + 1, 0) if one else (n, H + 1, 0)),
         max_amplitude=e if one else np.zeros((n, 0)), stable=np.zeros(0, bool),
         multipliers=np.zeros((2 * n, 0), complex), special_points=[], n_harmonics=H,
-        subharmonic=nu, param=param, success=False, status="failed", message=message,
+        subharmonic=nu, param=param, success=False, status=status, message=message,
         system=system, n_time=N, n_dof=n, exponents=np.zeros((2 * n, 0), complex))
 
 

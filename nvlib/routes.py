@@ -102,7 +102,7 @@ def feigenbaum_delta(values):
     --------
     >>> import numpy as np
     >>> round(feigenbaum_delta([3.0, 1 + np.sqrt(6), 3.5440903596]), 4)
-    4.7515
+    4.7514
     """
     return float(feigenbaum_ratios(values)[-1])
 
@@ -373,7 +373,7 @@ def period_doubling_cascade(system, param, x0, lam_range, *, n_doublings=4, step
     >>> import nvlib as nv
     >>> pd = nv.period_doubling_cascade(nv.LogisticMap(r=2.8), "r", [0.5], (2.8, 3.57),
     ...                                 n_doublings=2)
-    >>> [round(v, 10) for v in pd.values]
+    >>> [round(float(v), 10) for v in pd.values]
     [3.0, 3.4494897428]
     """
     from scipy.optimize import brentq

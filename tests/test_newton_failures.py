@@ -233,3 +233,9 @@ def test_cascade_reports_a_subcritical_doubling():
         pd = nv.period_doubling_cascade(sub, "mu", [0.01], (-0.5, 0.5), n_doublings=2)
     assert not pd.success and pd.status == "escaped" and "subcritical" in pd.message
     assert pd.values.size == 1 and abs(pd.values[0]) < 1e-9
+
+
+def test_hb_response_without_a_start_reports_the_start_failure():
+    curve = nv.harmonic_balance_response(ARCTAN, (1.5, 2.5), n_harmonics=3, Omega0=2.0)
+    assert not curve.success and curve.status == "runaway" and curve.n_points == 0
+    assert "no balance solution at the start" in curve.message and "ran away" in curve.message
