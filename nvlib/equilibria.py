@@ -91,7 +91,8 @@ class FixedPoint(Result):
 
     def __repr__(self):
         loc = ", ".join(f"{v:.6g}" for v in self.x)
-        return f"FixedPoint(x=[{loc}], kind={self.kind!r})"
+        tail = "" if self.success else f", status={self.status!r}"
+        return f"FixedPoint(x=[{loc}], kind={self.kind!r}{tail})"
 
     def plot(self, ax=None, span=1.0, density=1.0, eigen_directions=True):
         """Local phase portrait (planar systems): streamlines, the point, eigen-directions.

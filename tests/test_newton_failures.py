@@ -239,3 +239,9 @@ def test_hb_response_without_a_start_reports_the_start_failure():
     curve = nv.harmonic_balance_response(ARCTAN, (1.5, 2.5), n_harmonics=3, Omega0=2.0)
     assert not curve.success and curve.status == "runaway" and curve.n_points == 0
     assert "no balance solution at the start" in curve.message and "ran away" in curve.message
+
+
+def test_failed_fixed_point_repr_names_the_status():
+    fp = nv.find_fixed_point(flow(lambda a: a**2 + 1.0), [0.5, 0.0])
+    assert "status='stagnated'" in repr(fp)
+    assert "status" not in repr(nv.find_fixed_point(flow(lambda a: a - 1.0), [0.5, 0.0]))
