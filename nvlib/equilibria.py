@@ -265,9 +265,11 @@ def find_fixed_point(system, x0, t=0.0, tol=1e-12):
     else:
         status = "max_iter" if getattr(sol, "status", None) == 2 else "stagnated"
         ok = False
-        msg = (f"no fixed point found from {x0}: {' '.join(sol.message.split())} "
-               f"(|F| = {residual:.3g} stays above the tolerance: no fixed point near the "
-               "guess, or a non-zero local minimum of |F|).")
+        said = (" ".join(sol.message.split()) if not sol.success else
+                "the root finder's step test passed, the residual test did not.")
+        msg = (f"no fixed point found from {x0}: {said} (|F| = {residual:.3g} stays above "
+               "the tolerance: no fixed point near the guess, or a non-zero local minimum "
+               "of |F|).")
     return _make_fixed_point(system, x, t, ok, msg, status, J)
 
 

@@ -1102,7 +1102,8 @@ class HarmonicBalanceSolution(Result):
 
     @property
     def period(self):
-        """Period of the solution in s, :math:`\\nu\\,2\\pi/\\Omega`."""
+        """Period of the solution in s, :math:`\\nu\\,2\\pi/\\Omega` (the period sought; the
+        solution's own period is ``period_multiple`` forcing periods, see the message)."""
         return self.subharmonic * 2 * np.pi / self.Omega
 
     def _Z(self):
@@ -1524,9 +1525,11 @@ def _solve(aft, Omega, z0, tol, max_iter):
                f"tol): raise `max_iter`.")
     else:
         status, success = "stagnated", False
+        said = (" ".join(sol.message.split()) if sol.status != 1 else
+                "its step test passed, the residual test did not.")
         msg = (f"Newton (MINPACK hybr) stagnated at max |R| = {res:.3g} > tol = "
-               f"{tol * scale:.3g}: {' '.join(sol.message.split())} The residual has a "
-               "non-zero local minimum here: no periodic solution near the guess.")
+               f"{tol * scale:.3g}: {said} The residual has a non-zero local minimum "
+               "here: no periodic solution near the guess.")
     return _solution(aft, Omega, z, success, status, msg, res, tol)
 
 

@@ -29,7 +29,8 @@ QUADRATIC = forced(lambda t, x, v, p: -p.delta * v - x**2 + p.gamma * np.cos(p.o
                    delta=0.1, gamma=1.0, omega=1.0)
 # x'' + 0.1 x' + arctan x = 2 + 0.5 cos 2t: the mean of arctan x would have to be 2 > pi/2;
 # Newton pushes the mean c0 to infinity (arctan' -> 0).
-ARCTAN = forced(lambda t, x, v, p: -p.delta * v - np.arctan(x) + p.F0 + p.gamma * np.cos(p.omega * t),
+ARCTAN = forced(lambda t, x, v, p: (-p.delta * v - np.arctan(x) + p.F0
+                                    + p.gamma * np.cos(p.omega * t)),
                 delta=0.1, F0=2.0, gamma=0.5, omega=2.0)
 
 
@@ -73,7 +74,8 @@ def test_ihb_without_a_solution_stagnates_and_zero_start_is_singular():
 
 def test_hb_non_finite_force_is_reported():
     # x'' + 0.1 x' + x + 10 log(1 + x) = 30 cos t: the first Newton step swings x below -1
-    lg = forced(lambda t, x, v, p: -p.delta * v - x - 10 * np.log(1 + x) + p.gamma * np.cos(p.omega * t),
+    lg = forced(lambda t, x, v, p: (-p.delta * v - x - 10 * np.log(1 + x)
+                                    + p.gamma * np.cos(p.omega * t)),
                 delta=0.1, gamma=30.0, omega=1.0)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
