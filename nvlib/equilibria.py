@@ -5,6 +5,7 @@ dx' = A dx with A the Jacobian at x0, and the eigenvalues of A classify the poin
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -159,6 +160,8 @@ def _make_fixed_point(system, x, t, success, message, status="converged", J=None
 
 #: an iterate beyond this many times max(1, max abs(x0)) is a runaway (no fixed point near)
 _RUNAWAY = 1e6
+#: a residual below this times max(1, max abs(A) max(1, max abs(x))) is rounding level
+_ROUNDING = 64 * float(np.finfo(float).eps)
 
 
 class _Stop(Exception):
@@ -216,14 +219,14 @@ def find_fixed_point(system, x0, t=0.0, tol=1e-12):
         jac = (lambda x: system.jacobian(t, x)) if system.has_jacobian else None
     limit = _RUNAWAY * max(1.0, float(np.abs(x0).max()))
 
-    def residual_fn(x):
+    def residual_fn(x):                      # cheap checks: called at every iterate
         xmax = float(np.abs(x).max())
         if not xmax <= limit:
             raise _Stop("runaway", f"no fixed point found from {x0}: the iterate ran away to "
                         f"max |x| = {xmax:.3g}, beyond {_RUNAWAY:.0e} times the guess (no "
                         "fixed point near it).", np.array(x, float))
         r = np.asarray(F(x), float)
-        if not np.all(np.isfinite(r)):
+        if not math.isfinite(r.sum()):            # NaN or inf anywhere (one reduction)
             raise _Stop("non_finite", f"no fixed point found from {x0}: F is not finite at "
                         f"the iterate {np.asarray(x)} (the field overflows or is undefined "
                         "there).", np.array(x, float))
@@ -243,22 +246,17 @@ def find_fixed_point(system, x0, t=0.0, tol=1e-12):
         if J is None or not np.all(np.isfinite(J)):
             return _unknown_fixed_point(system, x, stop.message, stop.status)
         return _make_fixed_point(system, x, t, False, stop.message, stop.status, J)
-    with np.errstate(all="ignore"):
-        r = F(x) if np.all(np.isfinite(x)) else np.full(system.n_states, np.inf)
-    residual = float(np.abs(r).max()) if np.all(np.isfinite(r)) else np.inf
-    if not np.isfinite(residual):
-        return _unknown_fixed_point(system, x, f"no fixed point found from {x0}: F is not "
-                                    f"finite at {x}.", "non_finite")
-    with np.errstate(all="ignore"):
+    with np.errstate(all="ignore"):                  # x was evaluated: finite
+        r = np.asarray(F(x), float)
         J = system.jacobian(t, x)
-    if not np.all(np.isfinite(J)):
-        return _unknown_fixed_point(system, x, f"no fixed point found from {x0}: the "
+    residual = float(np.abs(r).max())
+    if not (math.isfinite(residual) and math.isfinite(float(np.abs(J).sum()))):
+        return _unknown_fixed_point(system, x, f"no fixed point found from {x0}: F or its "
                                     f"Jacobian is not finite at {x}.", "non_finite")
     xs = max(1.0, float(np.abs(x).max()))
-    rounding = 64 * np.finfo(float).eps * max(1.0, float(np.abs(J).max()) * xs)
     if sol.success and residual < 1e-8 * xs:
         status, ok, msg = "converged", True, sol.message
-    elif residual <= rounding:
+    elif residual <= (rounding := _ROUNDING * max(1.0, float(np.abs(J).max()) * xs)):
         status, ok = "converged", True
         msg = (f"converged: |F| = {residual:.3g} is at rounding level for the scale of F "
                f"({rounding:.3g}); the root finder said: {' '.join(sol.message.split())}")

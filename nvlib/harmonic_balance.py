@@ -1478,8 +1478,8 @@ def _solve(aft, Omega, z0, tol, max_iter):
         fj0 = aft.fun_and_jac(Omega)
         first = [True]
 
-        def fj(z_):
-            zmax = float(np.max(np.abs(z_)))
+        def fj(z_):                                   # cheap checks: every iterate
+            zmax = float(np.abs(z_).max())
             if not zmax <= limit:
                 raise _Stop("runaway", _runaway_message(zmax, scale0), z_.copy())
             if first[0] and np.array_equal(z_, z0):       # hybr starts where we looked
@@ -1487,7 +1487,7 @@ def _solve(aft, Omega, z0, tol, max_iter):
                 r_, J_ = r0, J0
             else:
                 r_, J_ = fj0(z_)
-            if not np.all(np.isfinite(r_)):
+            if not np.isfinite(r_).all():
                 raise _Stop("non_finite", "the balance residual is not finite at an iterate "
                             f"with max |z| = {zmax:.3g} (the nonlinear force overflows or is "
                             "undefined there).", z_.copy())

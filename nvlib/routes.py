@@ -222,8 +222,6 @@ class _Iterate:
                 J = np.array(jac(k, x, pp), dtype=float)
             x = np.array(rule(k, x, pp), dtype=float).reshape(n)
             M = J * M if n == 1 else J @ M
-            if not np.all(np.isfinite(x)):
-                break
         return x, np.atleast_2d(M)
 
     def _flow_power(self, sys_, x, p, n):
@@ -254,8 +252,6 @@ class _Iterate:
             with np.errstate(all="ignore"):   # an escaping orbit ends at inf/NaN, reported
                 for k in range(n):             # plain loop: no kernel to compile for a few
                     x = np.array(sys_.rule(k, x, sys_.p), dtype=float).reshape(x.shape)
-                    if not np.all(np.isfinite(x)):
-                        break
             return x
         from .ensemble import integrate_ensemble
         T = sys_.period
