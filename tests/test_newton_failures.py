@@ -247,3 +247,15 @@ def test_failed_fixed_point_repr_names_the_status():
     fp = nv.find_fixed_point(flow(lambda a: a**2 + 1.0), [0.5, 0.0])
     assert "status='stagnated'" in repr(fp)
     assert "status" not in repr(nv.find_fixed_point(flow(lambda a: a - 1.0), [0.5, 0.0]))
+
+
+def test_homoclinic_tangency_needs_no_retry_at_a_rounding_level_saddle():
+    """gamma_lo is the saddle of test_fixed_point_at_rounding_level_is_accepted: before the
+    rounding-level acceptance, homoclinic_tangency had to retry from shifted guesses there."""
+    delta = 0.1
+    gc = nv.two_well_melnikov_threshold(delta, 1.0)
+    g_lo = float(np.linspace(0.3 * gc, 1.5 * gc, 25)[8])
+    d = nv.Duffing(delta=delta, alpha=-1.0, beta=1.0, gamma=0.0, omega=1.0)
+    r = nv.homoclinic_tangency(d, (g_lo, 1.3 * gc))
+    assert r.success and r.values[0] == g_lo
+    assert abs(r.relative_difference) < delta / 4          # gamma_t = gamma_c (1 + O(delta))
