@@ -202,9 +202,8 @@ class _Iterate:
 
     def __call__(self, sys_, x, p):
         """(P^p(x), D P^p(x)) at the parameters of ``sys_``."""
-        if self.is_map:
-            with np.errstate(all="ignore"):          # an escaping orbit: inf/NaN, reported
-                return self._map_power(sys_, x, p)
+        if self.is_map:                # an escaping orbit gives inf/NaN: callers hold errstate
+            return self._map_power(sys_, x, p)
         return self._flow_power(sys_, x, p, sys_.n_states)
 
     @staticmethod
@@ -277,19 +276,24 @@ def _newton_orbit(it, sys_, x, p, tol, max_iter=30, check_period=False):
     (the residual fell by less than 10 % in 7 steps), ``"max_iter"``,
     ``"period_mismatch"``.
     """
+    with np.errstate(all="ignore"):        # an escaping map orbit: inf/NaN, reported
+        return _newton_orbit_steps(it, sys_, x, p, tol, max_iter, check_period)
+
+
+def _newton_orbit_steps(it, sys_, x, p, tol, max_iter, check_period):
     n = x.size
     eye = np.eye(n)
-    scale0 = max(1.0, float(np.max(np.abs(x))))
+    scale0 = max(1.0, float(np.abs(x).max()))
     history = []
     for _ in range(max_iter):
         y, M = it(sys_, x, p)
-        if not np.all(np.isfinite(y)):
+        r = y - x
+        res = float(np.abs(r).max())                 # NaN/inf when the orbit escaped
+        if not math.isfinite(res):
             return None, None, ("non_finite", f"the orbit from x = {np.round(x, 6).tolist()} "
                                 "escaped within the period (P^p is not finite)")
-        r = y - x
-        res = float(np.max(np.abs(r)))
         history.append(res)
-        if len(history) >= 8 and history[-1] > 0.9 * history[-8]:
+        if len(history) >= 8 and res > 0.9 * history[-8]:
             return None, None, ("stagnated", f"Newton stagnated: the residual went from "
                                 f"{history[-8]:.3g} to {res:.3g} in 7 steps, not 10 % lower "
                                 f"(no period-{p} orbit near the guess)")
@@ -299,22 +303,22 @@ def _newton_orbit(it, sys_, x, p, tol, max_iter=30, check_period=False):
             return None, None, ("singular", "M - I is singular (a multiplier +1: a fold or a "
                                 "branch point of the orbit)")
         x = x + dx
-        xs = max(1.0, float(np.max(np.abs(x))))
+        xs = max(1.0, float(np.abs(x).max()))
         if xs > 1e2 * scale0:
             return None, None, ("runaway", f"the iterate ran away to max |x| = {xs:.3g} (100 "
                                 f"times the start): no period-{p} orbit near the guess")
-        if np.max(np.abs(dx)) <= tol * xs:
+        if float(np.abs(dx).max()) <= tol * xs:
             y, M = it(sys_, x, p)
-            if not np.all(np.isfinite(y)):
+            res = float(np.abs(y - x).max())
+            if not math.isfinite(res):
                 return None, None, ("non_finite", "the converged orbit escaped")
-            res = float(np.max(np.abs(y - x)))
-            bound = max(10 * tol, 1e3 * _EPS * max(1.0, float(np.max(np.abs(M))))) * xs
+            bound = max(10 * tol, 1e3 * _EPS * max(1.0, float(np.abs(M).max()))) * xs
             if not res <= bound:
                 return None, None, ("stagnated", f"the Newton step is below tol but the "
                                     f"closure residual {res:.3g} is not (> {bound:.3g})")
             if check_period and p % 2 == 0:
-                h = it(sys_, x, p // 2)[0]
-                if np.all(np.isfinite(h)) and np.max(np.abs(h - x)) <= 1e3 * tol * xs:
+                gap = float(np.abs(it(sys_, x, p // 2)[0] - x).max())
+                if gap <= 1e3 * tol * xs:
                     return None, None, ("period_mismatch", f"Newton converged to an orbit of "
                                         f"period {p // 2} (or a divisor), not {p}")
             return x, M, None
