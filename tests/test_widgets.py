@@ -180,6 +180,25 @@ def test_redraw_has_the_pixels_of_a_full_draw(name):
         assert n < 20, f"{where}: {n} pixels differ"
 
 
+@pytest.mark.parametrize("name", ["frf", "lindstedt_poincare", "averaging", "bifurcation",
+                                  "trace_determinant", "duffing_fold", "hopf_normal_form"])
+def test_fixed_title_position_is_where_matplotlib_would_put_it(name, monkeypatch):
+    """Figures fix their titles' y (skipping matplotlib's re-measurement of every tick label
+    at each draw); with the x ticks at the bottom the pixels are those of the automatic
+    placement."""
+    import numpy as np
+
+    from nvlib import widgets
+    from nvlib.figures import core
+    fixed = EXPLORERS[name](widgets)
+    fixed.update()
+    monkeypatch.setattr(core, "_fixed_title_position", lambda ax: ax.set_title(""))
+    auto = EXPLORERS[name](widgets)
+    auto.update()
+    assert any(ax.get_title() for ax in np.atleast_1d(auto.axes))
+    assert (_full_draw(fixed) == _full_draw(auto)).all()
+
+
 def test_redraw_reuses_the_frame_only_while_it_is_the_same():
     import numpy as np
 

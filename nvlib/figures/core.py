@@ -212,10 +212,21 @@ def reset_axes(ax):
         artist.remove()
     if ax.get_legend() is not None:
         ax.get_legend().remove()
-    ax.set_title("")
+    _fixed_title_position(ax)
     ax.set_prop_cycle(None)
     ax.set_autoscale_on(True)
     ax.relim()
+
+
+def _fixed_title_position(ax):
+    """Titles of ``ax`` at the top of the axes (plus matplotlib's title pad), fixed.
+
+    Left to itself matplotlib re-measures every tick label of the axes at each draw to
+    lift a title above ticks or labels on top (about a fifth of a redraw); the course's
+    figures keep their x ticks at the bottom, where the two positions agree to the pixel
+    (tested), so the measurement is turned off by giving the title its y explicitly.
+    """
+    ax.set_title("", y=1.0)
 
 
 def plain_log_formatter():
@@ -304,6 +315,8 @@ class Figure:
         fig.subplots_adjust(left=0.11, right=0.98, bottom=0.15, top=0.9, wspace=0.3)
         FigureCanvasAgg(fig)
         axes = fig.subplots(self.nrows, self.ncols, squeeze=False)
+        for ax in axes.flat:
+            _fixed_title_position(ax)
         return fig, (axes[0, 0] if axes.size == 1 else axes.ravel())
 
     def render(self, **values):
