@@ -1047,33 +1047,34 @@ def _poincare(eq, items, Omega, x0):
                             offset=0.0), ""
 
 
+#: The largest exponent's run, in forcing periods T: a transient from the end of the Poincaré
+#: section (already on the attractor; the tangent vector aligns within a few periods), the
+#: averaging time and the RK4 steps per period.  The finite-time scatter of a chaotic λ₁
+#: falls as 1/sqrt(averaging): over 200 T about 0.01 (two-well Duffing), half that of 60 T.
+LYAPUNOV_RUN = dict(transient=5, average=200, steps_per_period=64)
+
+
 @functools.lru_cache(maxsize=32)
 def _lyapunov(eq, items, Omega, x0):
     from .chaos import lyapunov_spectrum
     sys = _at_frequency(eq, dict(items), Omega)
     T = 2 * np.pi / Omega if sys.period is not None else 2 * np.pi
-    # one trajectory with one tangent vector: the plain-Python kernel (about 0.4 s) beats a
-    # numba compilation of the tangent kernel for each new equation (about 3.5 s)
-    with _numba_disabled():
-        spec = lyapunov_spectrum(sys, list(x0), 60 * T, dt=T / 64, t_transient=40 * T,
-                                 n_exponents=1)
+    start, t_transient = list(x0), 40 * T
+    # the section's last point is on the attractor (at t = 0 mod T for a forced equation)
+    try:
+        sec = _poincare(eq, items, Omega, x0)[0]
+        last = np.asarray(sec.x, dtype=float).reshape(2, -1)[:, -1]
+        if np.all(np.isfinite(last)):
+            start, t_transient = [float(c) for c in last], LYAPUNOV_RUN["transient"] * T
+    except Exception:                     # noqa: BLE001 - no section: the long transient
+        pass
+    # the tangent kernel is compiled by numba once per equation and machine (the on-disk
+    # kernel cache of nvlib._fast: ~1.5 s the first time, ~10 ms to load afterwards); a
+    # redraw then costs a few ms
+    spec = lyapunov_spectrum(sys, start, LYAPUNOV_RUN["average"] * T,
+                             dt=T / LYAPUNOV_RUN["steps_per_period"],
+                             t_transient=t_transient, n_exponents=1)
     return spec, ""
-
-
-class _numba_disabled:
-    """Set nvlib's documented NVLIB_DISABLE_NUMBA for the duration of a block."""
-
-    def __enter__(self):
-        import os
-        self.old = os.environ.get("NVLIB_DISABLE_NUMBA")
-        os.environ["NVLIB_DISABLE_NUMBA"] = "1"
-
-    def __exit__(self, *exc):
-        import os
-        if self.old is None:
-            os.environ.pop("NVLIB_DISABLE_NUMBA", None)
-        else:
-            os.environ["NVLIB_DISABLE_NUMBA"] = self.old
 
 
 @functools.lru_cache(maxsize=32)
@@ -1165,6 +1166,10 @@ def analyze(equation, params=None, *, Omega_range=None, Omega=None, amplitude=No
     jobs = [("equilibria", lambda: _equilibria(eq, items, amplitude))]
     if cl.forced:
         ci = _curve_items(eq, items)
+        # the unforced system's fixed points do not depend on the forcing frequency (kept
+        # symbolic by numeric_acceleration): one key for every value, a slider move reuses it
+        ei = tuple(sorted(_with_forcing(eq, ci, Omega_range).items()))
+        jobs[0] = ("equilibria", lambda: _equilibria(eq, ei, amplitude))
         jobs += [("multiple scales", lambda: _perturbation(eq, ci, Omega_range, amplitude)),
                  ("harmonic balance", lambda: _hb(eq, ci, Omega_range, n_harmonics)),
                  # from the high end too: a softening oscillator's resonant branch is

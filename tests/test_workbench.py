@@ -205,3 +205,42 @@ def test_workbench_widget_typesets_the_equation_and_shows_parser_errors():
     box.value = "x'' + = 0"
     assert shown.value.startswith("<pre>`text`:") and "column 7" in shown.value
     assert body.children == ()
+
+
+def _lyapunov_against_reference(text, params, W, n_periods):
+    """(λ₁ of the workbench, full reference spectrum) at forcing frequency W: the reference
+    is nv.lyapunov_spectrum over ``n_periods`` T at dt = T/128 from another point of the
+    same attractor (the 100th of the workbench's Poincaré section)."""
+    eq = wb.parse_equation(text)
+    r = wb.analyze(eq, dict(params, W=W))
+    assert r["lyapunov"].applies and r["poincare"].applies
+    lam = r["lyapunov"].result.exponents[0]
+    start = np.asarray(r["poincare"].result.x).reshape(2, -1)[:, 100]
+    T = 2 * np.pi / W
+    sys = eq.system(dict(params, W=W))
+    ref = nv.lyapunov_spectrum(sys, list(start), n_periods * T, dt=T / 128)
+    assert ref.success
+    return lam, ref.exponents
+
+
+@pytest.mark.parametrize("W", [0.25, 0.6, 1.0, 1.6, 2.0])
+def test_lyapunov_of_a_periodic_forced_duffing(W):
+    # the explorer's default equation over its slider range: a periodic attractor, where
+    # λ₁ + λ₂ = -δ exactly (the divergence of the flow), so -δ/2 <= λ₁ < 0
+    delta = 0.1
+    lam, ref = _lyapunov_against_reference(
+        "x'' + 0.1 x' + x + 0.5 x^3 = 0.3 cos(W t)", {}, W, 400)
+    assert ref.sum() == pytest.approx(-delta, abs=1e-4)
+    assert -delta / 2 - 2e-3 <= lam < 0 and ref[0] < 0
+    assert lam == pytest.approx(ref[0], abs=3e-3)
+
+
+@pytest.mark.parametrize("gamma", [0.3, 0.4])
+def test_lyapunov_of_the_chaotic_two_well_duffing(gamma):
+    # chaotic: a finite-time λ₁ scatters about the limit; over the workbench's 200 T the
+    # scatter is about 0.01 (std over 20 starting points of the attractor), so 0.04
+    lam, ref = _lyapunov_against_reference(
+        "x'' + 0.25 x' - x + x^3 = g cos(W t)", {"g": gamma}, 1.0, 2000)
+    assert ref.sum() == pytest.approx(-0.25, abs=1e-4)
+    assert ref[0] > 0.05 and lam > 0                         # the sign shown is right
+    assert lam == pytest.approx(ref[0], abs=0.04)

@@ -57,11 +57,15 @@ def workbench_figure(text="x'' + 0.1 x' + x + 0.5 x^3 = 0.3 cos(W t)", params=No
         p = r["poincare"]
         if p.applies:
             pts = np.asarray(p.result.x).reshape(2, -1)
-            if r.Omega is not None:           # the steady orbit through the last point
-                from nvlib.simulate import simulate
+            if r.Omega is not None and np.all(np.isfinite(pts[:, -1])):   # the steady orbit
+                from nvlib.ensemble import integrate_ensemble
                 sys = eq.system(values).with_params(**{eq.forcing_param: r.Omega})
-                orbit = simulate(sys, pts[:, -1], 2 * np.pi / r.Omega * 4, n_points=800)
-                ax2.plot(orbit.x[0], orbit.x[1], lw=0.6, color="0.6", label="orbit (4 T)")
+                # the section's compiled RK4 (T/200: within 1e-5 of a tight solve_ivp, a
+                # millisecond instead of 30-120 ms of adaptive steps)
+                T = 2 * np.pi / r.Omega
+                orbit = integrate_ensemble(sys, pts[:, -1], 4 * T, T / 200, sample_every=1)
+                orbit = orbit.x[:, :, 0]
+                ax2.plot(orbit[0], orbit[1], lw=0.6, color="0.6", label="orbit (4 T)")
             ax2.plot(pts[0], pts[1], ".", ms=4, color="C4", label="section")
             ax2.legend(fontsize=7, loc="upper right")
         ly = r["lyapunov"]
