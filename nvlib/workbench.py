@@ -662,7 +662,34 @@ def _lambdified(eq):
     jac = sp.lambdify(args, ((sp.Float(0.0) + zero, sp.Float(1.0) + zero),
                              (dx + zero, dv + zero)),
                       modules="numpy", cse=True)
-    return rule, jac, pnames
+    return _stable_names(rule), _stable_names(jac), pnames
+
+
+def _stable_names(func):
+    """``func`` (made by sympy's lambdify) recompiled with its argument names ``_Dummy_<n>``
+    replaced by ``_arg0``, ``_arg1``, ...: sympy numbers its dummies with a process-wide
+    counter, so the generated source -- and the on-disk numba kernel cache of
+    :mod:`nvlib._fast`, keyed by it -- would otherwise depend on what the process did before
+    (a kernel compiled again in every new session).  Unchanged if the source is not found."""
+    import inspect
+    import linecache
+    import re
+    try:
+        src = inspect.getsource(func)
+    except (OSError, TypeError):
+        return func
+    names = {}
+    src = re.sub(r"\b_Dummy_\d+\b",
+                 lambda m: names.setdefault(m.group(0), f"_arg{len(names)}"), src)
+    _stable_names.count += 1
+    filename = f"<nvlib workbench rule {_stable_names.count}>"
+    linecache.cache[filename] = (len(src), None, src.splitlines(True), filename)
+    namespace = dict(func.__globals__)
+    exec(compile(src, filename, "exec"), namespace)
+    return namespace[func.__name__]
+
+
+_stable_names.count = 0
 
 
 def _system(eq, items):

@@ -244,3 +244,18 @@ def test_lyapunov_of_the_chaotic_two_well_duffing(gamma):
     assert ref.sum() == pytest.approx(-0.25, abs=1e-4)
     assert ref[0] > 0.05 and lam > 0                         # the sign shown is right
     assert lam == pytest.approx(ref[0], abs=0.04)
+
+
+def test_generated_rule_source_does_not_depend_on_the_session():
+    # the on-disk numba kernel cache is keyed by the rule's source: sympy's dummy
+    # counter (advanced by any earlier work of the process) must not enter it
+    import inspect
+    import sympy as sp
+    text = "x'' + 0.3 x' + x + 0.2 x^3 = 0.1 cos(W t)"
+    first = [inspect.getsource(f) for f in wb._lambdified(wb.parse_equation(text))[:2]]
+    wb._lambdified.cache_clear()
+    sp.lambdify(((sp.Symbol("y"), sp.Symbol("z")),), sp.Symbol("y"))     # uses dummies
+    again = [inspect.getsource(f) for f in wb._lambdified(wb.parse_equation(text))[:2]]
+    assert first == again and "_Dummy" not in first[0] + first[1]
+    rule = wb.parse_equation(text).system({"W": 1.0}).rule
+    assert rule(0.0, (1.0, 0.0), (1.0,))[1] == pytest.approx(-1.2 + 0.1)
