@@ -1227,9 +1227,25 @@ def analyze(equation, params=None, *, Omega_range=None, Omega=None, amplitude=No
         if progress:
             bar.set_postfix_str(name)
         methods[name] = _timed(name, fn)
-    agreement = _agreement(eq, values, cl, methods)
+    if cl.forced:
+        # the curves' agreement depends only on the (cached) curves: a move of the forcing
+        # frequency slider reuses it (about 15 ms of HB lookups)
+        key = (eq, ci, Omega_range, n_harmonics, n_values, x0, amplitude)
+        agreement = _FORCED_AGREEMENT.get(key)
+        if agreement is None:
+            agreement = _agreement(eq, values, cl, methods)
+            if len(_FORCED_AGREEMENT) >= 32:
+                _FORCED_AGREEMENT.pop(next(iter(_FORCED_AGREEMENT)))
+            _FORCED_AGREEMENT[key] = agreement
+        agreement = dict(agreement)
+    else:
+        agreement = _agreement(eq, values, cl, methods)
     return WorkbenchAnalysis(eq, values, cl, methods, Omega_range, Omega, agreement,
                              _time.perf_counter() - t_start)
+
+
+#: _agreement of forced analyses by their curves' inputs (oldest dropped beyond 32).
+_FORCED_AGREEMENT = {}
 
 
 def _curve_gap(sweep, curves):
