@@ -259,3 +259,28 @@ def test_generated_rule_source_does_not_depend_on_the_session():
     assert first == again and "_Dummy" not in first[0] + first[1]
     rule = wb.parse_equation(text).system({"W": 1.0}).rule
     assert rule(0.0, (1.0, 0.0), (1.0,))[1] == pytest.approx(-1.2 + 0.1)
+
+
+def test_workbench_redraw_reuses_the_frame_with_the_pixels_of_a_full_draw():
+    # both frames stay fixed as the forcing frequency moves (the curves' window widened to
+    # the slider range; the section's box from the response curves), so a redraw draws
+    # only the data: its pixels must be those of a full print_png
+    import io
+
+    from PIL import Image
+
+    def pixels(png):
+        return np.asarray(Image.open(io.BytesIO(png))).astype(int)
+
+    exp = nv.widgets.workbench_explorer()
+    c = exp.controls["W"]
+    exp.update()
+    exp.to_png()
+    for W in (c.min, c.max, 0.5 * (c.min + c.max), 1.25):
+        exp.update(W=W)
+        fast = pixels(exp.to_png())
+        assert exp.frame_reused, W
+        buf = io.BytesIO()
+        exp.figure.canvas.print_png(buf)
+        diff = np.abs(fast - pixels(buf.getvalue()))
+        assert diff.max() <= 48 and int((diff.max(axis=2) > 2).sum()) < 20, W
