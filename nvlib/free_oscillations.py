@@ -106,7 +106,15 @@ class FreeHarmonicBalance(Result):
     params : dict
         ``omega0``, ``alpha2``, ``alpha3``.
     success, status, message
-        ``status`` is ``"completed"`` or ``"not_converged"`` (some amplitudes).
+        ``status`` is ``"completed"`` or ``"not_converged"`` (some amplitudes); the
+        message counts the reasons.
+    point_status : tuple of str
+        Per amplitude: ``"converged"``, or why Newton stopped there: ``"period_diverged"``
+        (omega fell below 1e-3 of its start: the orbit reaches a separatrix, where the
+        period diverges), ``"period_collapsed"`` (omega grew past 1e3 times its start),
+        ``"runaway"`` (a coefficient past 1e4 |a|), ``"stagnated"`` (the best residual of
+        6 steps not 10 % below the best before), ``"singular"``, ``"non_finite"`` or
+        ``"max_iter"``.
     """
 
     amplitude: np.ndarray
@@ -118,6 +126,7 @@ class FreeHarmonicBalance(Result):
     success: bool = True
     status: str = "completed"
     message: str = ""
+    point_status: tuple = ()
 
     def _repr_body(self):
         return (f"H={self.n_harmonics}, {self.amplitude.size} amplitudes in "
@@ -164,13 +173,15 @@ def _cos_basis(H, N):
 
 
 def _free_hb_point(a, guess, H, N, w0, a2, a3, tol, max_iter):
-    """Newton on [c_0..c_H, omega] for one release amplitude; returns (y, residual, ok)."""
+    """Newton on [c_0..c_H, omega] for one release amplitude; returns (y, residual, why):
+    ``why`` is "converged" or why the iteration stopped (see FreeHarmonicBalance)."""
     C, P = _cos_basis(H, N)
     k2 = np.arange(H + 1, dtype=float) ** 2
     y = guess.copy()
     scale = w0**2 * max(abs(a), 1e-300)
-    res = np.inf
-    for _ in range(max_iter):
+    w_start = max(float(guess[-1]), w0)
+    res, best = np.inf, []
+    for it in range(max_iter):
         c, w = y[:-1], y[-1]
         u = c @ C
         f = w0**2 * u + a2 * u * u + a3 * u * u * u
@@ -180,7 +191,11 @@ def _free_hb_point(a, guess, H, N, w0, a2, a3, tol, max_iter):
         R[-1] = (c.sum() - a) * w0**2
         res = np.max(np.abs(R)) / scale
         if res <= tol:
-            return y, res, True
+            return y, res, "converged"
+        best.append(res)
+        # stagnation: the best residual of the last 6 steps not 10 % below the one before
+        if it >= 8 and min(best[-6:]) > 0.9 * min(best[:-6]):
+            return y, res, "stagnated"
         J = np.empty((H + 2, H + 2))
         J[:-1, :-1] = (P * df) @ C.T
         J[:-1, :-1][np.diag_indices(H + 1)] -= w**2 * k2
@@ -190,11 +205,29 @@ def _free_hb_point(a, guess, H, N, w0, a2, a3, tol, max_iter):
         try:
             step = np.linalg.solve(J, -R)
         except np.linalg.LinAlgError:
-            return y, res, False
+            return y, res, "singular"
         y = y + step
-        if not np.all(np.isfinite(y)) or y[-1] <= 0:
-            return y, np.inf, False
-    return y, res, res <= tol
+        if not np.all(np.isfinite(y)):
+            return y, np.inf, "non_finite"
+        if y[-1] <= 1e-3 * w_start:              # omega -> 0: the period diverges
+            return y, np.inf, "period_diverged"
+        if y[-1] >= 1e3 * w_start:               # omega -> infinity: the period collapses
+            return y, np.inf, "period_collapsed"
+        if np.max(np.abs(y[:-1])) > 1e4 * abs(a):
+            return y, np.inf, "runaway"
+    return y, res, "converged" if res <= tol else "max_iter"
+
+
+#: Readable reasons of the per-amplitude statuses of free_harmonic_balance.
+_FREE_HB_REASONS = {
+    "stagnated": "the residual stopped decreasing",
+    "singular": "a singular Jacobian",
+    "non_finite": "a non-finite iterate",
+    "period_diverged": "the frequency fell towards 0 (a separatrix: the period diverges)",
+    "period_collapsed": "the frequency ran away to infinity (the period collapsed)",
+    "runaway": "the coefficients grew without bound",
+    "max_iter": "no convergence within max_iter steps",
+}
 
 
 def free_harmonic_balance(amplitude, alpha3, alpha2=0.0, omega0=1.0, n_harmonics=15, *,
@@ -266,6 +299,7 @@ def free_harmonic_balance(amplitude, alpha3, alpha2=0.0, omega0=1.0, n_harmonics
     coef = np.full((H + 1, a.size), np.nan)
     freq = np.full(a.size, np.nan)
     resid = np.full(a.size, np.nan)
+    point_status = []
     y_prev = None
     for i, ai in enumerate(a):
         if y_prev is None or np.sign(y_prev[1]) != np.sign(ai):
@@ -277,21 +311,26 @@ def free_harmonic_balance(amplitude, alpha3, alpha2=0.0, omega0=1.0, n_harmonics
         else:
             g = y_prev.copy()
             g[:-1] *= ai / a[i - 1]
-        y, r, ok = _free_hb_point(ai, g, H, N, w0, a2, a3, tol, max_iter)
+        y, r, why = _free_hb_point(ai, g, H, N, w0, a2, a3, tol, max_iter)
         resid[i] = r
-        if ok:
+        point_status.append(why)
+        if why == "converged":
             coef[:, i], freq[i] = y[:-1], y[-1]
             y_prev = y
         else:
             y_prev = None
     bad = int(np.sum(~np.isfinite(freq)))
     status = "completed" if bad == 0 else "not_converged"
-    msg = "" if bad == 0 else (f"the balance did not converge at {bad} of {a.size} "
-                               "amplitudes (near or beyond a separatrix?); their frequency "
-                               "is NaN.")
+    msg = ""
+    if bad:
+        counts = {w: point_status.count(w) for w in _FREE_HB_REASONS if w in point_status}
+        why = "; ".join(f"{_FREE_HB_REASONS[w]} at {n}" for w, n in counts.items())
+        msg = (f"the balance did not converge at {bad} of {a.size} amplitudes ({why}); "
+               "their frequency is NaN (see point_status).")
     return FreeHarmonicBalance(amplitude=a, frequency=freq, coefficients=coef, residual=resid,
                                n_harmonics=H, params=dict(omega0=w0, alpha2=a2, alpha3=a3),
-                               success=bad == 0, status=status, message=msg)
+                               success=bad == 0, status=status, message=msg,
+                               point_status=tuple(point_status))
 
 
 # ---------------------------------------------------------------------------------------

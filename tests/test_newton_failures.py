@@ -259,3 +259,40 @@ def test_homoclinic_tangency_needs_no_retry_at_a_rounding_level_saddle():
     r = nv.homoclinic_tangency(d, (g_lo, 1.3 * gc))
     assert r.success and r.values[0] == g_lo
     assert abs(r.relative_difference) < delta / 4          # gamma_t = gamma_c (1 + O(delta))
+
+
+# ---------------------------------------------------------------------------------------
+# free_harmonic_balance (frequency unknown): why an amplitude has no frequency
+# ---------------------------------------------------------------------------------------
+def test_free_hb_beyond_the_separatrix_reports_a_diverging_period():
+    """Softening Duffing u'' + u - u^3 = 0: the separatrix is at a = 1 (the saddles at
+    u = ±1); below it the balance converges, beyond it no periodic orbit exists and the
+    frequency runs to 0."""
+    from nvlib.free_oscillations import free_harmonic_balance
+    a = np.linspace(0.5, 1.2, 15)
+    hb = free_harmonic_balance(a, alpha3=-1.0)
+    assert hb.status == "not_converged" and not hb.success
+    st = np.array(hb.point_status)
+    assert (st[a < 0.97] == "converged").all()
+    assert (st[a > 1.01] == "period_diverged").all()
+    assert np.isnan(hb.frequency[a > 1.01]).all()
+    assert "period diverges" in hb.message and "4" in hb.message
+    # the converged ones: frequency below omega0 and falling with a (softening)
+    f = hb.frequency[a < 0.97]
+    assert (np.diff(f) < 0).all() and f[0] < 1.0
+
+
+def test_free_hb_converged_everywhere_says_so():
+    from nvlib.free_oscillations import free_harmonic_balance
+    hb = free_harmonic_balance([0.5, 1.0, 2.0], alpha3=1.0)
+    assert hb.success and hb.point_status == ("converged",) * 3
+    # the elliptic value at a = 1 (as the docstring): pi sqrt(2) / (2 K(1/4))
+    assert abs(hb.frequency[1] - 1.317776065) < 1e-8
+
+
+def test_free_hb_out_of_iterations_reports_max_iter():
+    """One Newton step cannot converge: the status says so instead of a silent NaN."""
+    from nvlib.free_oscillations import free_harmonic_balance
+    hb = free_harmonic_balance(1.0, alpha3=1.0, max_iter=1)
+    assert not hb.success and hb.point_status == ("max_iter",)
+    assert "max_iter" in hb.message
