@@ -112,7 +112,7 @@ class FreeHarmonicBalance(Result):
         Per amplitude: ``"converged"``, or why Newton stopped there: ``"period_diverged"``
         (omega fell below 1e-3 of its start: the orbit reaches a separatrix, where the
         period diverges), ``"period_collapsed"`` (omega grew past 1e3 times its start),
-        ``"runaway"`` (a coefficient past 1e4 |a|), ``"stagnated"`` (the best residual of
+        ``"runaway"`` (a coefficient past 1e4 abs(a)), ``"stagnated"`` (the best residual of
         6 steps not 10 % below the best before), ``"singular"``, ``"non_finite"`` or
         ``"max_iter"``.
     """

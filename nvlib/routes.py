@@ -272,7 +272,7 @@ def _newton_orbit(it, sys_, x, p, tol, max_iter=30, check_period=False):
     steps); with ``check_period`` (p even) also
     P^(p/2)(x) != x, so that the orbit has period p and not a divisor of it.  Failures, as
     for :func:`nvlib.shoot`: ``"non_finite"`` (the orbit escaped), ``"singular"``
-    (a multiplier +1), ``"runaway"`` (|x| beyond 100 times the start), ``"stagnated"``
+    (a multiplier +1), ``"runaway"`` (abs(x) beyond 100 times the start), ``"stagnated"``
     (the residual fell by less than 10 % in 7 steps), ``"max_iter"``,
     ``"period_mismatch"``.
     """

@@ -262,7 +262,7 @@ def equation_response(system, x0, t_span, n_points=1200):
     :data:`EQUATION_STEPS_PER_SAMPLE` steps per sample): a few ms where solve_ivp's
     adaptive steps cost up to a second in Python at the sliders' extremes, and more
     accurate than the rtol 1e-5 solve_ivp run it replaces.  If the member escapes
-    (|x| > 1e6 or NaN), :func:`nvlib.simulate` takes over from the last finite sample, so
+    (abs(x) > 1e6 or NaN), :func:`nvlib.simulate` takes over from the last finite sample, so
     the escape is located and reported (``status`` "escaped") exactly as before; without
     numba the whole run is :func:`nvlib.simulate` (rtol 1e-5).
     """
